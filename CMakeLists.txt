@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(hatch VERSION 0.1.0 LANGUAGES CXX)
+
+option(HATCH_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(HATCH_BUILD_SAMPLES "Build the sample programs" ${PROJECT_IS_TOP_LEVEL})
+option(HATCH_INSTALL "Generate install rules" ${PROJECT_IS_TOP_LEVEL})
+option(HATCH_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HatchWarnings)
+include(HatchShaders)
+
+find_package(Vulkan REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+add_subdirectory(bake)
+
+if(HATCH_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+
+if(HATCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

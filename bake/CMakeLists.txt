@@ -1,0 +1,13 @@
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+file(GLOB HATCH_BAKE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(hatch_bake STATIC ${HATCH_BAKE_SOURCES})
+add_library(hatch::bake ALIAS hatch_bake)
+target_include_directories(hatch_bake
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${PROJECT_SOURCE_DIR}/shaders/bake)
+target_link_libraries(hatch_bake PUBLIC hatch PRIVATE hatch_bake_shaders PkgConfig::OIIO
+                      Threads::Threads)
+set_target_properties(hatch_bake PROPERTIES POSITION_INDEPENDENT_CODE ON)
+hatch_warnings(hatch_bake)

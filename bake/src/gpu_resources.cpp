@@ -1,0 +1,256 @@
+#include "gpu_resources.hpp"
+
+#include "bake_plan.hpp"
+
+#include <hatch_spv/begin_cell_comp.h>
+#include <hatch_spv/draw_comp.h>
+#include <hatch_spv/expand_comp.h>
+#include <hatch_spv/reduce_comp.h>
+#include <hatch_spv/score_comp.h>
+#include <hatch_spv/select_comp.h>
+#include <hatch_spv/whiteness_comp.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace hatch::bake::detail {
+
+Result<GpuContext> GpuContext::create(const DeviceHandles& handles) {
+    auto dispatch = vk::loadDispatch(handles);
+    if (!dispatch)
+        return dispatch.error();
+    GpuContext ctx;
+    ctx.fn = std::make_unique<vk::Dispatch>(*dispatch);
+    ctx.device = {handles.device, ctx.fn.get(), handles.allocator};
+    ctx.memory.device = ctx.device;
+    ctx.fn->vkGetPhysicalDeviceMemoryProperties(handles.physicalDevice, &ctx.memory.memory);
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    ctx.fn->vkGetPhysicalDeviceFeatures2(handles.physicalDevice, &features);
+    if (!features.features.shaderInt64)
+        return makeError("the GPU baker needs shaderInt64, which this device lacks");
+    VkPhysicalDeviceProperties props{};
+    ctx.fn->vkGetPhysicalDeviceProperties(handles.physicalDevice, &props);
+    ctx.deviceName = props.deviceName;
+    ctx.queue = handles.queue;
+    ctx.queueFamily = handles.queueFamily;
+    return ctx;
+}
+
+Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
+    const vk::DeviceRef& d = ctx.device;
+    GpuPipelines p;
+    std::array<VkDescriptorSetLayoutBinding, kBindingCount> bindings{};
+    for (uint32_t i = 0; i < kBindingCount; ++i) {
+        bindings[i].binding = i;
+        bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        bindings[i].descriptorCount = 1;
+        bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+    }
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = kBindingCount;
+    setInfo.pBindings = bindings.data();
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    if (VkResult r = d.fn->vkCreateDescriptorSetLayout(d.device, &setInfo, d.allocator, &setLayout);
+        r != VK_SUCCESS)
+        return vk::vkError("vkCreateDescriptorSetLayout", r);
+    p.setLayout = vk::Unique<VkDescriptorSetLayout>(d, setLayout);
+    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t)};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &push;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    if (VkResult r = d.fn->vkCreatePipelineLayout(d.device, &layoutInfo, d.allocator, &layout);
+        r != VK_SUCCESS)
+        return vk::vkError("vkCreatePipelineLayout", r);
+    p.layout = vk::Unique<VkPipelineLayout>(d, layout);
+
+    struct Entry {
+        vk::ComputePipeline* target;
+        std::span<const uint32_t> code;
+        const char* name;
+    };
+    const Entry entries[] = {
+        {&p.beginCell, hatch_spv_begin_cell_comp, "begin_cell.comp"},
+        {&p.whiteness, hatch_spv_whiteness_comp, "whiteness.comp"},
+        {&p.reduce, hatch_spv_reduce_comp, "reduce.comp"},
+        {&p.expand, hatch_spv_expand_comp, "expand.comp"},
+        {&p.score, hatch_spv_score_comp, "score.comp"},
+        {&p.select, hatch_spv_select_comp, "select.comp"},
+        {&p.draw, hatch_spv_draw_comp, "draw.comp"},
+    };
+    for (const Entry& e : entries) {
+        auto pipeline = vk::ComputePipeline::create(d, layout, e.code, e.name);
+        if (!pipeline)
+            return pipeline.error();
+        *e.target = std::move(*pipeline);
+    }
+    return p;
+}
+
+namespace {
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
+template <class T>
+Result<vk::Buffer> uploadBuffer(const GpuContext& ctx, std::span<const T> data) {
+    auto b = vk::Buffer::create(ctx.memory, std::max<VkDeviceSize>(data.size_bytes(), 16),
+                                kStorage, vk::MemoryUse::Upload);
+    if (!b)
+        return b.error();
+    std::memcpy(b->mapped(), data.data(), data.size_bytes());
+    b->flush();
+    return b;
+}
+
+void copy(const GpuContext& ctx, VkCommandBuffer cmd, const vk::Buffer& src, VkDeviceSize srcOffset,
+          const vk::Buffer& dst, VkDeviceSize dstOffset, VkDeviceSize size) {
+    if (size == 0)
+        return;
+    VkBufferCopy region{srcOffset, dstOffset, size};
+    ctx.fn->vkCmdCopyBuffer(cmd, src.get(), dst.get(), 1, &region);
+}
+
+} // namespace
+
+Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPipelines& pl,
+                                              const TamSpec& spec, const TamTables& tables) {
+    GpuBakeBuffers b;
+    LevelLayout layout{};
+    uint32_t images = 0, pyramid = 0;
+    for (uint32_t l = 0; l < spec.levelCount; ++l) {
+        const uint32_t sizeLog = log2u(levelSize(spec, l));
+        const uint32_t n = 1u << (2 * sizeLog);
+        layout.sizeLog[l] = sizeLog;
+        layout.imageOffset[l] = images;
+        b.imageOffset[l] = images;
+        images += n;
+        const uint32_t depth = pyramidDepth(sizeLog);
+        for (uint32_t k = 0; k <= depth; ++k) {
+            layout.reduceOffset[l * kPyramidSlots + k] = pyramid;
+            pyramid += n >> (2 * k);
+        }
+        for (uint32_t k = 0; k < depth; ++k) {
+            layout.expandOffset[l * kPyramidSlots + k] = pyramid;
+            pyramid += n >> (2 * k);
+        }
+    }
+    b.imageTexels = images;
+    b.candidateCapacity = std::max(spec.candidates, spec.candidatesDark);
+    b.strokeCapacity = 1u << 18;
+
+    auto make = [&](vk::Buffer& out, VkDeviceSize size, vk::MemoryUse use) -> Result<void> {
+        auto buf = vk::Buffer::create(ctx.memory, size, kStorage, use);
+        if (!buf)
+            return buf.error();
+        out = std::move(*buf);
+        return {};
+    };
+    const VkDeviceSize readbackSize =
+        std::max<VkDeviceSize>({sizeof(CellState), VkDeviceSize(b.strokeCapacity) * 16,
+                                VkDeviceSize(images) * 4});
+    for (auto r : {make(b.params, sizeof(CellParams), vk::MemoryUse::Upload),
+                   make(b.state, sizeof(CellState), vk::MemoryUse::Device),
+                   make(b.images, VkDeviceSize(images) * 4, vk::MemoryUse::Device),
+                   make(b.pyramid, VkDeviceSize(pyramid) * 4, vk::MemoryUse::Device),
+                   make(b.scores, VkDeviceSize(b.candidateCapacity) * sizeof(CandidateScore),
+                        vk::MemoryUse::Device),
+                   make(b.strokes, VkDeviceSize(b.strokeCapacity) * 16, vk::MemoryUse::Device),
+                   make(b.readback, readbackSize, vk::MemoryUse::Readback)})
+        if (!r)
+            return r.error();
+    auto layoutBuf = uploadBuffer(ctx, std::span<const LevelLayout>(&layout, 1));
+    auto trig = uploadBuffer(ctx, std::span<const int32_t>(tables.trig));
+    auto profile = uploadBuffer(ctx, std::span<const uint32_t>(tables.profile));
+    if (!layoutBuf || !trig || !profile)
+        return makeError("could not upload the bake tables");
+    b.layout = std::move(*layoutBuf);
+    b.trig = std::move(*trig);
+    b.profile = std::move(*profile);
+
+    const vk::DeviceRef& d = ctx.device;
+    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = 1;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &poolSize;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    if (VkResult r = d.fn->vkCreateDescriptorPool(d.device, &poolInfo, d.allocator, &pool);
+        r != VK_SUCCESS)
+        return vk::vkError("vkCreateDescriptorPool", r);
+    b.pool = vk::Unique<VkDescriptorPool>(d, pool);
+    VkDescriptorSetLayout setLayout = pl.setLayout.get();
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = pool;
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &setLayout;
+    if (VkResult r = d.fn->vkAllocateDescriptorSets(d.device, &alloc, &b.set); r != VK_SUCCESS)
+        return vk::vkError("vkAllocateDescriptorSets", r);
+    const vk::Buffer* bound[kBindingCount] = {&b.params, &b.state,  &b.images,
+                                              &b.pyramid, &b.layout, &b.scores,
+                                              &b.strokes, &b.trig,   &b.profile};
+    std::array<VkDescriptorBufferInfo, kBindingCount> infos{};
+    std::array<VkWriteDescriptorSet, kBindingCount> writes{};
+    for (uint32_t i = 0; i < kBindingCount; ++i) {
+        infos[i] = {bound[i]->get(), 0, VK_WHOLE_SIZE};
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[i].dstSet = b.set;
+        writes[i].dstBinding = i;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        writes[i].pBufferInfo = &infos[i];
+    }
+    d.fn->vkUpdateDescriptorSets(d.device, kBindingCount, writes.data(), 0, nullptr);
+    return b;
+}
+
+void GpuBakeBuffers::recordClear(const GpuContext& ctx, VkCommandBuffer cmd) const {
+    ctx.fn->vkCmdFillBuffer(cmd, state.get(), 0, VK_WHOLE_SIZE, 0);
+    ctx.fn->vkCmdFillBuffer(cmd, images.get(), 0, VK_WHOLE_SIZE, 0);
+    ctx.fn->vkCmdFillBuffer(cmd, pyramid.get(), 0, VK_WHOLE_SIZE, 0);
+    ctx.fn->vkCmdFillBuffer(cmd, scores.get(), 0, VK_WHOLE_SIZE, 0);
+    vk::computeBarrier(*ctx.fn, cmd);
+}
+
+void GpuBakeBuffers::recordStateReadback(const GpuContext& ctx, VkCommandBuffer cmd) const {
+    copy(ctx, cmd, state, 0, readback, 0, sizeof(CellState));
+    vk::hostReadBarrier(*ctx.fn, cmd);
+}
+
+void GpuBakeBuffers::recordStrokeReadback(const GpuContext& ctx, VkCommandBuffer cmd,
+                                          uint32_t from, uint32_t to) const {
+    copy(ctx, cmd, strokes, VkDeviceSize(from) * 16, readback, 0, VkDeviceSize(to - from) * 16);
+    vk::hostReadBarrier(*ctx.fn, cmd);
+}
+
+void GpuBakeBuffers::recordImageReadback(const GpuContext& ctx, VkCommandBuffer cmd) const {
+    copy(ctx, cmd, images, 0, readback, 0, VkDeviceSize(imageTexels) * 4);
+    vk::hostReadBarrier(*ctx.fn, cmd);
+}
+
+CellState GpuBakeBuffers::readState() const {
+    readback.invalidate();
+    CellState s;
+    std::memcpy(&s, readback.mapped(), sizeof s);
+    return s;
+}
+
+std::vector<std::array<uint32_t, 4>> GpuBakeBuffers::readStrokes(uint32_t from,
+                                                                 uint32_t to) const {
+    readback.invalidate();
+    std::vector<std::array<uint32_t, 4>> out(to - from);
+    std::memcpy(out.data(), readback.mapped(), out.size() * 16);
+    return out;
+}
+
+std::vector<uint32_t> GpuBakeBuffers::readImages() const {
+    readback.invalidate();
+    std::vector<uint32_t> out(imageTexels);
+    std::memcpy(out.data(), readback.mapped(), out.size() * 4);
+    return out;
+}
+
+} // namespace hatch::bake::detail

@@ -1,0 +1,2 @@
+add_subdirectory(hatch-bake)
+add_subdirectory(bench-bake)

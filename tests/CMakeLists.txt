@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared test support: the validation-checked Vulkan context and helpers.
+file(GLOB HATCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(hatch_test_support STATIC ${HATCH_TEST_SUPPORT})
+target_include_directories(hatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(hatch_test_support PUBLIC hatch_bake hatch_context GTest::gtest)
+target_compile_definitions(hatch_test_support PUBLIC
+  HATCH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  HATCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# One executable per *_test.cpp file.
+file(GLOB HATCH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${HATCH_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE hatch_test_support GTest::gtest_main)
+  hatch_warnings(${name})
+  gtest_discover_tests(${name}
+    PROPERTIES ENVIRONMENT "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+    DISCOVERY_TIMEOUT 60)
+endforeach()
