@@ -17,6 +17,10 @@ foreach(src ${HATCH_TESTS})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE hatch_test_support GTest::gtest_main)
   hatch_warnings(${name})
+  if(name STREQUAL "cli_test" AND TARGET hatch-bake)
+    add_dependencies(${name} hatch-bake)
+    target_compile_definitions(${name} PRIVATE HATCH_BAKE_EXE="$<TARGET_FILE:hatch-bake>")
+  endif()
   gtest_discover_tests(${name}
     PROPERTIES ENVIRONMENT "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
     DISCOVERY_TIMEOUT 60)

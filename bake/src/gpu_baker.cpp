@@ -4,6 +4,8 @@
 
 #include "bake_plan.hpp"
 #include "gpu_resources.hpp"
+#include "gpu_step.hpp"
+#include "gpu_timer.hpp"
 
 #include <chrono>
 #include <cstring>
@@ -15,12 +17,15 @@ using namespace detail;
 struct GpuBaker::Impl {
     GpuContext ctx;
     GpuPipelines pipelines;
+    BakeTimings timings;
 };
 
 GpuBaker::GpuBaker(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 GpuBaker::GpuBaker(GpuBaker&&) noexcept = default;
 GpuBaker& GpuBaker::operator=(GpuBaker&&) noexcept = default;
 GpuBaker::~GpuBaker() = default;
+
+const BakeTimings& GpuBaker::lastTimings() const { return impl_->timings; }
 
 Result<GpuBaker> GpuBaker::create(const DeviceHandles& device) {
     auto ctx = GpuContext::create(device);
@@ -37,55 +42,97 @@ Result<GpuBaker> GpuBaker::create(const DeviceHandles& device) {
 
 namespace {
 
-/// Records one bake step for the cell whose parameters are bound.
-void recordStep(const GpuContext& ctx, const GpuPipelines& pl, const GpuBakeBuffers& buf,
-                VkCommandBuffer cmd, const TamSpec& spec, uint32_t level) {
-    const vk::Dispatch& fn = *ctx.device.fn;
-    const uint32_t finest = spec.finestSize;
-    const uint32_t receiving = spec.levelCount - level;
-    const uint32_t depth = pyramidDepth(log2u(finest));
-    auto bind = [&](const vk::ComputePipeline& p) {
-        fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.get());
-    };
-    auto push = [&](uint32_t stage) {
-        fn.vkCmdPushConstants(cmd, pl.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                              sizeof(uint32_t), &stage);
-    };
-    auto groups = [](uint32_t n, uint32_t g) { return (n + g - 1) / g; };
+constexpr uint32_t kMaxBatch = 128; // steps per submission at most (estimateSteps clamps)
 
-    bind(pl.whiteness);
-    push(0);
-    fn.vkCmdDispatch(cmd, groups(finest, 8), groups(finest, 8), receiving);
-    vk::computeBarrier(fn, cmd);
-    bind(pl.reduce);
-    for (uint32_t k = 0; k < depth; ++k) {
-        push(k);
-        const uint32_t n = finest >> (k + 1);
-        fn.vkCmdDispatch(cmd, groups(n, 8), groups(n, 8), receiving);
-        vk::computeBarrier(fn, cmd);
+/// Runs one bake on prepared buffers.
+class GpuBakeRun {
+public:
+    GpuBakeRun(const GpuContext& ctx, const GpuPipelines& pl, GpuBakeBuffers& buf,
+               vk::OneShot& oneShot, GpuTimer& timer, BakeTimings& timings, const TamSpec& spec)
+        : ctx_(ctx), pl_(pl), buf_(buf), oneShot_(oneShot), timer_(timer), timings_(timings),
+          spec_(spec) {}
+
+    Result<void> clear() {
+        return submit([&](VkCommandBuffer cmd) { buf_.recordClear(ctx_, cmd); });
     }
-    bind(pl.expand);
-    for (uint32_t kk = depth; kk > 0; --kk) {
-        push(kk - 1);
-        const uint32_t n = finest >> (kk - 1);
-        fn.vkCmdDispatch(cmd, groups(n, 8), groups(n, 8), receiving);
-        vk::computeBarrier(fn, cmd);
+
+    /// Fills cell (tone, level) and returns its final state.
+    Result<CellState> fillCell(const CellParams& params) {
+        std::memcpy(buf_.params.mapped(), &params, sizeof params);
+        buf_.params.flush();
+        CellState state{};
+        for (bool first = true;; first = false) {
+            // The first submission only starts the cell: whether it needs any step at all
+            // is decided on the GPU, and the batch size is estimated from what it reports.
+            const uint32_t batch = first ? 0 : estimateSteps(spec_, params, state);
+            auto r = submit([&](VkCommandBuffer cmd) {
+                ctx_.fn->vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
+                                                 pl_.layout.get(), 0, 1, &buf_.set, 0, nullptr);
+                if (first) {
+                    ctx_.fn->vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
+                                               pl_.beginCell.get());
+                    ctx_.fn->vkCmdDispatch(cmd, 1, 1, 1);
+                    vk::computeBarrier(*ctx_.fn, cmd);
+                }
+                for (uint32_t s = 0; s < batch; ++s)
+                    recordStep(ctx_, pl_, cmd, spec_, params, timer_.enabled() ? &timer_ : nullptr);
+                buf_.recordStateReadback(ctx_, cmd);
+            });
+            if (!r)
+                return r.error();
+            timings_.steps += batch;
+            state = buf_.readState();
+            if (state.done != 0u)
+                return state;
+            if (state.strokeCount + kMaxBatch >= buf_.strokeCapacity)
+                return makeError("bake exceeded its stroke capacity of " +
+                                 std::to_string(buf_.strokeCapacity));
+        }
     }
-    bind(pl.score);
-    fn.vkCmdDispatch(cmd, groups(buf.candidateCapacity, 64), 1, 1);
-    vk::computeBarrier(fn, cmd);
-    bind(pl.select);
-    fn.vkCmdDispatch(cmd, 1, 1, 1);
-    vk::computeBarrier(fn, cmd);
-    bind(pl.draw);
-    fn.vkCmdDispatch(cmd, groups(finest, 64), receiving, 1);
-    vk::computeBarrier(fn, cmd);
-}
+
+    Result<std::vector<std::array<uint32_t, 4>>> strokes(uint32_t from, uint32_t to) {
+        auto r = submit(
+            [&](VkCommandBuffer cmd) { buf_.recordStrokeReadback(ctx_, cmd, from, to); });
+        if (!r)
+            return r.error();
+        return buf_.readStrokes(from, to);
+    }
+
+    Result<std::vector<uint32_t>> images() {
+        auto r = submit([&](VkCommandBuffer cmd) { buf_.recordImageReadback(ctx_, cmd); });
+        if (!r)
+            return r.error();
+        return buf_.readImages();
+    }
+
+private:
+    template <class Record>
+    Result<void> submit(Record record) {
+        auto cmd = oneShot_.begin();
+        if (!cmd)
+            return cmd.error();
+        timer_.begin(*cmd);
+        record(*cmd);
+        if (auto r = oneShot_.submitAndWait(); !r)
+            return r.error();
+        timer_.collect(timings_);
+        ++timings_.submissions;
+        return {};
+    }
+
+    const GpuContext& ctx_;
+    const GpuPipelines& pl_;
+    GpuBakeBuffers& buf_;
+    vk::OneShot& oneShot_;
+    GpuTimer& timer_;
+    BakeTimings& timings_;
+    const TamSpec& spec_;
+};
 
 } // namespace
 
 Result<Tam> GpuBaker::bake(const TamSpec& spec, const StrokeProfile& profile,
-                           const ProgressCallback& progress) {
+                           const ProgressCallback& progress, const GpuBakeOptions& options) {
     if (std::string problem = validate(spec); !problem.empty())
         return makeError(problem);
     if (profile.width == 0 || profile.height == 0 ||
@@ -93,101 +140,53 @@ Result<Tam> GpuBaker::bake(const TamSpec& spec, const StrokeProfile& profile,
         return makeError("stroke profile is empty or malformed");
     const auto start = std::chrono::steady_clock::now();
     const GpuContext& ctx = impl_->ctx;
-    const GpuPipelines& pl = impl_->pipelines;
-    const vk::Dispatch& fn = *ctx.device.fn;
+    impl_->timings = {};
 
-    auto buffers = GpuBakeBuffers::create(ctx, pl, spec, makeTables(profile));
+    auto buffers = GpuBakeBuffers::create(ctx, impl_->pipelines, spec, makeTables(profile));
     if (!buffers)
         return buffers.error();
-    GpuBakeBuffers& buf = *buffers;
     auto oneShot = vk::OneShot::create(ctx.device, ctx.queue, ctx.queueFamily);
     if (!oneShot)
         return oneShot.error();
+    auto timer = options.profile ? GpuTimer::create(ctx, kMaxBatch * 5 + 8) : Result<GpuTimer>(GpuTimer{});
+    if (!timer)
+        return timer.error();
+    GpuBakeRun run(ctx, impl_->pipelines, *buffers, *oneShot, *timer, impl_->timings, spec);
+    if (auto r = run.clear(); !r)
+        return r.error();
 
     Tam tam = makeEmptyTam(spec);
     tam.device = ctx.deviceName;
     const uint32_t cells = spec.toneCount * spec.levelCount;
     uint32_t strokesSeen = 0;
-
-    // The state starts all white.
-    std::memset(buf.params.mapped(), 0, sizeof(CellParams));
-    {
-        auto cmd = oneShot->begin();
-        if (!cmd)
-            return cmd.error();
-        buf.recordClear(ctx, *cmd);
-        if (auto r = oneShot->submitAndWait(); !r)
-            return r.error();
-    }
-
     for (uint32_t tone = 0; tone < spec.toneCount; ++tone) {
         std::vector<uint32_t> added(spec.levelCount), steps(spec.levelCount);
         for (uint32_t level = 0; level < spec.levelCount; ++level) {
-            const CellParams params = makeCellParams(spec, tone, level);
-            std::memcpy(buf.params.mapped(), &params, sizeof params);
-            buf.params.flush();
-            bool first = true;
-            CellState state{};
-            while (true) {
-                auto cmd = oneShot->begin();
-                if (!cmd)
-                    return cmd.error();
-                fn.vkCmdBindDescriptorSets(*cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                                           pl.layout.get(), 0, 1, &buf.set, 0, nullptr);
-                uint32_t batch = 0;
-                if (first) {
-                    fn.vkCmdBindPipeline(*cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                                         pl.beginCell.get());
-                    fn.vkCmdDispatch(*cmd, 1, 1, 1);
-                    vk::computeBarrier(fn, *cmd);
-                    // Read the state once before guessing how many steps the cell needs.
-                    batch = 0;
-                } else {
-                    batch = estimateSteps(spec, params, state);
-                }
-                for (uint32_t s = 0; s < batch; ++s)
-                    recordStep(ctx, pl, buf, *cmd, spec, level);
-                buf.recordStateReadback(ctx, *cmd);
-                if (auto r = oneShot->submitAndWait(); !r)
-                    return r.error();
-                state = buf.readState();
-                first = false;
-                if (state.done != 0u)
-                    break;
-                if (state.strokeCount >= buf.strokeCapacity)
-                    return makeError("bake exceeded its stroke capacity of " +
-                                     std::to_string(buf.strokeCapacity));
-            }
-            added[level] = state.added;
-            steps[level] = state.step;
-            // Record the cell's strokes (read back with the state).
-            if (state.strokeCount > strokesSeen) {
-                auto cmd = oneShot->begin();
-                if (!cmd)
-                    return cmd.error();
-                buf.recordStrokeReadback(ctx, *cmd, strokesSeen, state.strokeCount);
-                if (auto r = oneShot->submitAndWait(); !r)
-                    return r.error();
-                for (const auto& s : buf.readStrokes(strokesSeen, state.strokeCount))
+            auto state = run.fillCell(makeCellParams(spec, tone, level));
+            if (!state)
+                return state.error();
+            added[level] = state->added;
+            steps[level] = state->step;
+            if (state->strokeCount > strokesSeen) {
+                auto strokes = run.strokes(strokesSeen, state->strokeCount);
+                if (!strokes)
+                    return strokes.error();
+                for (const auto& s : *strokes)
                     tam.strokes.push_back({s[0], s[1], s[2], s[3], tone, level});
-                strokesSeen = state.strokeCount;
+                strokesSeen = state->strokeCount;
             }
             if (progress) {
                 const uint32_t doneCells = tone * spec.levelCount + level + 1;
-                progress({doneCells, cells, state.strokeCount, double(doneCells) / cells});
+                progress({doneCells, cells, state->strokeCount, double(doneCells) / cells});
             }
         }
-        // Snapshot the column.
-        auto cmd = oneShot->begin();
-        if (!cmd)
-            return cmd.error();
-        buf.recordImageReadback(ctx, *cmd);
-        if (auto r = oneShot->submitAndWait(); !r)
-            return r.error();
-        const auto dark = buf.readImages();
+        // Snapshot the column: the working images become tone `tone` of the TAM.
+        auto dark = run.images();
+        if (!dark)
+            return dark.error();
         for (uint32_t l = 0; l < spec.levelCount; ++l) {
             auto img = tam.image(tone, tam.mipOfLevel(l));
-            const uint32_t* src = dark.data() + buf.imageOffset[l];
+            const uint32_t* src = dark->data() + buffers->imageOffset[l];
             for (size_t i = 0; i < img.size(); ++i)
                 img[i] = intensityOf(src[i]);
         }

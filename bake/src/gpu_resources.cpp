@@ -5,13 +5,14 @@
 #include <hatch_spv/begin_cell_comp.h>
 #include <hatch_spv/draw_comp.h>
 #include <hatch_spv/expand_comp.h>
+#include <hatch_spv/pyramid_small_comp.h>
 #include <hatch_spv/reduce_comp.h>
 #include <hatch_spv/score_comp.h>
 #include <hatch_spv/select_comp.h>
-#include <hatch_spv/whiteness_comp.h>
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
 namespace hatch::bake::detail {
 
@@ -28,9 +29,24 @@ Result<GpuContext> GpuContext::create(const DeviceHandles& handles) {
     ctx.fn->vkGetPhysicalDeviceFeatures2(handles.physicalDevice, &features);
     if (!features.features.shaderInt64)
         return makeError("the GPU baker needs shaderInt64, which this device lacks");
-    VkPhysicalDeviceProperties props{};
-    ctx.fn->vkGetPhysicalDeviceProperties(handles.physicalDevice, &props);
-    ctx.deviceName = props.deviceName;
+    VkPhysicalDeviceVulkan13Properties props13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES};
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    subgroup.pNext = &props13;
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    props.pNext = &subgroup;
+    ctx.fn->vkGetPhysicalDeviceProperties2(handles.physicalDevice, &props);
+    if ((subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT) == 0 ||
+        (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) == 0)
+        return makeError("the GPU baker needs subgroup arithmetic in compute shaders");
+    ctx.maxSubgroupSize = std::clamp(std::max(props13.maxSubgroupSize, subgroup.subgroupSize), 1u, 64u);
+    ctx.deviceName = props.properties.deviceName;
+    uint32_t familyCount = 0;
+    ctx.fn->vkGetPhysicalDeviceQueueFamilyProperties(handles.physicalDevice, &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    ctx.fn->vkGetPhysicalDeviceQueueFamilyProperties(handles.physicalDevice, &familyCount,
+                                                     families.data());
+    if (handles.queueFamily < familyCount && families[handles.queueFamily].timestampValidBits > 0)
+        ctx.timestampPeriodNs = props.properties.limits.timestampPeriod;
     ctx.queue = handles.queue;
     ctx.queueFamily = handles.queueFamily;
     return ctx;
@@ -73,8 +89,8 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
     };
     const Entry entries[] = {
         {&p.beginCell, hatch_spv_begin_cell_comp, "begin_cell.comp"},
-        {&p.whiteness, hatch_spv_whiteness_comp, "whiteness.comp"},
         {&p.reduce, hatch_spv_reduce_comp, "reduce.comp"},
+        {&p.pyramidSmall, hatch_spv_pyramid_small_comp, "pyramid_small.comp"},
         {&p.expand, hatch_spv_expand_comp, "expand.comp"},
         {&p.score, hatch_spv_score_comp, "score.comp"},
         {&p.select, hatch_spv_select_comp, "select.comp"},

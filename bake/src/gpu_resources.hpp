@@ -23,6 +23,8 @@ struct GpuContext {
     vk::MemoryContext memory;
     VkQueue queue = VK_NULL_HANDLE;
     uint32_t queueFamily = 0;
+    double timestampPeriodNs = 0;  ///< 0 when the queue cannot write timestamps
+    uint32_t maxSubgroupSize = 1; ///< candidates per 64-wide score workgroup = 64 / this
     std::string deviceName;
 
     static Result<GpuContext> create(const DeviceHandles& handles);
@@ -31,7 +33,7 @@ struct GpuContext {
 struct GpuPipelines {
     vk::Unique<VkDescriptorSetLayout> setLayout;
     vk::Unique<VkPipelineLayout> layout;
-    vk::ComputePipeline beginCell, whiteness, reduce, expand, score, select, draw;
+    vk::ComputePipeline beginCell, reduce, pyramidSmall, expand, score, select, draw;
 
     static Result<GpuPipelines> create(const GpuContext& ctx);
 };

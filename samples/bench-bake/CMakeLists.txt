@@ -1,1 +1,3 @@
-# added later
+add_executable(hatch-bench-bake main.cpp)
+target_link_libraries(hatch-bench-bake PRIVATE hatch::bake hatch::context)
+hatch_warnings(hatch-bench-bake)

@@ -1,29 +1,41 @@
 #version 460
-// Scores every candidate of the step in parallel: one invocation per candidate walks the
-// candidate's footprint at each receiving level, summing the weight map under its ink and
-// the tone it would add.
+// Scores every candidate of the step in one dispatch. One subgroup per candidate: its lanes
+// walk adjacent columns of the candidate's footprint at each receiving level (coherent
+// control flow and memory access), summing the weight map under the ink and the tone the
+// stroke would add; lanes combine with subgroupAdd. Integer sums, so the order is free and
+// the result equals the CPU reference exactly.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "bake_bindings.glsl"
 layout(local_size_x = 64) in;
 
+// Sum over the subgroup of a per-lane value < 2^32, exactly, as 64 bits.
+uint64_t laneSum(uint v) {
+    uint lo = subgroupAdd(v & 0xffffu);
+    uint hi = subgroupAdd(v >> 16);
+    return (uint64_t(hi) << 16) + uint64_t(lo);
+}
+
 void main() {
-    uint i = gl_GlobalInvocationID.x;
-    if (state.done != 0u || i >= params.candidateCount)
+    uint cand = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID;
+    if (state.done != 0u || cand >= params.candidateCount)
         return;
+    uint lane = gl_SubgroupInvocationID;
+    uint lanes = gl_SubgroupSize;
     CellParams p = params;
-    StrokeSpec cand = hatchCandidate(p, state.step, i);
+    StrokeSpec s = hatchCandidate(p, state.step, cand);
     CandidateScore result;
-    uint64_t total = uint64_t(0);
     for (uint l = 0u; l < uint(HATCH_MAX_LEVELS); ++l)
         result.measureAdded[l] = uint64_t(0);
+    uint64_t total = uint64_t(0);
     for (uint l = p.level; l < p.levelCount; ++l) {
         uint sizeLog = sizeLogOf[l];
-        Footprint f = hatchFootprint(cand, p.halfWidthQ8, sizeLog);
+        Footprint f = hatchFootprint(s, p.halfWidthQ8, sizeLog);
         uint img = imageOffset[l];
         uint map = expandOffset[l * HATCH_PYRAMID_SLOTS];
-        uint64_t score = uint64_t(0);
-        uint64_t added = uint64_t(0);
-        for (int c = 0; c < f.mCount; ++c) {
+        uint score = 0u; // this lane's columns: < 2^8 × 2^11 × 2^12 for any footprint
+        uint added = 0u; // < 65535 × 2^15 px
+        for (int c = int(lane); c < f.mCount; c += int(lanes)) {
             int major, first, count;
             hatchColumnRange(f, c, major, first, count);
             for (int j = 0; j < count; ++j) {
@@ -34,13 +46,15 @@ void main() {
                     continue;
                 uint idx = hatchWrapIndex(px, py, sizeLog);
                 uint d = darkness[img + idx];
-                added += uint64_t(hatchMeasureGain(p.measure, d, hatchInk(d, cov)));
-                score += uint64_t(pyramid[map + idx] * uint(cov));
+                added += hatchMeasureGain(p.measure, d, hatchInk(d, cov));
+                score += pyramid[map + idx] * uint(cov);
             }
         }
-        result.measureAdded[l] = added;
-        total += score << hatchLevelShift(p, sizeLog);
+        result.measureAdded[l] = laneSum(added);
+        total += laneSum(score) << hatchLevelShift(p, sizeLog);
     }
-    result.goodness = hatchGoodness(p, state, total, result.measureAdded[p.level], cand.len);
-    scores[i] = result;
+    if (lane != 0u)
+        return;
+    result.goodness = hatchGoodness(p, state, total, result.measureAdded[p.level], s.len);
+    scores[cand] = result;
 }

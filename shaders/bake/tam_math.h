@@ -30,8 +30,8 @@
 #define HATCH_ANGLE_STEPS 4096
 #define HATCH_MAX_LEVELS 8
 #define HATCH_MAX_LAYERS 8
-#define HATCH_PROFILE_W 64 // samples along a stroke
-#define HATCH_PROFILE_H 16 // samples across a stroke
+#define HATCH_PROFILE_W 128 // samples along a stroke
+#define HATCH_PROFILE_H 32 // samples across a stroke
 #define HATCH_PYRAMID_MIN 4 // Gaussian pyramids stop at 4×4 (thesis §4.2.2)
 #define HATCH_DARK_NONWHITE 129 // Q16 darkness that rounds to a non-white 8-bit texel
 #define HATCH_FAILED_STEPS_NEAR 8  // give up on a cell within tolerance after this many
@@ -212,7 +212,7 @@ HFN Footprint hatchFootprint(HATCH_TABLES_PARAM StrokeSpec st, int halfWidthQ8, 
     int sMajor = f.xMajor != 0 ? f.c : f.s;
     int slopeAbs = (hatchAbs(sMinor) << 12) / hatchMax(hatchAbs(sMajor), 1);
     f.slopeQ12 = ((sMinor < 0) != (sMajor < 0)) ? -slopeAbs : slopeAbs;
-    f.bandQ8 = ((reach << 12) / hatchMax(major, 1)) + 256;
+    f.bandQ8 = ((reach << 12) / hatchMax(major, 1)) + 64; // + slope rounding (< 32)
     f.uScale = ((HATCH_PROFILE_W - 1) * 256 * 65536) / hatchMax(2 * f.halfLen, 1) ;
     f.vScale = ((HATCH_PROFILE_H - 1) * 256 * 65536) / hatchMax(2 * f.radius, 1);
     return f;
@@ -232,21 +232,13 @@ HFN void hatchColumnRange(Footprint f, int i, HOUT(int) majorPixel, HOUT(int) fi
     count = hatchClamp((hi >> 8) - first + 1, 0, 1 << f.sizeLog);
 }
 
-// Bilinear sample of the profile table at (u, v), both Q8 in table samples.
+// Profile table sample nearest to (u, v), both Q8 in table samples. The table is an area
+// average of the stroke image, so nearest sampling does not alias; the stroke's edges are
+// anti-aliased analytically in hatchCoverage.
 HFN int hatchProfile(HATCH_TABLES_PARAM int uq, int vq) {
-    int u0 = uq >> 8;
-    int v0 = vq >> 8;
-    int fu = uq & 255;
-    int fv = vq & 255;
-    int u1 = hatchMin(u0 + 1, HATCH_PROFILE_W - 1);
-    int v1 = hatchMin(v0 + 1, HATCH_PROFILE_H - 1);
-    int p00 = int(HATCH_PROFILE(uint(v0 * HATCH_PROFILE_W + u0)));
-    int p10 = int(HATCH_PROFILE(uint(v0 * HATCH_PROFILE_W + u1)));
-    int p01 = int(HATCH_PROFILE(uint(v1 * HATCH_PROFILE_W + u0)));
-    int p11 = int(HATCH_PROFILE(uint(v1 * HATCH_PROFILE_W + u1)));
-    int top = p00 * (256 - fu) + p10 * fu;
-    int bottom = p01 * (256 - fu) + p11 * fu;
-    return (top * (256 - fv) + bottom * fv + 32768) >> 16;
+    int u = hatchMin((uq + 128) >> 8, HATCH_PROFILE_W - 1);
+    int v = hatchMin((vq + 128) >> 8, HATCH_PROFILE_H - 1);
+    return int(HATCH_PROFILE(uint(v * HATCH_PROFILE_W + u)));
 }
 
 // Coverage (0..256) of the pixel whose unwrapped indices are (px, py).

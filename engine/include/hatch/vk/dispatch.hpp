@@ -10,8 +10,10 @@ namespace hatch::vk {
 // X-macro lists of entry points. Instance-level functions first, then device-level.
 #define HATCH_VK_INSTANCE_FUNCTIONS(X)                                                         \
     X(vkGetPhysicalDeviceProperties)                                                           \
+    X(vkGetPhysicalDeviceProperties2)                                                          \
     X(vkGetPhysicalDeviceMemoryProperties)                                                     \
     X(vkGetPhysicalDeviceFeatures2)                                                            \
+    X(vkGetPhysicalDeviceQueueFamilyProperties)                                                \
     X(vkGetDeviceProcAddr)
 
 #define HATCH_VK_DEVICE_FUNCTIONS(X)                                                           \

@@ -1,0 +1,154 @@
+// hatch-bench-bake: bake time of the default spec and of a small spec on the device it runs
+// on, the CPU reference's time for the same specs, whether both agree, and the tone-accuracy,
+// uniformity and level-coherence summary. Prints a table. A benchmark, not a test.
+//
+//   hatch-bench-bake [--device auto|lavapipe|gpu|NAME] [--repeat N] [--profile] [--no-cpu]
+#include "hatch/bake/baker.hpp"
+#include "hatch/bake/gpu_baker.hpp"
+#include "hatch/bake/metrics.hpp"
+#include "hatch/context.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace hatch::bake;
+
+namespace {
+
+struct Options {
+    std::string device = "auto";
+    uint32_t repeat = 3;
+    bool profile = false;
+    bool cpu = true;
+};
+
+struct Case {
+    const char* name;
+    TamSpec spec;
+};
+
+std::vector<Case> cases() {
+    TamSpec small;
+    small.finestSize = 128;
+    small.levelCount = 4;
+    small.toneCount = 8;
+    return {{"default (16 tones, 256..16, 1000 cand.)", TamSpec{}},
+            {"small (8 tones, 128..16, 1000 cand.)", small}};
+}
+
+bool parse(int argc, char** argv, Options& o) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--device" && i + 1 < argc)
+            o.device = argv[++i];
+        else if (a == "--repeat" && i + 1 < argc)
+            o.repeat = uint32_t(std::max(1, std::atoi(argv[++i])));
+        else if (a == "--profile")
+            o.profile = true;
+        else if (a == "--no-cpu")
+            o.cpu = false;
+        else {
+            std::fprintf(stderr,
+                         "usage: hatch-bench-bake [--device auto|lavapipe|gpu|NAME] "
+                         "[--repeat N] [--profile] [--no-cpu]\n");
+            return false;
+        }
+    }
+    return true;
+}
+
+/// Uniformity of the same spec baked with one candidate per step (random placement).
+double randomPlacementCv(const TamSpec& spec, const StrokeProfile& profile) {
+    TamSpec random = spec;
+    random.candidates = random.candidatesDark = 1;
+    auto tam = bakeCpu(random, profile);
+    return tam ? measureQuality(*tam).meanUniformityCv : 0.0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Options options;
+    if (!parse(argc, argv, options))
+        return 2;
+    hatch::ContextOptions co;
+    co.device = options.device;
+    auto ctx = hatch::HeadlessContext::create(co);
+    if (!ctx) {
+        std::fprintf(stderr, "hatch-bench-bake: error: %s\n", ctx.error().message.c_str());
+        return 1;
+    }
+    auto baker = GpuBaker::create(ctx->handles());
+    if (!baker) {
+        std::fprintf(stderr, "hatch-bench-bake: error: %s\n", baker.error().message.c_str());
+        return 1;
+    }
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    std::printf("device: %s%s%s\n", ctx->deviceName().c_str(),
+                ctx->isCpuDevice() ? " (CPU: a lavapipe figure is a CPU figure)" : "",
+                threads ? (std::string(", LP_NUM_THREADS=") + threads).c_str() : "");
+    std::printf("GPU time: best of %u bakes, wall clock, including upload and readback\n\n",
+                options.repeat);
+    std::printf("%-40s %9s %9s %6s %8s %8s %8s %8s %8s %7s\n", "spec", "gpu s", "cpu s",
+                "equal", "strokes", "maxErr64", "maxErr<64", "unifCV", "vsRandom", "coher.");
+    for (const Case& c : cases()) {
+        auto profile = resolveProfile(c.spec);
+        if (!profile) {
+            std::fprintf(stderr, "hatch-bench-bake: error: %s\n", profile.error().message.c_str());
+            return 1;
+        }
+        double best = 1e30;
+        Tam gpuTam;
+        for (uint32_t r = 0; r < options.repeat; ++r) {
+            auto tam = baker->bake(c.spec, *profile);
+            if (!tam) {
+                std::fprintf(stderr, "hatch-bench-bake: error: %s\n", tam.error().message.c_str());
+                return 1;
+            }
+            best = std::min(best, tam->bakeSeconds);
+            gpuTam = std::move(*tam);
+        }
+        const BakeTimings counts = baker->lastTimings();
+        double cpuSeconds = 0;
+        const char* equal = "-";
+        if (options.cpu) {
+            auto cpuTam = bakeCpu(c.spec, *profile);
+            if (!cpuTam) {
+                std::fprintf(stderr, "hatch-bench-bake: error: %s\n", cpuTam.error().message.c_str());
+                return 1;
+            }
+            cpuSeconds = cpuTam->bakeSeconds;
+            equal = cpuTam->texels == gpuTam.texels && cpuTam->strokes == gpuTam.strokes ? "yes"
+                                                                                         : "NO";
+        }
+        const TamQuality q = measureQuality(gpuTam);
+        const double randomCv = randomPlacementCv(c.spec, *profile);
+        std::printf("%-40s %9.3f %9.3f %6s %8zu %8.4f %9.4f %8.3f %7.2fx %7.3f\n", c.name, best,
+                    cpuSeconds, equal, gpuTam.strokes.size(), q.maxErrorLarge, q.maxErrorSmall,
+                    q.meanUniformityCv, randomCv > 0 ? q.meanUniformityCv / randomCv : 0.0,
+                    q.meanLevelCoherence);
+        std::printf("%-40s steps %u, submissions %u\n", "", counts.steps, counts.submissions);
+        if (options.profile) {
+            GpuBakeOptions bo;
+            bo.profile = true;
+            auto tam = baker->bake(c.spec, *profile, {}, bo);
+            if (tam) {
+                const BakeTimings& t = baker->lastTimings();
+                std::printf("%-40s profiled run %.3f s: pyramid %.3f, score %.3f, select %.3f, "
+                            "draw %.3f s (timestamps slow CPU drivers down)\n",
+                            "", tam->bakeSeconds, t.pyramidSeconds, t.scoreSeconds,
+                            t.selectSeconds, t.drawSeconds);
+            }
+        }
+    }
+    std::printf("\nmaxErr64 / maxErr<64: worst |measured - target| tone of cells >= 64 px / "
+                "smaller cells\nunifCV: mean coefficient of variation of local darkness "
+                "(sigma = size/16, cells >= 64 px lighter than 0.5)\nvsRandom: unifCV relative "
+                "to the same spec baked with 1 candidate per step\ncoher.: mean correlation "
+                "of each level with the next finer level box-filtered to its size\n");
+    return 0;
+}

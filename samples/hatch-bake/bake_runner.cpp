@@ -1,0 +1,54 @@
+// runBake: picks the baker, creates the Vulkan context for the GPU one.
+#include "bake_runner.hpp"
+
+#include "hatch/bake/gpu_baker.hpp"
+#include "hatch/context.hpp"
+
+namespace hatch::cli {
+
+namespace {
+
+std::variant<bake::Tam, CliFailure> bakeOnGpu(const CliOptions& options,
+                                              const bake::StrokeProfile& profile,
+                                              const bake::ProgressCallback& progress) {
+    ContextOptions contextOptions;
+    contextOptions.device = options.device;
+    contextOptions.validation = options.validation;
+    contextOptions.printDevice = false; // the device is reported on stdout at the end
+    auto context = HeadlessContext::create(contextOptions);
+    if (!context)
+        return runtimeError(context.error().message);
+
+    std::variant<bake::Tam, CliFailure> outcome = runtimeError("bake did not run");
+    {
+        // The baker's resources go before the context that owns the device.
+        auto baker = bake::GpuBaker::create(context->handles());
+        if (!baker)
+            return runtimeError(baker.error().message);
+        auto tam = baker->bake(options.spec, profile, progress);
+        if (!tam)
+            return runtimeError(tam.error().message);
+        if (tam->device.empty())
+            tam->device = context->deviceName();
+        outcome = std::move(*tam);
+    }
+    if (const uint32_t errors = context->validation().errors; errors > 0)
+        return runtimeError(std::to_string(errors) + " Vulkan validation error" +
+                            (errors == 1 ? "" : "s") + " during the bake");
+    return outcome;
+}
+
+} // namespace
+
+std::variant<bake::Tam, CliFailure> runBake(const CliOptions& options,
+                                            const bake::StrokeProfile& profile,
+                                            const bake::ProgressCallback& progress) {
+    if (!options.cpu)
+        return bakeOnGpu(options, profile, progress);
+    auto tam = bake::bakeCpu(options.spec, profile, progress);
+    if (!tam)
+        return runtimeError(tam.error().message);
+    return std::move(*tam);
+}
+
+} // namespace hatch::cli

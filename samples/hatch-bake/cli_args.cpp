@@ -1,0 +1,175 @@
+// parseCommandLine: flags to CliOptions. Two passes: the flags are split into (name, value)
+// pairs first, so --spec FILE is loaded before any other flag applies, wherever it appears.
+#include "cli_flags.hpp"
+#include "cli_options.hpp"
+
+#include "hatch/bake/atomic_file.hpp"
+#include "hatch/bake/contact_sheet.hpp"
+#include "hatch/bake/spec_text.hpp"
+
+#include <charconv>
+#include <optional>
+#include <vector>
+
+namespace hatch::cli {
+
+namespace {
+
+struct FlagValue {
+    std::string name;  ///< without "--"
+    std::string value; ///< empty for a switch
+};
+
+std::string quoted(std::string_view text) {
+    return "'" + std::string(text) + "'";
+}
+
+bool isSpecKey(std::string_view name) {
+    for (const bake::SpecField& field : bake::specFields())
+        if (field.key == name)
+            return true;
+    return false;
+}
+
+/// nullopt: not a flag of hatch-bake; true: takes a value; false: a switch.
+std::optional<bool> takesValue(std::string_view name) {
+    if (isSpecKey(name))
+        return true;
+    for (const CliFlag& flag : cliFlags())
+        if (flag.name == name)
+            return !flag.valueHint.empty();
+    return std::nullopt;
+}
+
+/// Splits the arguments into flags. Stops early (and returns just that flag) at --help or
+/// --version, so those work even after a mistake later on the line.
+std::variant<std::vector<FlagValue>, CliFailure>
+splitFlags(std::span<const std::string_view> args) {
+    std::vector<FlagValue> flags;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string_view arg = args[i];
+        if (arg.size() < 3 || !arg.starts_with("--"))
+            return badInput("unexpected argument " + quoted(arg) + " (flags start with --)");
+        const size_t equals = arg.find('=');
+        const std::string name(
+            arg.substr(2, equals == std::string_view::npos ? arg.npos : equals - 2));
+        const std::optional<bool> needsValue = takesValue(name);
+        if (!needsValue)
+            return badInput("unknown flag " + quoted("--" + name) + " (see --help)");
+        if (!*needsValue) {
+            if (equals != std::string_view::npos)
+                return badInput("--" + name + " takes no value");
+            if (name == "help" || name == "version")
+                return std::vector<FlagValue>{{name, {}}};
+            flags.push_back({name, {}});
+            continue;
+        }
+        if (equals != std::string_view::npos) {
+            flags.push_back({name, std::string(arg.substr(equals + 1))});
+            continue;
+        }
+        if (i + 1 >= args.size() || args[i + 1].starts_with("--"))
+            return badInput("missing value for --" + name);
+        flags.push_back({name, std::string(args[++i])});
+    }
+    return flags;
+}
+
+std::optional<CliFailure> loadSpecFile(const std::string& path, bake::TamSpec& spec) {
+    auto bytes = bake::readFile(path);
+    if (!bytes)
+        return badInput("--spec: " + bytes.error().message);
+    const std::string_view text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
+    auto parsed = bake::specFromText(text);
+    if (!parsed)
+        return badInput("--spec " + quoted(path) + ": " + parsed.error().message);
+    spec = std::move(*parsed);
+    return std::nullopt;
+}
+
+std::optional<CliFailure> checkName(const std::string& name) {
+    if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
+        return badInput("--name " + quoted(name) + " must be a plain file name (no '/')");
+    return std::nullopt;
+}
+
+std::optional<CliFailure> parseSheetTile(const std::string& text, uint32_t& tile) {
+    uint32_t value = 0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || ptr != text.data() + text.size() || value < 1 ||
+        value > bake::kMaxSheetTile)
+        return badInput("--sheet-tile " + quoted(text) + " is not an integer in 1.." +
+                        std::to_string(bake::kMaxSheetTile));
+    tile = value;
+    return std::nullopt;
+}
+
+/// Applies one flag other than --spec, --help and --version.
+std::optional<CliFailure> applyFlag(const FlagValue& flag, CliOptions& options) {
+    if (isSpecKey(flag.name)) {
+        if (auto set = bake::setSpecField(options.spec, flag.name, flag.value); !set)
+            return badInput("--" + set.error().message);
+        return std::nullopt;
+    }
+    if (flag.name == "out") {
+        if (flag.value.empty())
+            return badInput("--out needs a directory");
+        options.outDir = flag.value;
+    } else if (flag.name == "name") {
+        if (auto failure = checkName(flag.value))
+            return failure;
+        options.name = flag.value;
+    } else if (flag.name == "device") {
+        if (flag.value.empty())
+            return badInput("--device needs auto, lavapipe, gpu or a device name");
+        options.device = flag.value;
+    } else if (flag.name == "sheet-tile") {
+        return parseSheetTile(flag.value, options.sheetTile);
+    } else if (flag.name == "cpu") {
+        options.cpu = true;
+    } else if (flag.name == "cells") {
+        options.cells = true;
+    } else if (flag.name == "validation") {
+        options.validation = true;
+    } else if (flag.name == "quiet") {
+        options.quiet = true;
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+std::variant<ParsedCommandLine, CliFailure>
+parseCommandLine(std::span<const std::string_view> args) {
+    auto split = splitFlags(args);
+    if (auto* failure = std::get_if<CliFailure>(&split))
+        return *failure;
+    const auto& flags = std::get<std::vector<FlagValue>>(split);
+
+    ParsedCommandLine parsed;
+    if (flags.size() == 1 && flags[0].name == "help")
+        parsed.command = CliCommand::Help;
+    else if (flags.size() == 1 && flags[0].name == "version")
+        parsed.command = CliCommand::Version;
+    if (parsed.command != CliCommand::Bake)
+        return parsed;
+
+    const FlagValue* specFile = nullptr;
+    for (const FlagValue& flag : flags) {
+        if (flag.name != "spec")
+            continue;
+        if (specFile)
+            return badInput("--spec is given more than once");
+        specFile = &flag;
+    }
+    if (specFile)
+        if (auto failure = loadSpecFile(specFile->value, parsed.options.spec))
+            return *failure;
+    for (const FlagValue& flag : flags)
+        if (flag.name != "spec")
+            if (auto failure = applyFlag(flag, parsed.options))
+                return *failure;
+    return parsed;
+}
+
+} // namespace hatch::cli

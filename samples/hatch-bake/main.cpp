@@ -1,0 +1,101 @@
+// hatch-bake: bakes a Tonal Art Map from command-line flags and writes the KTX2, a contact
+// sheet and the reports. Every input is checked before the bake; files are written after it.
+#include "bake_runner.hpp"
+#include "cli_options.hpp"
+#include "output_files.hpp"
+#include "progress_display.hpp"
+
+#include "hatch/bake/report.hpp"
+#include "hatch/version.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <string_view>
+#include <vector>
+
+using namespace hatch;
+using namespace hatch::cli;
+
+namespace {
+
+int fail(const CliFailure& failure) {
+    std::string message = failure.message;
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    std::fprintf(stderr, "hatch-bake: error: %s\n", message.c_str());
+    return failure.exitCode;
+}
+
+/// Everything that can be checked without baking: the spec, the stroke image, the output
+/// directory. Returns the stroke profile to bake with.
+std::variant<bake::StrokeProfile, CliFailure> checkInputs(const CliOptions& options,
+                                                          const OutputPaths& paths) {
+    if (const std::string problem = bake::validate(options.spec); !problem.empty())
+        return badInput(problem);
+    auto profile = bake::resolveProfile(options.spec);
+    if (!profile)
+        return badInput(profile.error().message);
+    if (auto failure = prepareOutputDirectory(paths, options.cells))
+        return *failure;
+    return std::move(*profile);
+}
+
+void printSummary(const bake::Tam& tam, const std::vector<std::string>& written) {
+    std::fputs(bake::reportTable(tam).c_str(), stdout);
+    std::printf("device: %s\n", tam.device.c_str());
+    std::printf("bake time: %.3f s\n", tam.bakeSeconds);
+    for (const std::string& path : written)
+        std::printf("wrote %s\n", path.c_str());
+}
+
+int bakeAndWrite(const CliOptions& options) {
+    const OutputPaths paths = outputPaths(options);
+    auto checked = checkInputs(options, paths);
+    if (auto* failure = std::get_if<CliFailure>(&checked))
+        return fail(*failure);
+
+    ProgressDisplay display(chooseProgressStyle(options.quiet));
+    auto baked = runBake(options, std::get<bake::StrokeProfile>(checked),
+                         [&display](const bake::BakeProgress& p) { display.update(p); });
+    display.finish();
+    if (auto* failure = std::get_if<CliFailure>(&baked))
+        return fail(*failure);
+    const bake::Tam& tam = std::get<bake::Tam>(baked);
+
+    auto written = writeOutputs(tam, options, paths);
+    if (auto* failure = std::get_if<CliFailure>(&written))
+        return fail(*failure);
+    printSummary(tam, std::get<std::vector<std::string>>(written));
+    return std::fflush(stdout) == 0 ? kExitOk : kExitRuntimeError;
+}
+
+int run(const std::vector<std::string_view>& args) {
+    auto parsed = parseCommandLine(args);
+    if (auto* failure = std::get_if<CliFailure>(&parsed))
+        return fail(*failure);
+    const ParsedCommandLine& commandLine = std::get<ParsedCommandLine>(parsed);
+    switch (commandLine.command) {
+    case CliCommand::Help:
+        std::fputs(usageText().c_str(), stdout);
+        return kExitOk;
+    case CliCommand::Version:
+        std::printf("hatch-bake %s\n", versionString());
+        return kExitOk;
+    case CliCommand::Bake:
+        break;
+    }
+    return bakeAndWrite(commandLine.options);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(std::vector<std::string_view>(argv + 1, argv + argc));
+    } catch (const std::exception& e) {
+        return fail(runtimeError(std::string("internal error: ") + e.what()));
+    } catch (...) {
+        return fail(runtimeError("internal error"));
+    }
+}
