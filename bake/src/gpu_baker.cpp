@@ -188,7 +188,7 @@ Result<Tam> GpuBaker::bake(const TamSpec& spec, const StrokeProfile& profile,
             auto img = tam.image(tone, tam.mipOfLevel(l));
             const uint32_t* src = dark->data() + buffers->imageOffset[l];
             for (size_t i = 0; i < img.size(); ++i)
-                img[i] = intensityOf(src[i]);
+                img[i] = intensityOf(src[i] >> 16); // high half: darkness
         }
         reportTone(tam, tone, added, steps);
     }

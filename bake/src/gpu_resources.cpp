@@ -4,9 +4,11 @@
 
 #include <hatch_spv/begin_cell_comp.h>
 #include <hatch_spv/draw_comp.h>
-#include <hatch_spv/expand_comp.h>
+#include <hatch_spv/expand_h_comp.h>
+#include <hatch_spv/expand_v_comp.h>
 #include <hatch_spv/pyramid_small_comp.h>
-#include <hatch_spv/reduce_comp.h>
+#include <hatch_spv/reduce_h_comp.h>
+#include <hatch_spv/reduce_v_comp.h>
 #include <hatch_spv/score_comp.h>
 #include <hatch_spv/select_comp.h>
 
@@ -40,6 +42,9 @@ Result<GpuContext> GpuContext::create(const DeviceHandles& handles) {
         return makeError("the GPU baker needs subgroup arithmetic in compute shaders");
     ctx.maxSubgroupSize = std::clamp(std::max(props13.maxSubgroupSize, subgroup.subgroupSize), 1u, 64u);
     ctx.deviceName = props.properties.deviceName;
+    // A CPU device pays a fixed cost per workgroup: give each invocation several texels.
+    ctx.itemsPerInvocation =
+        props.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? kCpuItemsPerInvocation : 1;
     uint32_t familyCount = 0;
     ctx.fn->vkGetPhysicalDeviceQueueFamilyProperties(handles.physicalDevice, &familyCount, nullptr);
     std::vector<VkQueueFamilyProperties> families(familyCount);
@@ -70,7 +75,7 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
         r != VK_SUCCESS)
         return vk::vkError("vkCreateDescriptorSetLayout", r);
     p.setLayout = vk::Unique<VkDescriptorSetLayout>(d, setLayout);
-    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t)};
+    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, 2 * sizeof(uint32_t)};
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layoutInfo.setLayoutCount = 1;
     layoutInfo.pSetLayouts = &setLayout;
@@ -89,9 +94,11 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
     };
     const Entry entries[] = {
         {&p.beginCell, hatch_spv_begin_cell_comp, "begin_cell.comp"},
-        {&p.reduce, hatch_spv_reduce_comp, "reduce.comp"},
+        {&p.reduceH, hatch_spv_reduce_h_comp, "reduce_h.comp"},
+        {&p.reduceV, hatch_spv_reduce_v_comp, "reduce_v.comp"},
         {&p.pyramidSmall, hatch_spv_pyramid_small_comp, "pyramid_small.comp"},
-        {&p.expand, hatch_spv_expand_comp, "expand.comp"},
+        {&p.expandH, hatch_spv_expand_h_comp, "expand_h.comp"},
+        {&p.expandV, hatch_spv_expand_v_comp, "expand_v.comp"},
         {&p.score, hatch_spv_score_comp, "score.comp"},
         {&p.select, hatch_spv_select_comp, "select.comp"},
         {&p.draw, hatch_spv_draw_comp, "draw.comp"},
@@ -153,6 +160,8 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
             layout.expandOffset[l * kPyramidSlots + k] = pyramid;
             pyramid += n >> (2 * k);
         }
+        layout.tmpOffset[l] = pyramid;
+        pyramid += n / 2;
     }
     b.imageTexels = images;
     b.candidateCapacity = std::max(spec.candidates, spec.candidatesDark);

@@ -16,6 +16,7 @@ namespace hatch::bake::detail {
 
 inline constexpr uint32_t kPyramidSlots = 12; // HATCH_PYRAMID_SLOTS in bake_bindings.glsl
 inline constexpr uint32_t kBindingCount = 9;
+inline constexpr uint32_t kCpuItemsPerInvocation = 16;
 
 struct GpuContext {
     std::unique_ptr<vk::Dispatch> fn; // stable address for DeviceRef
@@ -24,6 +25,7 @@ struct GpuContext {
     VkQueue queue = VK_NULL_HANDLE;
     uint32_t queueFamily = 0;
     double timestampPeriodNs = 0;  ///< 0 when the queue cannot write timestamps
+    uint32_t itemsPerInvocation = 1; ///< texels per invocation in flat pyramid passes
     uint32_t maxSubgroupSize = 1; ///< candidates per 64-wide score workgroup = 64 / this
     std::string deviceName;
 
@@ -33,7 +35,8 @@ struct GpuContext {
 struct GpuPipelines {
     vk::Unique<VkDescriptorSetLayout> setLayout;
     vk::Unique<VkPipelineLayout> layout;
-    vk::ComputePipeline beginCell, reduce, pyramidSmall, expand, score, select, draw;
+    vk::ComputePipeline beginCell, reduceH, reduceV, pyramidSmall, expandH, expandV, score, select,
+        draw;
 
     static Result<GpuPipelines> create(const GpuContext& ctx);
 };
@@ -44,6 +47,7 @@ struct LevelLayout {
     uint32_t sizeLog[HATCH_MAX_LEVELS];
     uint32_t reduceOffset[HATCH_MAX_LEVELS * kPyramidSlots];
     uint32_t expandOffset[HATCH_MAX_LEVELS * kPyramidSlots];
+    uint32_t tmpOffset[HATCH_MAX_LEVELS];
 };
 
 struct GpuBakeBuffers {

@@ -5,14 +5,17 @@
 
 namespace hatch::bake::detail {
 
-uint32_t pyramidStageItems(const TamSpec& spec, uint32_t level, uint32_t k, bool expandStage) {
+uint32_t pyramidPassItems(const TamSpec& spec, uint32_t level, uint32_t k, PyramidPass pass) {
     uint32_t items = 0;
     for (uint32_t l = level; l < spec.levelCount; ++l) {
         const uint32_t sizeLog = log2u(levelSize(spec, l));
         if (sizeLog <= kSmallPyramidLog || k >= sizeLog - kSmallPyramidLog)
             continue;
-        const uint32_t lg = expandStage ? sizeLog - k : sizeLog - k - 1;
-        items += 1u << (2 * lg);
+        const uint32_t srcLog = sizeLog - k;
+        const uint32_t itemsLog = pass == PyramidPass::ReduceV   ? 2 * (srcLog - 1)
+                                  : pass == PyramidPass::ExpandV ? 2 * srcLog
+                                                                 : 2 * srcLog - 1;
+        items += 1u << itemsLog;
     }
     return items;
 }
@@ -27,9 +30,11 @@ void recordStep(const GpuContext& ctx, const GpuPipelines& pl, VkCommandBuffer c
     auto bind = [&](const vk::ComputePipeline& p) {
         fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.get());
     };
+    const uint32_t itemsPerInvocation = ctx.itemsPerInvocation;
     auto push = [&](uint32_t stage) {
+        const uint32_t values[2] = {stage, itemsPerInvocation};
         fn.vkCmdPushConstants(cmd, pl.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                              sizeof(uint32_t), &stage);
+                              sizeof values, values);
     };
     auto groups = [](uint32_t n, uint32_t g) { return (n + g - 1) / g; };
     auto mark = [&](BakePass pass) {
@@ -38,21 +43,26 @@ void recordStep(const GpuContext& ctx, const GpuPipelines& pl, VkCommandBuffer c
     };
 
     mark(BakePass::Pyramid);
-    // Large REDUCE stages, then every small stage in one workgroup, then large EXPAND stages.
-    bind(pl.reduce);
-    for (uint32_t k = 0; k < largeStages; ++k) {
+    // Large REDUCE stages (separable), every small stage in one workgroup, then the large
+    // EXPAND stages (separable) back up to the weight map.
+    auto pass = [&](const vk::ComputePipeline& p, uint32_t k, PyramidPass which) {
+        bind(p);
         push(k);
-        fn.vkCmdDispatch(cmd, groups(pyramidStageItems(spec, level, k, false), 64), 1, 1);
+        // z slices are the receiving levels; x covers the largest (the finest) level's items.
+        const uint32_t items = pyramidPassItems(spec, spec.levelCount - 1, k, which);
+        fn.vkCmdDispatch(cmd, groups(items, 64 * itemsPerInvocation), 1, receiving);
         vk::computeBarrier(fn, cmd);
+    };
+    for (uint32_t k = 0; k < largeStages; ++k) {
+        pass(pl.reduceH, k, PyramidPass::ReduceH);
+        pass(pl.reduceV, k, PyramidPass::ReduceV);
     }
     bind(pl.pyramidSmall);
     fn.vkCmdDispatch(cmd, 1, 1, 1);
     vk::computeBarrier(fn, cmd);
-    bind(pl.expand);
     for (uint32_t kk = largeStages; kk > 0; --kk) {
-        push(kk - 1);
-        fn.vkCmdDispatch(cmd, groups(pyramidStageItems(spec, level, kk - 1, true), 64), 1, 1);
-        vk::computeBarrier(fn, cmd);
+        pass(pl.expandH, kk - 1, PyramidPass::ExpandH);
+        pass(pl.expandV, kk - 1, PyramidPass::ExpandV);
     }
     mark(BakePass::Score);
     bind(pl.score);

@@ -8,12 +8,16 @@ namespace hatch::bake::detail {
 class GpuTimer;
 
 /// log2 of the largest pyramid input handled by the single-workgroup small-stage pass
-/// (HATCH_SMALL_LOG in bake_bindings.glsl).
-inline constexpr uint32_t kSmallPyramidLog = 6;
+/// (HATCH_SMALL_LOG in bake_bindings.glsl). Lavapipe runs a workgroup on one thread and its
+/// barriers are costly, so only the tiniest stages go there.
+inline constexpr uint32_t kSmallPyramidLog = 3;
 
-/// Items (flat dispatch size) of large pyramid stage k (input above 2^kSmallPyramidLog
+/// The separable passes of a large pyramid stage (HATCH_PASS_* in bake_bindings.glsl).
+enum class PyramidPass : uint32_t { ReduceH = 0, ReduceV = 1, ExpandH = 2, ExpandV = 3 };
+
+/// Items (flat dispatch size) of `pass` at large stage k (input above 2^kSmallPyramidLog
 /// square) over the receiving levels of `level`; 0 when no level has such a stage.
-uint32_t pyramidStageItems(const TamSpec& spec, uint32_t level, uint32_t k, bool expandStage);
+uint32_t pyramidPassItems(const TamSpec& spec, uint32_t level, uint32_t k, PyramidPass pass);
 
 /// Records one step of the cell whose parameters and descriptor set are bound. `timer` may be
 /// null; when given it brackets the pyramid, score, select and draw passes with timestamps.

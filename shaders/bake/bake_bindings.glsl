@@ -1,8 +1,8 @@
 // Resources shared by every bake pass. Include from each .comp after #version.
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
-layout(std430, set = 0, binding = 7) readonly buffer TrigTable { int trigTable[]; };
-layout(std430, set = 0, binding = 8) readonly buffer ProfileTable { uint profileTable[]; };
+layout(std430, set = 0, binding = 7) restrict readonly buffer TrigTable { int trigTable[]; };
+layout(std430, set = 0, binding = 8) restrict readonly buffer ProfileTable { uint profileTable[]; };
 
 #define HATCH_TABLES_PARAM
 #define HATCH_TABLES_ARG
@@ -12,54 +12,50 @@ layout(std430, set = 0, binding = 8) readonly buffer ProfileTable { uint profile
 
 #define HATCH_PYRAMID_SLOTS 12
 
-layout(std430, set = 0, binding = 0) readonly buffer Params { CellParams params; };
+layout(std430, set = 0, binding = 0) restrict readonly buffer Params { CellParams params; };
 layout(std430, set = 0, binding = 1) buffer State { CellState state; };
-layout(std430, set = 0, binding = 2) buffer Images { uint darkness[]; };
-layout(std430, set = 0, binding = 3) buffer Pyramid { uint pyramid[]; };
-layout(std430, set = 0, binding = 4) readonly buffer Layout {
+// Each pixel of each level is one word: Q16 darkness in the high half, the level's weight map
+// (A_0 of its pyramid, < 2^11) in the low half, so scoring reads both with one load.
+layout(std430, set = 0, binding = 2) restrict buffer Images { uint pixels[]; };
+layout(std430, set = 0, binding = 3) restrict buffer Pyramid { uint pyramid[]; };
+layout(std430, set = 0, binding = 4) restrict readonly buffer Layout {
     uint imageOffset[HATCH_MAX_LEVELS];
     uint sizeLogOf[HATCH_MAX_LEVELS];
     uint reduceOffset[HATCH_MAX_LEVELS * HATCH_PYRAMID_SLOTS];
     uint expandOffset[HATCH_MAX_LEVELS * HATCH_PYRAMID_SLOTS];
+    uint tmpOffset[HATCH_MAX_LEVELS]; // separable-pass scratch, (size/2) × size per level
 };
-layout(std430, set = 0, binding = 5) buffer Scores { CandidateScore scores[]; };
-layout(std430, set = 0, binding = 6) buffer Strokes { uvec4 strokes[]; };
+layout(std430, set = 0, binding = 5) restrict buffer Scores { CandidateScore scores[]; };
+layout(std430, set = 0, binding = 6) restrict buffer Strokes { uvec4 strokes[]; };
 
-layout(push_constant) uniform Push { uint stage; } pc;
+// stage: pyramid stage k; items: work items per invocation in flat passes (1 on GPUs; more on
+// CPU devices, where each workgroup has a fixed cost).
+layout(push_constant) uniform Push { uint stage; uint items; } pc;
 
-// Pyramid stages whose input is larger than 2^HATCH_SMALL_LOG square run as flat 1-D
-// dispatches over every receiving level (reduce.comp, expand.comp); the smaller ones all run
-// in one workgroup (pyramid_small.comp). Item `g` of a large stage `k` belongs to the first
-// receiving level whose range contains it; `outLog` is the log2 size of the image the item
-// writes (REDUCE writes R_{k+1}, EXPAND writes A_k).
-#define HATCH_SMALL_LOG 6
-bool hatchLocate(uint g, uint k, bool expandStage, out uint level, out uint local,
-                 out uint outLog) {
-    uint start = 0u;
-    for (uint l = params.level; l < params.levelCount; ++l) {
-        uint sizeLog = sizeLogOf[l];
-        if (sizeLog <= uint(HATCH_SMALL_LOG) || k >= sizeLog - uint(HATCH_SMALL_LOG))
-            continue;
-        uint lg = expandStage ? sizeLog - k : sizeLog - k - 1u;
-        uint n = 1u << (2u * lg);
-        if (g < start + n) {
-            level = l;
-            local = g - start;
-            outLog = lg;
-            return true;
-        }
-        start += n;
-    }
-    level = 0u;
-    local = 0u;
-    outLog = 0u;
-    return false;
+// Pyramid stages whose input is larger than 2^HATCH_SMALL_LOG square run as separable
+// passes, each one dispatch whose z slices are the receiving levels: REDUCE as a horizontal
+// then a vertical pass, EXPAND likewise. The intermediate sums are kept unrounded, so the result
+// equals the direct 2-D formula of the CPU reference. Smaller stages all run in one
+// workgroup (pyramid_small.comp).
+#define HATCH_SMALL_LOG 3
+#define HATCH_PASS_REDUCE_H 0u // items: (src/2) × src, writes tmp
+#define HATCH_PASS_REDUCE_V 1u // items: (src/2)², writes R_{k+1}
+#define HATCH_PASS_EXPAND_H 2u // items: fine × (fine/2), writes tmp
+#define HATCH_PASS_EXPAND_V 3u // items: fine², writes A_k
+
+// log2 of the item count of `pass` at stage k for a level of 2^sizeLog (0 = no such stage).
+uint hatchPassItemsLog(uint pass, uint k, uint sizeLog) {
+    if (sizeLog <= uint(HATCH_SMALL_LOG) || k >= sizeLog - uint(HATCH_SMALL_LOG))
+        return 0u;
+    uint srcLog = sizeLog - k; // REDUCE input = EXPAND output
+    return pass == HATCH_PASS_REDUCE_V ? 2u * (srcLog - 1u)
+           : (pass == HATCH_PASS_EXPAND_V ? 2u * srcLog : 2u * srcLog - 1u);
 }
 
 // R_k texel of level l (R_0 is the whiteness of the current image, computed on the fly).
 uint hatchReduced(uint l, uint k, uint idx) {
     if (k == 0u)
-        return hatchWhiteness(darkness[imageOffset[l] + idx]);
+        return hatchWhiteness(pixels[imageOffset[l] + idx] >> 16);
     return pyramid[reduceOffset[l * HATCH_PYRAMID_SLOTS + k] + idx];
 }
 
@@ -73,4 +69,31 @@ void hatchExpandTaps(int x, int mask, out ivec3 at, out ivec3 w) {
         at = ivec3((x >> 1) & mask, ((x >> 1) + 1) & mask, 0);
         w = ivec3(4, 4, 0);
     }
+}
+
+// Stores the weight map value of pixel idx of level l (A_0), keeping its darkness.
+void hatchStoreWeight(uint l, uint idx, uint weight) {
+    uint at = imageOffset[l] + idx;
+    pixels[at] = (pixels[at] & 0xffff0000u) | weight;
+}
+
+// Per-row steps of the unshifted stroke coordinates along a footprint column.
+void hatchRowSteps(Footprint f, out int da, out int dp) {
+    if (f.xMajor != 0) { // rows step y
+        da = 256 * f.s;
+        dp = 256 * f.c;
+    } else {             // rows step x
+        da = 256 * f.c;
+        dp = -256 * f.s;
+    }
+}
+
+// The receiving level of this workgroup's z slice and the item count of `pass` there; false
+// when the level has no such stage.
+bool hatchPassLevel(uint pass, out uint level, out uint sizeLog, out uint items) {
+    level = params.level + gl_WorkGroupID.z;
+    sizeLog = sizeLogOf[level];
+    uint itemsLog = hatchPassItemsLog(pass, pc.stage, sizeLog);
+    items = 1u << itemsLog;
+    return itemsLog != 0u;
 }

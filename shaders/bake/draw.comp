@@ -24,14 +24,19 @@ void main() {
     uint img = imageOffset[l];
     int major, first, count;
     hatchColumnRange(f, c, major, first, count);
-    for (int j = 0; j < count; ++j) {
-        int px, py;
-        hatchPixel(f, major, first + j, px, py);
-        int cov = hatchCoverage(f, px, py);
+    int da, dp;
+    hatchRowSteps(f, da, dp);
+    int px, py, a, q;
+    hatchPixel(f, major, first, px, py);
+    hatchStrokeCoords(f, px, py, a, q);
+    for (int j = 0; j < count; ++j, a += da, q += dp) {
+        int cov = hatchCoverageAt(f, a >> 12, q >> 12);
         if (cov == 0)
             continue;
-        uint idx = img + hatchWrapIndex(px, py, sizeLog);
-        uint d = darkness[idx];
-        darkness[idx] = d + hatchInk(d, cov);
+        hatchPixel(f, major, first + j, px, py);
+        uint at = img + hatchWrapIndex(px, py, sizeLog);
+        uint word = pixels[at];
+        uint d = word >> 16;
+        pixels[at] = ((d + hatchInk(d, cov)) << 16) | (word & 0xffffu);
     }
 }

@@ -76,7 +76,9 @@ void main() {
                 }
                 uint r = k == k0 ? hatchReduced(l, k, item) : red[sharedOffset(fineLog) + item];
                 uint a = r + ((sum + 32u) >> 6);
-                if (k == k0)
+                if (k == 0u)
+                    hatchStoreWeight(l, item, a);
+                else if (k == k0)
                     pyramid[expandOffset[l * HATCH_PYRAMID_SLOTS + k] + item] = a;
                 else
                     acc[sharedOffset(fineLog) + item] = a;

@@ -32,22 +32,25 @@ void main() {
         uint sizeLog = sizeLogOf[l];
         Footprint f = hatchFootprint(s, p.halfWidthQ8, sizeLog);
         uint img = imageOffset[l];
-        uint map = expandOffset[l * HATCH_PYRAMID_SLOTS];
+        int da, dp;
+        hatchRowSteps(f, da, dp);
         uint score = 0u; // this lane's columns: < 2^8 × 2^11 × 2^12 for any footprint
         uint added = 0u; // < 65535 × 2^15 px
         for (int c = int(lane); c < f.mCount; c += int(lanes)) {
             int major, first, count;
             hatchColumnRange(f, c, major, first, count);
-            for (int j = 0; j < count; ++j) {
-                int px, py;
-                hatchPixel(f, major, first + j, px, py);
-                int cov = hatchCoverage(f, px, py);
+            int px, py, a, q;
+            hatchPixel(f, major, first, px, py);
+            hatchStrokeCoords(f, px, py, a, q);
+            for (int j = 0; j < count; ++j, a += da, q += dp) {
+                int cov = hatchCoverageAt(f, a >> 12, q >> 12);
                 if (cov == 0)
                     continue;
-                uint idx = hatchWrapIndex(px, py, sizeLog);
-                uint d = darkness[img + idx];
+                hatchPixel(f, major, first + j, px, py);
+                uint word = pixels[img + hatchWrapIndex(px, py, sizeLog)];
+                uint d = word >> 16;
                 added += hatchMeasureGain(p.measure, d, hatchInk(d, cov));
-                score += pyramid[map + idx] * uint(cov);
+                score += (word & 0xffffu) * uint(cov);
             }
         }
         result.measureAdded[l] = laneSum(added);

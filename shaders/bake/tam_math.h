@@ -241,12 +241,9 @@ HFN int hatchProfile(HATCH_TABLES_PARAM int uq, int vq) {
     return int(HATCH_PROFILE(uint(v * HATCH_PROFILE_W + u)));
 }
 
-// Coverage (0..256) of the pixel whose unwrapped indices are (px, py).
-HFN int hatchCoverage(HATCH_TABLES_PARAM Footprint f, int px, int py) {
-    int dx = px * 256 + 128 - f.cx;
-    int dy = py * 256 + 128 - f.cy;
-    int along = (dx * f.c + dy * f.s) >> 12;
-    int perp = (dy * f.c - dx * f.s) >> 12;
+// Coverage (0..256) of a pixel at stroke coordinates (along, perp), Q8 pixels from the
+// stroke centre.
+HFN int hatchCoverageAt(HATCH_TABLES_PARAM Footprint f, int along, int perp) {
     int beyond = hatchMax(hatchAbs(along) - f.halfLen, 0);
     int ap = hatchAbs(perp);
     int dist = beyond == 0 ? ap : int(hatchIsqrt(uint(beyond * beyond + ap * ap)));
@@ -259,6 +256,23 @@ HFN int hatchCoverage(HATCH_TABLES_PARAM Footprint f, int px, int py) {
         uq = (HATCH_PROFILE_W - 1) * 128;
     int ink = hatchProfile(HATCH_TABLES_ARG uq, vq);
     return (edge * ink + 128) >> 8;
+}
+
+// Unshifted stroke coordinates of the centre of unwrapped pixel (px, py): along = a >> 12,
+// perp = p >> 12. Moving one pixel along x adds (256 c, -256 s); along y adds (256 s, 256 c),
+// so callers may step them incrementally and get exactly the same values.
+HFN void hatchStrokeCoords(Footprint f, int px, int py, HOUT(int) a, HOUT(int) p) {
+    int dx = px * 256 + 128 - f.cx;
+    int dy = py * 256 + 128 - f.cy;
+    a = dx * f.c + dy * f.s;
+    p = dy * f.c - dx * f.s;
+}
+
+// Coverage (0..256) of the pixel whose unwrapped indices are (px, py).
+HFN int hatchCoverage(HATCH_TABLES_PARAM Footprint f, int px, int py) {
+    int a, p;
+    hatchStrokeCoords(f, px, py, a, p);
+    return hatchCoverageAt(HATCH_TABLES_ARG f, a >> 12, p >> 12);
 }
 
 // Darkness a pixel gains from ink of coverage `cov` (multiplicative ink: only darkens).
