@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libopenimageio-dev libgtest-dev
+  libopenimageio-dev libgtest-dev clang-format
 )
 
 missing=()

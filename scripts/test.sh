@@ -14,5 +14,13 @@ ctest --preset ci -j "$jobs"
 if [ "${HATCH_SKIP_ASAN:-0}" != "1" ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j "$jobs"
-  ctest --preset asan -j "$jobs"
+  # Every suite under ASan + UBSan. LeakSanitizer is off for this pass only: Mesa's lavapipe
+  # (LLVM's JIT frame registration) and the Vulkan loader leak at exit from libraries the
+  # loader has already unloaded, so their stacks cannot be symbolised or suppressed by name.
+  ASAN_OPTIONS=detect_leaks=0 ctest --preset asan -j "$jobs"
+  # Leak detection stays on for every suite that never loads the Vulkan driver (the only
+  # suppression, tests/lsan.supp, names one leak inside OpenImageIO's PNG reader; full
+  # unwinding so that suppressions see the library frames).
+  ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0 LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp" ctest --preset asan -j "$jobs" \
+    -R '^(SpecText|Ktx2|AtomicFile|Metrics|ContactSheet|Report(Json|Table)|StrokeProfileLoad|Uniformity)\.'
 fi

@@ -25,3 +25,16 @@ foreach(src ${HATCH_TESTS})
     PROPERTIES ENVIRONMENT "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
     DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Formatting is part of the suite: every C++ source must match .clang-format.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE HATCH_FORMATTED_SOURCES CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.hpp
+    ${PROJECT_SOURCE_DIR}/bake/*.cpp ${PROJECT_SOURCE_DIR}/bake/*.hpp
+    ${PROJECT_SOURCE_DIR}/samples/*.cpp ${PROJECT_SOURCE_DIR}/samples/*.hpp
+    ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
+    ${PROJECT_SOURCE_DIR}/shaders/*.h)
+  add_test(NAME ClangFormat.SourcesAreFormatted
+    COMMAND ${CLANG_FORMAT} --dry-run --Werror ${HATCH_FORMATTED_SOURCES})
+endif()

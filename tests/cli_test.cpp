@@ -238,6 +238,24 @@ TEST(Cli, SpecFileLoadsBeforeOtherFlags) {
     EXPECT_EQ(entriesOf(dir + "/out/s_cells").size(), 6u); // 3 tones x 2 levels
 }
 
+TEST(Cli, KtxFileAsSpecRebakesTheSameTam) {
+    const std::string dir = hatch::test::scratchDir("cli_rebake");
+    TamSpec spec = smallSpec();
+    spec.seed = 77;
+    spec.style = HatchStyle::Cross45;
+    writeText(dir + "/spec.txt", specToText(spec));
+    const RunResult first =
+        runHatchBake({"--spec", dir + "/spec.txt", "--cpu", "--quiet", "--out", dir + "/a"});
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    // The KTX2 records its spec: baking from the file alone reproduces it byte for byte.
+    const RunResult again =
+        runHatchBake({"--spec", dir + "/a/tam.ktx2", "--cpu", "--quiet", "--out", dir + "/b"});
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    const std::vector<uint8_t> original = fileBytes(dir + "/a/tam.ktx2");
+    EXPECT_FALSE(original.empty());
+    EXPECT_EQ(original, fileBytes(dir + "/b/tam.ktx2"));
+}
+
 // --- bad input: exit 2, one error line, nothing written ---
 
 struct BadInputCase {

@@ -75,7 +75,7 @@ CellParams makeCellParams(const TamSpec& spec, uint32_t tone, uint32_t level) {
         auto sum = [&](double tone01) {
             return static_cast<uint64_t>(std::ceil(std::clamp(tone01, 0.0, 1.0) * full));
         };
-        p.stopAt[l] = sum(target - 0.75 * tol);
+        p.stopAt[l] = sum(target - 0.5 * tol);
         p.nearAt[l] = sum(target - tol);
         p.rejectAbove[l] = sum(target + 0.75 * tol);
     }

@@ -21,7 +21,9 @@ CellState initialState();
 void beginCell(CellState& state, const CellParams& params);
 
 /// Pyramid depth for a level of 2^sizeLog pixels (reductions down to 4×4).
-inline uint32_t pyramidDepth(uint32_t sizeLog) { return sizeLog - 2; }
+inline uint32_t pyramidDepth(uint32_t sizeLog) {
+    return sizeLog - 2;
+}
 
 /// 8-bit intensity (255 = white) of a Q16 darkness.
 inline uint8_t intensityOf(uint32_t darkness) {

@@ -14,7 +14,7 @@ namespace {
 /// One TAM level's working images: darkness and the Gaussian-pyramid weight map.
 struct LevelImages {
     uint32_t sizeLog = 0;
-    std::vector<uint32_t> darkness;           ///< Q16
+    std::vector<uint32_t> darkness;            ///< Q16
     std::vector<std::vector<uint32_t>> reduce; ///< whiteness pyramid R_0 … R_K
     std::vector<std::vector<uint32_t>> expand; ///< A_0 (= weight map M) … A_{K-1}
 };

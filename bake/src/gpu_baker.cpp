@@ -25,7 +25,9 @@ GpuBaker::GpuBaker(GpuBaker&&) noexcept = default;
 GpuBaker& GpuBaker::operator=(GpuBaker&&) noexcept = default;
 GpuBaker::~GpuBaker() = default;
 
-const BakeTimings& GpuBaker::lastTimings() const { return impl_->timings; }
+const BakeTimings& GpuBaker::lastTimings() const {
+    return impl_->timings;
+}
 
 Result<GpuBaker> GpuBaker::create(const DeviceHandles& device) {
     auto ctx = GpuContext::create(device);
@@ -91,8 +93,8 @@ public:
     }
 
     Result<std::vector<std::array<uint32_t, 4>>> strokes(uint32_t from, uint32_t to) {
-        auto r = submit(
-            [&](VkCommandBuffer cmd) { buf_.recordStrokeReadback(ctx_, cmd, from, to); });
+        auto r =
+            submit([&](VkCommandBuffer cmd) { buf_.recordStrokeReadback(ctx_, cmd, from, to); });
         if (!r)
             return r.error();
         return buf_.readStrokes(from, to);
@@ -106,8 +108,7 @@ public:
     }
 
 private:
-    template <class Record>
-    Result<void> submit(Record record) {
+    template <class Record> Result<void> submit(Record record) {
         auto cmd = oneShot_.begin();
         if (!cmd)
             return cmd.error();
@@ -148,7 +149,8 @@ Result<Tam> GpuBaker::bake(const TamSpec& spec, const StrokeProfile& profile,
     auto oneShot = vk::OneShot::create(ctx.device, ctx.queue, ctx.queueFamily);
     if (!oneShot)
         return oneShot.error();
-    auto timer = options.profile ? GpuTimer::create(ctx, kMaxBatch * 5 + 8) : Result<GpuTimer>(GpuTimer{});
+    auto timer =
+        options.profile ? GpuTimer::create(ctx, kMaxBatch * 5 + 8) : Result<GpuTimer>(GpuTimer{});
     if (!timer)
         return timer.error();
     GpuBakeRun run(ctx, impl_->pipelines, *buffers, *oneShot, *timer, impl_->timings, spec);

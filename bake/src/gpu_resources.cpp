@@ -31,8 +31,10 @@ Result<GpuContext> GpuContext::create(const DeviceHandles& handles) {
     ctx.fn->vkGetPhysicalDeviceFeatures2(handles.physicalDevice, &features);
     if (!features.features.shaderInt64)
         return makeError("the GPU baker needs shaderInt64, which this device lacks");
-    VkPhysicalDeviceVulkan13Properties props13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES};
-    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceVulkan13Properties props13{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES};
+    VkPhysicalDeviceSubgroupProperties subgroup{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
     subgroup.pNext = &props13;
     VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
     props.pNext = &subgroup;
@@ -40,7 +42,8 @@ Result<GpuContext> GpuContext::create(const DeviceHandles& handles) {
     if ((subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT) == 0 ||
         (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) == 0)
         return makeError("the GPU baker needs subgroup arithmetic in compute shaders");
-    ctx.maxSubgroupSize = std::clamp(std::max(props13.maxSubgroupSize, subgroup.subgroupSize), 1u, 64u);
+    ctx.maxSubgroupSize =
+        std::clamp(std::max(props13.maxSubgroupSize, subgroup.subgroupSize), 1u, 64u);
     ctx.deviceName = props.properties.deviceName;
     // A CPU device pays a fixed cost per workgroup: give each invocation several texels.
     ctx.itemsPerInvocation =
@@ -118,10 +121,9 @@ constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
-template <class T>
-Result<vk::Buffer> uploadBuffer(const GpuContext& ctx, std::span<const T> data) {
-    auto b = vk::Buffer::create(ctx.memory, std::max<VkDeviceSize>(data.size_bytes(), 16),
-                                kStorage, vk::MemoryUse::Upload);
+template <class T> Result<vk::Buffer> uploadBuffer(const GpuContext& ctx, std::span<const T> data) {
+    auto b = vk::Buffer::create(ctx.memory, std::max<VkDeviceSize>(data.size_bytes(), 16), kStorage,
+                                vk::MemoryUse::Upload);
     if (!b)
         return b.error();
     std::memcpy(b->mapped(), data.data(), data.size_bytes());
@@ -174,9 +176,8 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
         out = std::move(*buf);
         return {};
     };
-    const VkDeviceSize readbackSize =
-        std::max<VkDeviceSize>({sizeof(CellState), VkDeviceSize(b.strokeCapacity) * 16,
-                                VkDeviceSize(images) * 4});
+    const VkDeviceSize readbackSize = std::max<VkDeviceSize>(
+        {sizeof(CellState), VkDeviceSize(b.strokeCapacity) * 16, VkDeviceSize(images) * 4});
     for (auto r : {make(b.params, sizeof(CellParams), vk::MemoryUse::Upload),
                    make(b.state, sizeof(CellState), vk::MemoryUse::Device),
                    make(b.images, VkDeviceSize(images) * 4, vk::MemoryUse::Device),
@@ -214,7 +215,7 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
     alloc.pSetLayouts = &setLayout;
     if (VkResult r = d.fn->vkAllocateDescriptorSets(d.device, &alloc, &b.set); r != VK_SUCCESS)
         return vk::vkError("vkAllocateDescriptorSets", r);
-    const vk::Buffer* bound[kBindingCount] = {&b.params, &b.state,  &b.images,
+    const vk::Buffer* bound[kBindingCount] = {&b.params,  &b.state,  &b.images,
                                               &b.pyramid, &b.layout, &b.scores,
                                               &b.strokes, &b.trig,   &b.profile};
     std::array<VkDescriptorBufferInfo, kBindingCount> infos{};
@@ -245,8 +246,8 @@ void GpuBakeBuffers::recordStateReadback(const GpuContext& ctx, VkCommandBuffer 
     vk::hostReadBarrier(*ctx.fn, cmd);
 }
 
-void GpuBakeBuffers::recordStrokeReadback(const GpuContext& ctx, VkCommandBuffer cmd,
-                                          uint32_t from, uint32_t to) const {
+void GpuBakeBuffers::recordStrokeReadback(const GpuContext& ctx, VkCommandBuffer cmd, uint32_t from,
+                                          uint32_t to) const {
     copy(ctx, cmd, strokes, VkDeviceSize(from) * 16, readback, 0, VkDeviceSize(to - from) * 16);
     vk::hostReadBarrier(*ctx.fn, cmd);
 }
@@ -263,8 +264,7 @@ CellState GpuBakeBuffers::readState() const {
     return s;
 }
 
-std::vector<std::array<uint32_t, 4>> GpuBakeBuffers::readStrokes(uint32_t from,
-                                                                 uint32_t to) const {
+std::vector<std::array<uint32_t, 4>> GpuBakeBuffers::readStrokes(uint32_t from, uint32_t to) const {
     readback.invalidate();
     std::vector<std::array<uint32_t, 4>> out(to - from);
     std::memcpy(out.data(), readback.mapped(), out.size() * 16);

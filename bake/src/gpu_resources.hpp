@@ -24,9 +24,9 @@ struct GpuContext {
     vk::MemoryContext memory;
     VkQueue queue = VK_NULL_HANDLE;
     uint32_t queueFamily = 0;
-    double timestampPeriodNs = 0;  ///< 0 when the queue cannot write timestamps
+    double timestampPeriodNs = 0;    ///< 0 when the queue cannot write timestamps
     uint32_t itemsPerInvocation = 1; ///< texels per invocation in flat pyramid passes
-    uint32_t maxSubgroupSize = 1; ///< candidates per 64-wide score workgroup = 64 / this
+    uint32_t maxSubgroupSize = 1;    ///< candidates per 64-wide score workgroup = 64 / this
     std::string deviceName;
 
     static Result<GpuContext> create(const DeviceHandles& handles);
@@ -51,14 +51,14 @@ struct LevelLayout {
 };
 
 struct GpuBakeBuffers {
-    vk::Buffer params;   // host-visible CellParams
-    vk::Buffer state;    // device CellState
-    vk::Buffer images;   // device darkness, all levels
-    vk::Buffer pyramid;  // device pyramids and weight maps
-    vk::Buffer layout;   // host-visible LevelLayout
-    vk::Buffer scores;   // device CandidateScore per candidate
-    vk::Buffer strokes;  // device uvec4 per stroke
-    vk::Buffer trig;     // host-visible tables
+    vk::Buffer params;  // host-visible CellParams
+    vk::Buffer state;   // device CellState
+    vk::Buffer images;  // device darkness, all levels
+    vk::Buffer pyramid; // device pyramids and weight maps
+    vk::Buffer layout;  // host-visible LevelLayout
+    vk::Buffer scores;  // device CandidateScore per candidate
+    vk::Buffer strokes; // device uvec4 per stroke
+    vk::Buffer trig;    // host-visible tables
     vk::Buffer profile;
     vk::Buffer readback; // host-visible: state, strokes, images
     vk::Unique<VkDescriptorPool> pool;

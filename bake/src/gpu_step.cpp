@@ -33,8 +33,8 @@ void recordStep(const GpuContext& ctx, const GpuPipelines& pl, VkCommandBuffer c
     const uint32_t itemsPerInvocation = ctx.itemsPerInvocation;
     auto push = [&](uint32_t stage) {
         const uint32_t values[2] = {stage, itemsPerInvocation};
-        fn.vkCmdPushConstants(cmd, pl.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                              sizeof values, values);
+        fn.vkCmdPushConstants(cmd, pl.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof values,
+                              values);
     };
     auto groups = [](uint32_t n, uint32_t g) { return (n + g - 1) / g; };
     auto mark = [&](BakePass pass) {

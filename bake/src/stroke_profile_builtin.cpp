@@ -20,8 +20,7 @@ StrokeProfile builtinPenProfile() {
             const double end = std::min(u, 1.0 - u) * 6.0; // 0 at the tips, ≥1 inside
             const double pressure = 0.55 + 0.45 * std::clamp(end, 0.0, 1.0);
             const double rim = 1.0 - 0.08 * v * v;
-            p.darkness[y * p.width + x] =
-                static_cast<uint8_t>(std::lround(255.0 * pressure * rim));
+            p.darkness[y * p.width + x] = static_cast<uint8_t>(std::lround(255.0 * pressure * rim));
         }
     return p;
 }

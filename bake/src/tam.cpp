@@ -39,10 +39,9 @@ void boxFilterSmallMips(Tam& tam) {
             const uint32_t srcSize = size * 2;
             for (uint32_t y = 0; y < size; ++y)
                 for (uint32_t x = 0; x < size; ++x) {
-                    const uint32_t sum = src[(2 * y) * srcSize + 2 * x] +
-                                         src[(2 * y) * srcSize + 2 * x + 1] +
-                                         src[(2 * y + 1) * srcSize + 2 * x] +
-                                         src[(2 * y + 1) * srcSize + 2 * x + 1];
+                    const uint32_t sum =
+                        src[(2 * y) * srcSize + 2 * x] + src[(2 * y) * srcSize + 2 * x + 1] +
+                        src[(2 * y + 1) * srcSize + 2 * x] + src[(2 * y + 1) * srcSize + 2 * x + 1];
                     dst[y * size + x] = static_cast<uint8_t>((sum + 2) / 4);
                 }
         }

@@ -9,7 +9,9 @@ namespace hatch::bake::detail {
 
 using uint = uint32_t;
 
-inline int bitCount(uint v) { return std::popcount(v); }
+inline int bitCount(uint v) {
+    return std::popcount(v);
+}
 
 /// Lookup tables both bakers use (the GPU baker uploads them unchanged).
 struct TamTables {

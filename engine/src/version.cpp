@@ -5,7 +5,9 @@
 
 namespace hatch {
 
-int version() { return HATCH_VERSION; }
+int version() {
+    return HATCH_VERSION;
+}
 
 const char* versionString() {
     return HATCH_STR(HATCH_VERSION_MAJOR) "." HATCH_STR(HATCH_VERSION_MINOR) "." HATCH_STR(

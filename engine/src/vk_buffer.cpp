@@ -5,7 +5,9 @@ namespace hatch::vk {
 Result<uint32_t> findMemoryType(const MemoryContext& ctx, uint32_t typeBits, MemoryUse use) {
     VkMemoryPropertyFlags wanted = 0, preferred = 0;
     switch (use) {
-    case MemoryUse::Device: wanted = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT; break;
+    case MemoryUse::Device:
+        wanted = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+        break;
     case MemoryUse::Upload:
         wanted = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
         preferred = VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
@@ -36,8 +38,8 @@ Result<uint32_t> findMemoryType(const MemoryContext& ctx, uint32_t typeBits, Mem
     return makeError("no suitable Vulkan memory type");
 }
 
-Result<Buffer> Buffer::create(const MemoryContext& ctx, VkDeviceSize size,
-                              VkBufferUsageFlags usage, MemoryUse use) {
+Result<Buffer> Buffer::create(const MemoryContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
+                              MemoryUse use) {
     const DeviceRef& d = ctx.device;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;

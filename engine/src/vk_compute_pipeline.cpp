@@ -5,8 +5,7 @@
 namespace hatch::vk {
 
 Result<ComputePipeline> ComputePipeline::create(const DeviceRef& d, VkPipelineLayout layout,
-                                                std::span<const uint32_t> spirv,
-                                                const char* name) {
+                                                std::span<const uint32_t> spirv, const char* name) {
     VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     moduleInfo.codeSize = spirv.size_bytes();
     moduleInfo.pCode = spirv.data();
@@ -22,8 +21,8 @@ Result<ComputePipeline> ComputePipeline::create(const DeviceRef& d, VkPipelineLa
     info.stage.pName = "main";
     info.layout = layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    if (VkResult r = d.fn->vkCreateComputePipelines(d.device, VK_NULL_HANDLE, 1, &info,
-                                                    d.allocator, &pipeline);
+    if (VkResult r = d.fn->vkCreateComputePipelines(d.device, VK_NULL_HANDLE, 1, &info, d.allocator,
+                                                    &pipeline);
         r != VK_SUCCESS)
         return vkError((std::string("vkCreateComputePipelines ") + name).c_str(), r);
     ComputePipeline p;

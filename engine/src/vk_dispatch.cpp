@@ -11,15 +11,15 @@ Result<Dispatch> loadDispatch(const DeviceHandles& h) {
         return makeError("DeviceHandles is incomplete (instance, physical device, device, "
                          "queue and vkGetInstanceProcAddr are all required)");
     Dispatch d;
-#define HATCH_VK_LOAD_INSTANCE(name)                                                           \
-    d.name = reinterpret_cast<PFN_##name>(h.getInstanceProcAddr(h.instance, #name));           \
-    if (d.name == nullptr)                                                                     \
+#define HATCH_VK_LOAD_INSTANCE(name)                                                               \
+    d.name = reinterpret_cast<PFN_##name>(h.getInstanceProcAddr(h.instance, #name));               \
+    if (d.name == nullptr)                                                                         \
         return makeError("Vulkan entry point " #name " is not available");
     HATCH_VK_INSTANCE_FUNCTIONS(HATCH_VK_LOAD_INSTANCE)
 #undef HATCH_VK_LOAD_INSTANCE
-#define HATCH_VK_LOAD_DEVICE(name)                                                             \
-    d.name = reinterpret_cast<PFN_##name>(d.vkGetDeviceProcAddr(h.device, #name));             \
-    if (d.name == nullptr)                                                                     \
+#define HATCH_VK_LOAD_DEVICE(name)                                                                 \
+    d.name = reinterpret_cast<PFN_##name>(d.vkGetDeviceProcAddr(h.device, #name));                 \
+    if (d.name == nullptr)                                                                         \
         return makeError("Vulkan entry point " #name " is not available");
     HATCH_VK_DEVICE_FUNCTIONS(HATCH_VK_LOAD_DEVICE)
 #undef HATCH_VK_LOAD_DEVICE
@@ -28,8 +28,9 @@ Result<Dispatch> loadDispatch(const DeviceHandles& h) {
 
 const char* resultName(VkResult r) {
     switch (r) {
-#define HATCH_CASE(x)                                                                          \
-    case x: return #x;
+#define HATCH_CASE(x)                                                                              \
+    case x:                                                                                        \
+        return #x;
         HATCH_CASE(VK_SUCCESS)
         HATCH_CASE(VK_NOT_READY)
         HATCH_CASE(VK_TIMEOUT)
@@ -46,7 +47,8 @@ const char* resultName(VkResult r) {
         HATCH_CASE(VK_ERROR_TOO_MANY_OBJECTS)
         HATCH_CASE(VK_ERROR_FORMAT_NOT_SUPPORTED)
 #undef HATCH_CASE
-    default: return "VkResult error";
+    default:
+        return "VkResult error";
     }
 }
 

@@ -52,9 +52,8 @@ bool parse(int argc, char** argv, Options& o) {
         else if (a == "--no-cpu")
             o.cpu = false;
         else {
-            std::fprintf(stderr,
-                         "usage: hatch-bench-bake [--device auto|lavapipe|gpu|NAME] "
-                         "[--repeat N] [--profile] [--no-cpu]\n");
+            std::fprintf(stderr, "usage: hatch-bench-bake [--device auto|lavapipe|gpu|NAME] "
+                                 "[--repeat N] [--profile] [--no-cpu]\n");
             return false;
         }
     }
@@ -93,8 +92,8 @@ int main(int argc, char** argv) {
                 threads ? (std::string(", LP_NUM_THREADS=") + threads).c_str() : "");
     std::printf("GPU time: best of %u bakes, wall clock, including upload and readback\n\n",
                 options.repeat);
-    std::printf("%-40s %9s %9s %6s %8s %8s %8s %8s %8s %7s\n", "spec", "gpu s", "cpu s",
-                "equal", "strokes", "maxErr64", "maxErr<64", "unifCV", "vsRandom", "coher.");
+    std::printf("%-40s %9s %9s %6s %8s %8s %8s %8s %8s %7s\n", "spec", "gpu s", "cpu s", "equal",
+                "strokes", "maxErr64", "maxErr<64", "unifCV", "vsRandom", "coher.");
     for (const Case& c : cases()) {
         auto profile = resolveProfile(c.spec);
         if (!profile) {
@@ -118,12 +117,13 @@ int main(int argc, char** argv) {
         if (options.cpu) {
             auto cpuTam = bakeCpu(c.spec, *profile);
             if (!cpuTam) {
-                std::fprintf(stderr, "hatch-bench-bake: error: %s\n", cpuTam.error().message.c_str());
+                std::fprintf(stderr, "hatch-bench-bake: error: %s\n",
+                             cpuTam.error().message.c_str());
                 return 1;
             }
             cpuSeconds = cpuTam->bakeSeconds;
-            equal = cpuTam->texels == gpuTam.texels && cpuTam->strokes == gpuTam.strokes ? "yes"
-                                                                                         : "NO";
+            equal =
+                cpuTam->texels == gpuTam.texels && cpuTam->strokes == gpuTam.strokes ? "yes" : "NO";
         }
         const TamQuality q = measureQuality(gpuTam);
         const double randomCv = randomPlacementCv(c.spec, *profile);
@@ -140,8 +140,8 @@ int main(int argc, char** argv) {
                 const BakeTimings& t = baker->lastTimings();
                 std::printf("%-40s profiled run %.3f s: pyramid %.3f, score %.3f, select %.3f, "
                             "draw %.3f s (timestamps slow CPU drivers down)\n",
-                            "", tam->bakeSeconds, t.pyramidSeconds, t.scoreSeconds,
-                            t.selectSeconds, t.drawSeconds);
+                            "", tam->bakeSeconds, t.pyramidSeconds, t.scoreSeconds, t.selectSeconds,
+                            t.drawSeconds);
             }
         }
     }

@@ -32,9 +32,11 @@ std::variant<bake::Tam, CliFailure> bakeOnGpu(const CliOptions& options,
             tam->device = context->deviceName();
         outcome = std::move(*tam);
     }
-    if (const uint32_t errors = context->validation().errors; errors > 0)
-        return runtimeError(std::to_string(errors) + " Vulkan validation error" +
-                            (errors == 1 ? "" : "s") + " during the bake");
+    // With --validation, any validation warning or error fails the bake (nothing is written).
+    const hatch::ValidationCounts counts = context->validation();
+    if (const uint32_t problems = counts.errors + counts.warnings; problems > 0)
+        return runtimeError(std::to_string(counts.errors) + " Vulkan validation error(s) and " +
+                            std::to_string(counts.warnings) + " warning(s) during the bake");
     return outcome;
 }
 

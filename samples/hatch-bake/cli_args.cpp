@@ -5,6 +5,7 @@
 
 #include "hatch/bake/atomic_file.hpp"
 #include "hatch/bake/contact_sheet.hpp"
+#include "hatch/bake/ktx2.hpp"
 #include "hatch/bake/spec_text.hpp"
 
 #include <charconv>
@@ -79,7 +80,15 @@ std::optional<CliFailure> loadSpecFile(const std::string& path, bake::TamSpec& s
     auto bytes = bake::readFile(path);
     if (!bytes)
         return badInput("--spec: " + bytes.error().message);
-    const std::string_view text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
+    std::string text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
+    // A baked TAM carries its spec: --spec tam.ktx2 re-bakes it.
+    if (auto ktx = bake::decodeKtx2(*bytes); ktx) {
+        auto recorded = bake::ktx2Value(*ktx, bake::kKtx2SpecKey);
+        if (!recorded)
+            return badInput("--spec " + quoted(path) + ": the KTX2 file has no " +
+                            std::string(bake::kKtx2SpecKey) + " entry");
+        text = *recorded;
+    }
     auto parsed = bake::specFromText(text);
     if (!parsed)
         return badInput("--spec " + quoted(path) + ": " + parsed.error().message);

@@ -8,8 +8,8 @@ namespace hatch::cli {
 const std::vector<CliFlag>& cliFlags() {
     static const std::vector<CliFlag> flags = {
         {"spec", "FILE",
-         "load a spec text file (key=value lines, as stored in the KTX2's hatch.spec) before "
-         "applying the other flags"},
+         "load a spec before applying the other flags: a text file of key=value lines, or a "
+         "baked .ktx2 (its hatch.spec entry, to re-bake it)"},
         {"out", "DIR", "output directory, created if missing (default: out)"},
         {"name", "NAME", "file stem of the outputs (default: tam)"},
         {"device", "auto|lavapipe|gpu|NAME",

@@ -30,33 +30,33 @@
 #define HATCH_ANGLE_STEPS 4096
 #define HATCH_MAX_LEVELS 8
 #define HATCH_MAX_LAYERS 8
-#define HATCH_PROFILE_W 128 // samples along a stroke
-#define HATCH_PROFILE_H 32 // samples across a stroke
-#define HATCH_PYRAMID_MIN 4 // Gaussian pyramids stop at 4×4 (thesis §4.2.2)
-#define HATCH_DARK_NONWHITE 129 // Q16 darkness that rounds to a non-white 8-bit texel
-#define HATCH_FAILED_STEPS_NEAR 8  // give up on a cell within tolerance after this many
-#define HATCH_FAILED_STEPS_MAX 64  // give up on a cell after this many failed steps
+#define HATCH_PROFILE_W 128       // samples along a stroke
+#define HATCH_PROFILE_H 32        // samples across a stroke
+#define HATCH_PYRAMID_MIN 4       // Gaussian pyramids stop at 4×4 (thesis §4.2.2)
+#define HATCH_DARK_NONWHITE 129   // Q16 darkness that rounds to a non-white 8-bit texel
+#define HATCH_FAILED_STEPS_NEAR 8 // give up on a cell within tolerance after this many
+#define HATCH_FAILED_STEPS_MAX 64 // give up on a cell after this many failed steps
 
 // ---- per-cell parameters (std430; uint64 members first so C++ and GLSL layouts agree) ----
 struct CellParams {
-    uint64_t stopAt[HATCH_MAX_LEVELS];  // measure sum at which a level counts as done
-    uint64_t nearAt[HATCH_MAX_LEVELS];  // measure sum within tolerance
+    uint64_t stopAt[HATCH_MAX_LEVELS];      // measure sum at which a level counts as done
+    uint64_t nearAt[HATCH_MAX_LEVELS];      // measure sum within tolerance
     uint64_t rejectAbove[HATCH_MAX_LEVELS]; // a candidate may not push the sum above this
     uint seedLo;
     uint seedHi;
     uint tone;
-    uint level;         // current level (0 = coarsest)
+    uint level; // current level (0 = coarsest)
     uint levelCount;
-    uint coarsestLog;   // log2 of the coarsest level's size
+    uint coarsestLog; // log2 of the coarsest level's size
     uint candidateCount;
     uint layerMask;
-    uint measure;       // 0 darkness, 1 non-white fraction
+    uint measure; // 0 darkness, 1 non-white fraction
     uint lenMinQ16;
     uint lenMaxQ16;
-    uint jitterSteps;   // orientation jitter in angle-table steps
-    int halfWidthQ8;    // stroke half width, Q8 pixels
-    uint stipple;       // 1: dots (length 0)
-    uint maxSteps;      // safety bound on steps per cell
+    uint jitterSteps; // orientation jitter in angle-table steps
+    int halfWidthQ8;  // stroke half width, Q8 pixels
+    uint stipple;     // 1: dots (length 0)
+    uint maxSteps;    // safety bound on steps per cell
     uint pad0;
     uint layerAngle[HATCH_MAX_LAYERS]; // angle-table index of each layer
 };
@@ -64,12 +64,12 @@ struct CellParams {
 // ---- the state of the cell being filled (GPU-resident, read back once per batch) ----
 struct CellState {
     uint64_t measureSum[HATCH_MAX_LEVELS]; // per level: Σ darkness, or 65535 × non-white count
-    uint step;       // steps run in this cell (the random stream counter)
-    uint failedRun;  // consecutive steps without an acceptable candidate
+    uint step;                             // steps run in this cell (the random stream counter)
+    uint failedRun;                        // consecutive steps without an acceptable candidate
     uint done;
-    uint added;      // strokes added in this cell
+    uint added;       // strokes added in this cell
     uint strokeCount; // strokes recorded in total
-    uint hasStroke;  // the last step selected a stroke
+    uint hasStroke;   // the last step selected a stroke
     uint selCenterX;
     uint selCenterY;
     uint selLength;
@@ -80,7 +80,7 @@ struct CellState {
 
 // ---- one candidate's score (written by the scoring pass, read by selection) ----
 struct CandidateScore {
-    uint64_t goodness;                   // 0 = rejected
+    uint64_t goodness;                       // 0 = rejected
     uint64_t measureAdded[HATCH_MAX_LEVELS]; // what drawing it adds to each receiving level
 };
 
@@ -103,10 +103,18 @@ HFN uint hatchRandom(CellParams p, uint step, uint index, uint k) {
     return h;
 }
 
-HFN int hatchMin(int a, int b) { return a < b ? a : b; }
-HFN int hatchMax(int a, int b) { return a > b ? a : b; }
-HFN int hatchClamp(int v, int lo, int hi) { return hatchMax(lo, hatchMin(v, hi)); }
-HFN int hatchAbs(int v) { return v < 0 ? -v : v; }
+HFN int hatchMin(int a, int b) {
+    return a < b ? a : b;
+}
+HFN int hatchMax(int a, int b) {
+    return a > b ? a : b;
+}
+HFN int hatchClamp(int v, int lo, int hi) {
+    return hatchMax(lo, hatchMin(v, hi));
+}
+HFN int hatchAbs(int v) {
+    return v < 0 ? -v : v;
+}
 
 // Integer square root (floor), bit by bit.
 HFN uint hatchIsqrt(uint n) {
@@ -168,7 +176,7 @@ HFN StrokeSpec hatchCandidate(CellParams p, uint step, uint index) {
 // visits a wrapped pixel twice: the major extent is capped to the tile size and each
 // column's minor extent is far below it.
 struct Footprint {
-    int cx;       // centre, Q8 pixels
+    int cx; // centre, Q8 pixels
     int cy;
     int c;        // cos, Q12
     int s;        // sin, Q12
@@ -213,7 +221,7 @@ HFN Footprint hatchFootprint(HATCH_TABLES_PARAM StrokeSpec st, int halfWidthQ8, 
     int slopeAbs = (hatchAbs(sMinor) << 12) / hatchMax(hatchAbs(sMajor), 1);
     f.slopeQ12 = ((sMinor < 0) != (sMajor < 0)) ? -slopeAbs : slopeAbs;
     f.bandQ8 = ((reach << 12) / hatchMax(major, 1)) + 64; // + slope rounding (< 32)
-    f.uScale = ((HATCH_PROFILE_W - 1) * 256 * 65536) / hatchMax(2 * f.halfLen, 1) ;
+    f.uScale = ((HATCH_PROFILE_W - 1) * 256 * 65536) / hatchMax(2 * f.halfLen, 1);
     f.vScale = ((HATCH_PROFILE_H - 1) * 256 * 65536) / hatchMax(2 * f.radius, 1);
     return f;
 }
@@ -325,12 +333,14 @@ HFN uint hatchLevelShift(CellParams p, uint sizeLog) {
 }
 
 // Whiteness (Q8) of a Q16 darkness: the base of each level's pyramid.
-HFN uint hatchWhiteness(uint darkness) { return (65535u - darkness) >> 8; }
+HFN uint hatchWhiteness(uint darkness) {
+    return (65535u - darkness) >> 8;
+}
 
 // ---- step bookkeeping, shared so both bakers stop at exactly the same point ----
 // Applies the step's outcome (best candidate `best`, or none when bestGoodness == 0).
-HFN void hatchFinishStep(HINOUT(CellState) st, CellParams p, uint64_t bestGoodness,
-                         StrokeSpec best, CandidateScore bestScore) {
+HFN void hatchFinishStep(HINOUT(CellState) st, CellParams p, uint64_t bestGoodness, StrokeSpec best,
+                         CandidateScore bestScore) {
     st.step += 1u;
     st.hasStroke = 0u;
     if (bestGoodness != uint64_t(0)) {

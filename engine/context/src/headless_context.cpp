@@ -42,14 +42,14 @@ struct HeadlessContext::State {
 
 namespace {
 
-template <class F>
-F load(VkInstance instance, const char* name) {
+template <class F> F load(VkInstance instance, const char* name) {
     return reinterpret_cast<F>(vkGetInstanceProcAddr(instance, name));
 }
 
-VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(
-    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
-    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                   VkDebugUtilsMessageTypeFlagsEXT,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                   void* user) {
     auto* state = static_cast<HeadlessContext::State*>(user);
     const bool error = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     const bool warning = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT;
@@ -72,12 +72,14 @@ bool hasLayer(const char* name) {
     enumerate(&count, nullptr);
     std::vector<VkLayerProperties> layers(count);
     enumerate(&count, layers.data());
-    return std::any_of(layers.begin(), layers.end(),
-                       [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+    return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
+        return std::strcmp(l.layerName, name) == 0;
+    });
 }
 
 std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     return s;
 }
 
@@ -88,9 +90,15 @@ HeadlessContext::HeadlessContext(HeadlessContext&&) noexcept = default;
 HeadlessContext& HeadlessContext::operator=(HeadlessContext&&) noexcept = default;
 HeadlessContext::~HeadlessContext() = default;
 
-const DeviceHandles& HeadlessContext::handles() const { return state_->handles; }
-std::string HeadlessContext::deviceName() const { return state_->deviceName; }
-bool HeadlessContext::isCpuDevice() const { return state_->cpuDevice; }
+const DeviceHandles& HeadlessContext::handles() const {
+    return state_->handles;
+}
+std::string HeadlessContext::deviceName() const {
+    return state_->deviceName;
+}
+bool HeadlessContext::isCpuDevice() const {
+    return state_->cpuDevice;
+}
 
 ValidationCounts HeadlessContext::validation() const {
     std::lock_guard lock(state_->mutex);
@@ -159,10 +167,10 @@ Result<HeadlessContext> HeadlessContext::create(const ContextOptions& options) {
     state->handles.instance = instance;
     state->destroyInstance = load<PFN_vkDestroyInstance>(instance, "vkDestroyInstance");
     if (validation) {
-        auto createMessenger = load<PFN_vkCreateDebugUtilsMessengerEXT>(
-            instance, "vkCreateDebugUtilsMessengerEXT");
-        state->destroyMessenger = load<PFN_vkDestroyDebugUtilsMessengerEXT>(
-            instance, "vkDestroyDebugUtilsMessengerEXT");
+        auto createMessenger =
+            load<PFN_vkCreateDebugUtilsMessengerEXT>(instance, "vkCreateDebugUtilsMessengerEXT");
+        state->destroyMessenger =
+            load<PFN_vkDestroyDebugUtilsMessengerEXT>(instance, "vkDestroyDebugUtilsMessengerEXT");
         messengerInfo.pNext = nullptr;
         if (VkResult r = createMessenger(instance, &messengerInfo, nullptr, &state->messenger);
             r != VK_SUCCESS)
@@ -213,8 +221,8 @@ Result<HeadlessContext> HeadlessContext::create(const ContextOptions& options) {
         });
     }
     if (chosen == VK_NULL_HANDLE)
-        return makeError("no Vulkan 1.3 device matches '" + choice + "' (available: " +
-                         (available.empty() ? "none" : available) + ")");
+        return makeError("no Vulkan 1.3 device matches '" + choice +
+                         "' (available: " + (available.empty() ? "none" : available) + ")");
     state->deviceName = chosenProps.deviceName;
     state->cpuDevice = isCpu(chosenProps);
 
@@ -240,14 +248,15 @@ Result<HeadlessContext> HeadlessContext::create(const ContextOptions& options) {
     VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     supported.pNext = &f13;
     load<PFN_vkGetPhysicalDeviceFeatures2>(instance, "vkGetPhysicalDeviceFeatures2")(chosen,
-                                                                                   &supported);
+                                                                                     &supported);
     if ((required.shaderInt64 && !supported.features.shaderInt64) ||
         (required.maintenance4 && !f13.maintenance4) ||
         (required.synchronization2 && !f13.synchronization2) ||
         (required.dynamicRendering && !f13.dynamicRendering))
         return makeError(state->deviceName + " lacks a feature hatch needs (shaderInt64, "
                                              "maintenance4, synchronization2, dynamicRendering)");
-    VkPhysicalDeviceVulkan13Features enable13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceVulkan13Features enable13{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     enable13.maintenance4 = required.maintenance4;
     enable13.synchronization2 = required.synchronization2;
     enable13.dynamicRendering = required.dynamicRendering;
@@ -273,7 +282,8 @@ Result<HeadlessContext> HeadlessContext::create(const ContextOptions& options) {
         reinterpret_cast<PFN_vkDestroyDevice>(getDeviceProc(device, "vkDestroyDevice"));
     state->deviceWaitIdle =
         reinterpret_cast<PFN_vkDeviceWaitIdle>(getDeviceProc(device, "vkDeviceWaitIdle"));
-    auto getQueue = reinterpret_cast<PFN_vkGetDeviceQueue>(getDeviceProc(device, "vkGetDeviceQueue"));
+    auto getQueue =
+        reinterpret_cast<PFN_vkGetDeviceQueue>(getDeviceProc(device, "vkGetDeviceQueue"));
     state->handles.physicalDevice = chosen;
     state->handles.device = device;
     state->handles.queueFamily = family;

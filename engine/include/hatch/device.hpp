@@ -20,11 +20,11 @@ struct DeviceHandles {
     VkInstance instance = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
     VkDevice device = VK_NULL_HANDLE;
-    VkQueue queue = VK_NULL_HANDLE;        ///< must support compute (and graphics to render)
+    VkQueue queue = VK_NULL_HANDLE; ///< must support compute (and graphics to render)
     uint32_t queueFamily = 0;
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
     const VkAllocationCallbacks* allocator = nullptr;
-    MessageCallback onMessage;             ///< optional
+    MessageCallback onMessage; ///< optional
 };
 
 /// Device extensions the library needs (none beyond Vulkan 1.3 core today).
@@ -37,12 +37,14 @@ inline constexpr const char* const* requiredDeviceExtensions(uint32_t* count) {
 /// returned structs' values into your own VkPhysicalDeviceFeatures2 chain: the caller owns
 /// device creation.
 struct RequiredFeatures {
-    VkBool32 shaderInt64 = VK_TRUE;         ///< baker: exact 64-bit integer scores
-    VkBool32 maintenance4 = VK_TRUE;        ///< SPIR-V 1.6 LocalSizeId (glslang vulkan1.3)
-    VkBool32 synchronization2 = VK_TRUE;    ///< barriers
-    VkBool32 dynamicRendering = VK_TRUE;    ///< renderer
+    VkBool32 shaderInt64 = VK_TRUE;      ///< baker: exact 64-bit integer scores
+    VkBool32 maintenance4 = VK_TRUE;     ///< SPIR-V 1.6 LocalSizeId (glslang vulkan1.3)
+    VkBool32 synchronization2 = VK_TRUE; ///< barriers
+    VkBool32 dynamicRendering = VK_TRUE; ///< renderer
     VkBool32 timelineSemaphore = VK_FALSE;
 };
-inline RequiredFeatures requiredDeviceFeatures() { return {}; }
+inline RequiredFeatures requiredDeviceFeatures() {
+    return {};
+}
 
 } // namespace hatch

@@ -5,7 +5,8 @@
 #define HATCH_VERSION_MINOR 1
 #define HATCH_VERSION_PATCH 0
 /// Packed as major * 10000 + minor * 100 + patch.
-#define HATCH_VERSION (HATCH_VERSION_MAJOR * 10000 + HATCH_VERSION_MINOR * 100 + HATCH_VERSION_PATCH)
+#define HATCH_VERSION                                                                              \
+    (HATCH_VERSION_MAJOR * 10000 + HATCH_VERSION_MINOR * 100 + HATCH_VERSION_PATCH)
 
 namespace hatch {
 

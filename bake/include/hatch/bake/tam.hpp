@@ -13,26 +13,26 @@ namespace hatch::bake {
 /// One stroke as the bakers chose it. Positions and lengths are relative to the image
 /// width, so the same record draws the stroke at every level (GUIDE §4, level nesting).
 struct Stroke {
-    uint32_t centerX = 0;  ///< Q16 fraction of the tile width
-    uint32_t centerY = 0;  ///< Q16 fraction of the tile width
-    uint32_t length = 0;   ///< Q16 fraction of the tile width
-    uint32_t angle = 0;    ///< index into the trig table (kAngleSteps per full turn)
-    uint32_t tone = 0;     ///< column the stroke was added in
-    uint32_t level = 0;    ///< level it was chosen for (0 = coarsest); drawn there and finer
+    uint32_t centerX = 0; ///< Q16 fraction of the tile width
+    uint32_t centerY = 0; ///< Q16 fraction of the tile width
+    uint32_t length = 0;  ///< Q16 fraction of the tile width
+    uint32_t angle = 0;   ///< index into the trig table (kAngleSteps per full turn)
+    uint32_t tone = 0;    ///< column the stroke was added in
+    uint32_t level = 0;   ///< level it was chosen for (0 = coarsest); drawn there and finer
     bool operator==(const Stroke&) const = default;
 };
 
 /// What a bake measured for one cell (tone column × TAM level).
 struct CellReport {
     uint32_t tone = 0;
-    uint32_t level = 0;      ///< 0 = coarsest
-    uint32_t size = 0;       ///< pixels
-    double target = 0;       ///< darkness target
-    double measured = 0;     ///< measured with spec.toneMeasure on the 8-bit output
-    double darkness = 0;     ///< mean darkness of the 8-bit output (always reported)
-    uint32_t strokes = 0;    ///< strokes present in the cell (inherited included)
-    uint32_t added = 0;      ///< strokes chosen for this cell
-    uint32_t steps = 0;      ///< selection steps run for this cell (incl. rejected ones)
+    uint32_t level = 0;   ///< 0 = coarsest
+    uint32_t size = 0;    ///< pixels
+    double target = 0;    ///< darkness target
+    double measured = 0;  ///< measured with spec.toneMeasure on the 8-bit output
+    double darkness = 0;  ///< mean darkness of the 8-bit output (always reported)
+    uint32_t strokes = 0; ///< strokes present in the cell (inherited included)
+    uint32_t added = 0;   ///< strokes chosen for this cell
+    uint32_t steps = 0;   ///< selection steps run for this cell (incl. rejected ones)
     bool withinTolerance = false;
 };
 

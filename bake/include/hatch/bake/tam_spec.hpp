@@ -47,24 +47,24 @@ struct TamSpec {
                                ///< down to 1×1 are box-filtered from the coarsest TAM level
 
     // --- strokes ---
-    double strokeWidth = 1.5;  ///< pixels, identical at every level
-    double lengthMin = 0.3;    ///< fraction of the image width
-    double lengthMax = 1.0;    ///< fraction of the image width (at most 1)
+    double strokeWidth = 1.5;   ///< pixels, identical at every level
+    double lengthMin = 0.3;     ///< fraction of the image width
+    double lengthMax = 1.0;     ///< fraction of the image width (at most 1)
     double jitterDegrees = 2.0; ///< uniform orientation perturbation ±jitter
-    std::string strokeImage;   ///< grayscale stroke image (dark = ink); empty = built-in pen
+    std::string strokeImage;    ///< grayscale stroke image (dark = ink); empty = built-in pen
 
     // --- style ---
     HatchStyle style = HatchStyle::Cross90;
-    double baseAngle = 0.0;           ///< first layer direction, degrees
-    std::vector<double> layerAngles;  ///< only for HatchStyle::Custom
+    double baseAngle = 0.0;          ///< first layer direction, degrees
+    std::vector<double> layerAngles; ///< only for HatchStyle::Custom
     /// Per-column bit mask of the layers a stroke may come from (bit k = layer k). Empty =
     /// the thesis schedule: first 7/16 of the columns layer 0 only, up to 11/16 the other
     /// layers in turn, the rest any layer with equal probability.
     std::vector<uint32_t> columnLayers;
 
     // --- search ---
-    uint32_t candidates = 1000;     ///< candidates per step for the lightest tone
-    uint32_t candidatesDark = 1000; ///< for the darkest tone; linear in between (Praun: 100)
+    uint32_t candidates = 1000;        ///< candidates per step for the lightest tone
+    uint32_t candidatesDark = 1000;    ///< for the darkest tone; linear in between (Praun: 100)
     double toneTolerance = 0.01;       ///< accepted |measured-target| for cells ≥ 64 px
     double coarseToneTolerance = 0.02; ///< for cells smaller than 64 px
     ToneMeasure toneMeasure = ToneMeasure::Darkness;

@@ -17,9 +17,9 @@ struct ContextOptions {
     /// there is one, else lavapipe), or a substring of the device name. The environment
     /// variable HATCH_DEVICE overrides "auto".
     std::string device = "auto";
-    bool validation = false;              ///< VK_LAYER_KHRONOS_validation + messenger
+    bool validation = false; ///< VK_LAYER_KHRONOS_validation + messenger
     bool synchronizationValidation = false;
-    bool printDevice = true;              ///< print "hatch: using <device>" to stderr
+    bool printDevice = true; ///< print "hatch: using <device>" to stderr
 };
 
 /// Counts of validation messages seen by the debug-utils messenger.

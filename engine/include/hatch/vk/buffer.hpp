@@ -36,8 +36,7 @@ public:
     void flush() const;
     void invalidate() const;
 
-    template <class T>
-    std::span<T> as() const {
+    template <class T> std::span<T> as() const {
         return {static_cast<T*>(mapped_), size_t(size_ / sizeof(T))};
     }
 

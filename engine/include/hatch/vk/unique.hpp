@@ -8,15 +8,13 @@
 
 namespace hatch::vk {
 
-template <class T>
-struct Destroyer; // specialised below for each handle type
+template <class T> struct Destroyer; // specialised below for each handle type
 
-#define HATCH_VK_DESTROYER(Type, destroyFn)                                                           \
-    template <>                                                                                \
-    struct Destroyer<Type> {                                                                   \
-        static void destroy(const DeviceRef& d, Type h) {                                      \
-            d.fn->destroyFn(d.device, h, d.allocator);                                              \
-        }                                                                                      \
+#define HATCH_VK_DESTROYER(Type, destroyFn)                                                        \
+    template <> struct Destroyer<Type> {                                                           \
+        static void destroy(const DeviceRef& d, Type h) {                                          \
+            d.fn->destroyFn(d.device, h, d.allocator);                                             \
+        }                                                                                          \
     };
 HATCH_VK_DESTROYER(VkBuffer, vkDestroyBuffer)
 HATCH_VK_DESTROYER(VkImage, vkDestroyImage)
@@ -33,8 +31,7 @@ HATCH_VK_DESTROYER(VkFence, vkDestroyFence)
 HATCH_VK_DESTROYER(VkQueryPool, vkDestroyQueryPool)
 #undef HATCH_VK_DESTROYER
 
-template <class T>
-class Unique {
+template <class T> class Unique {
 public:
     Unique() = default;
     Unique(const DeviceRef& device, T handle) : device_(device), handle_(handle) {}
