@@ -4,9 +4,11 @@
 
 #include <hatch_spv/begin_cell_comp.h>
 #include <hatch_spv/draw_comp.h>
+#include <hatch_spv/expand_comp.h>
 #include <hatch_spv/expand_h_comp.h>
 #include <hatch_spv/expand_v_comp.h>
 #include <hatch_spv/pyramid_small_comp.h>
+#include <hatch_spv/reduce_comp.h>
 #include <hatch_spv/reduce_h_comp.h>
 #include <hatch_spv/reduce_v_comp.h>
 #include <hatch_spv/score_comp.h>
@@ -99,7 +101,9 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
         {&p.beginCell, hatch_spv_begin_cell_comp, "begin_cell.comp"},
         {&p.reduceH, hatch_spv_reduce_h_comp, "reduce_h.comp"},
         {&p.reduceV, hatch_spv_reduce_v_comp, "reduce_v.comp"},
+        {&p.reduce, hatch_spv_reduce_comp, "reduce.comp"},
         {&p.pyramidSmall, hatch_spv_pyramid_small_comp, "pyramid_small.comp"},
+        {&p.expand, hatch_spv_expand_comp, "expand.comp"},
         {&p.expandH, hatch_spv_expand_h_comp, "expand_h.comp"},
         {&p.expandV, hatch_spv_expand_v_comp, "expand_v.comp"},
         {&p.score, hatch_spv_score_comp, "score.comp"},

@@ -35,8 +35,8 @@ struct GpuContext {
 struct GpuPipelines {
     vk::Unique<VkDescriptorSetLayout> setLayout;
     vk::Unique<VkPipelineLayout> layout;
-    vk::ComputePipeline beginCell, reduceH, reduceV, pyramidSmall, expandH, expandV, score, select,
-        draw;
+    vk::ComputePipeline beginCell, reduceH, reduceV, reduce, pyramidSmall, expand, expandH, expandV,
+        score, select, draw;
 
     static Result<GpuPipelines> create(const GpuContext& ctx);
 };

@@ -11,10 +11,15 @@ uint32_t pyramidPassItems(const TamSpec& spec, uint32_t level, uint32_t k, Pyram
         const uint32_t sizeLog = log2u(levelSize(spec, l));
         if (sizeLog <= kSmallPyramidLog || k >= sizeLog - kSmallPyramidLog)
             continue;
+        const bool separable = uint32_t(pass) <= uint32_t(PyramidPass::ExpandV);
+        if (separable != (k == 0))
+            continue;
         const uint32_t srcLog = sizeLog - k;
-        const uint32_t itemsLog = pass == PyramidPass::ReduceV   ? 2 * (srcLog - 1)
-                                  : pass == PyramidPass::ExpandV ? 2 * srcLog
-                                                                 : 2 * srcLog - 1;
+        uint32_t itemsLog = 2 * srcLog - 1; // ReduceH, ExpandH
+        if (pass == PyramidPass::ReduceV || pass == PyramidPass::Reduce)
+            itemsLog = 2 * (srcLog - 1);
+        else if (pass == PyramidPass::ExpandV || pass == PyramidPass::Expand)
+            itemsLog = 2 * srcLog;
         items += 1u << itemsLog;
     }
     return items;
@@ -43,8 +48,9 @@ void recordStep(const GpuContext& ctx, const GpuPipelines& pl, VkCommandBuffer c
     };
 
     mark(BakePass::Pyramid);
-    // Large REDUCE stages (separable), every small stage in one workgroup, then the large
-    // EXPAND stages (separable) back up to the weight map.
+    // Large REDUCE stages (the first separable), every small stage in one workgroup, then
+    // the large EXPAND stages back up to the weight map (the last separable). Lavapipe pays
+    // ~40 µs per dispatch, so only the full-size stage is split in two.
     auto pass = [&](const vk::ComputePipeline& p, uint32_t k, PyramidPass which) {
         bind(p);
         push(k);
@@ -53,17 +59,17 @@ void recordStep(const GpuContext& ctx, const GpuPipelines& pl, VkCommandBuffer c
         fn.vkCmdDispatch(cmd, groups(items, 64 * itemsPerInvocation), 1, receiving);
         vk::computeBarrier(fn, cmd);
     };
-    for (uint32_t k = 0; k < largeStages; ++k) {
-        pass(pl.reduceH, k, PyramidPass::ReduceH);
-        pass(pl.reduceV, k, PyramidPass::ReduceV);
-    }
+    pass(pl.reduceH, 0, PyramidPass::ReduceH);
+    pass(pl.reduceV, 0, PyramidPass::ReduceV);
+    for (uint32_t k = 1; k < largeStages; ++k)
+        pass(pl.reduce, k, PyramidPass::Reduce);
     bind(pl.pyramidSmall);
     fn.vkCmdDispatch(cmd, 1, 1, 1);
     vk::computeBarrier(fn, cmd);
-    for (uint32_t kk = largeStages; kk > 0; --kk) {
-        pass(pl.expandH, kk - 1, PyramidPass::ExpandH);
-        pass(pl.expandV, kk - 1, PyramidPass::ExpandV);
-    }
+    for (uint32_t k = largeStages - 1; k >= 1; --k)
+        pass(pl.expand, k, PyramidPass::Expand);
+    pass(pl.expandH, 0, PyramidPass::ExpandH);
+    pass(pl.expandV, 0, PyramidPass::ExpandV);
     mark(BakePass::Score);
     bind(pl.score);
     // 64-invocation workgroups hold 64 / subgroupSize candidates (one per subgroup).

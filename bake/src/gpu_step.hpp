@@ -13,7 +13,15 @@ class GpuTimer;
 inline constexpr uint32_t kSmallPyramidLog = 3;
 
 /// The separable passes of a large pyramid stage (HATCH_PASS_* in bake_bindings.glsl).
-enum class PyramidPass : uint32_t { ReduceH = 0, ReduceV = 1, ExpandH = 2, ExpandV = 3 };
+/// Stage 0 (the largest) runs separable (H then V); the other large stages run direct.
+enum class PyramidPass : uint32_t {
+    ReduceH = 0,
+    ReduceV = 1,
+    ExpandH = 2,
+    ExpandV = 3,
+    Reduce = 4,
+    Expand = 5
+};
 
 /// Items (flat dispatch size) of `pass` at large stage k (input above 2^kSmallPyramidLog
 /// square) over the receiving levels of `level`; 0 when no level has such a stage.

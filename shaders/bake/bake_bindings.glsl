@@ -42,14 +42,23 @@ layout(push_constant) uniform Push { uint stage; uint items; } pc;
 #define HATCH_PASS_REDUCE_V 1u // items: (src/2)², writes R_{k+1}
 #define HATCH_PASS_EXPAND_H 2u // items: fine × (fine/2), writes tmp
 #define HATCH_PASS_EXPAND_V 3u // items: fine², writes A_k
+#define HATCH_PASS_REDUCE 4u   // direct 5×5 REDUCE (stages k >= 1): items (src/2)²
+#define HATCH_PASS_EXPAND 5u   // direct EXPAND (stages k >= 1): items fine²
 
 // log2 of the item count of `pass` at stage k for a level of 2^sizeLog (0 = no such stage).
 uint hatchPassItemsLog(uint pass, uint k, uint sizeLog) {
     if (sizeLog <= uint(HATCH_SMALL_LOG) || k >= sizeLog - uint(HATCH_SMALL_LOG))
         return 0u;
     uint srcLog = sizeLog - k; // REDUCE input = EXPAND output
-    return pass == HATCH_PASS_REDUCE_V ? 2u * (srcLog - 1u)
-           : (pass == HATCH_PASS_EXPAND_V ? 2u * srcLog : 2u * srcLog - 1u);
+    // Stage 0 (the largest) runs separable; the others run as one direct pass each.
+    bool separable = pass <= HATCH_PASS_EXPAND_V;
+    if (separable != (k == 0u))
+        return 0u;
+    if (pass == HATCH_PASS_REDUCE_V || pass == HATCH_PASS_REDUCE)
+        return 2u * (srcLog - 1u);
+    if (pass == HATCH_PASS_EXPAND_V || pass == HATCH_PASS_EXPAND)
+        return 2u * srcLog;
+    return 2u * srcLog - 1u;
 }
 
 // R_k texel of level l (R_0 is the whiteness of the current image, computed on the fly).
