@@ -6,6 +6,9 @@ file(GLOB HATCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suppo
 add_library(hatch_test_support STATIC ${HATCH_TEST_SUPPORT})
 target_include_directories(hatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(hatch_test_support PUBLIC hatch_bake hatch_context GTest::gtest)
+# White-box tests (stroke_raster_test) include the bakers' private headers.
+target_include_directories(hatch_test_support PUBLIC ${PROJECT_SOURCE_DIR}/bake/src
+                                                     ${PROJECT_SOURCE_DIR}/shaders/bake)
 target_compile_definitions(hatch_test_support PUBLIC
   HATCH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   HATCH_BINARY_DIR="${PROJECT_BINARY_DIR}")

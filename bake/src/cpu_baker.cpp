@@ -163,7 +163,7 @@ private:
                 for (int j = 0; j < count; ++j) {
                     int px = 0, py = 0;
                     hatchPixel(f, major, first + j, px, py);
-                    const int cov = hatchCoverage(tables_, f, px, py);
+                    const int cov = hatchColumnCoverage(tables_, f, i, px, py);
                     if (cov == 0)
                         continue;
                     const uint32_t idx = hatchWrapIndex(px, py, li.sizeLog);
@@ -188,7 +188,7 @@ private:
                 for (int j = 0; j < count; ++j) {
                     int px = 0, py = 0;
                     hatchPixel(f, major, first + j, px, py);
-                    const int cov = hatchCoverage(tables_, f, px, py);
+                    const int cov = hatchColumnCoverage(tables_, f, i, px, py);
                     if (cov == 0)
                         continue;
                     uint32_t& d = li.darkness[hatchWrapIndex(px, py, li.sizeLog)];

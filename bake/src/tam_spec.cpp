@@ -93,6 +93,9 @@ std::string validate(const TamSpec& s) {
     }
     if (!(s.strokeWidth >= 0.5 && s.strokeWidth <= 16))
         return "stroke width " + describe(s.strokeWidth) + " px is out of range 0.5..16";
+    if (s.strokeWidth * 4 > double(s.finestSize >> (s.levelCount - 1)))
+        return "stroke width " + describe(s.strokeWidth) + " px is more than a quarter of the " +
+               "coarsest level (" + std::to_string(s.finestSize >> (s.levelCount - 1)) + " px)";
     if (!(s.lengthMin > 0 && s.lengthMin <= s.lengthMax && s.lengthMax <= 1))
         return "stroke length range " + describe(s.lengthMin) + ".." + describe(s.lengthMax) +
                " must satisfy 0 < min <= max <= 1";

@@ -31,6 +31,10 @@ void main() {
     hatchStrokeCoords(f, px, py, a, q);
     for (int j = 0; j < count; ++j, a += da, q += dp) {
         int cov = hatchCoverageAt(f, a >> 12, q >> 12);
+        if (c < f.overlap) { // rare: the stroke's far end shares this column
+            hatchPixel(f, major, first + j, px, py);
+            cov = hatchColumnCoverage(f, c, px, py);
+        }
         if (cov == 0)
             continue;
         hatchPixel(f, major, first + j, px, py);

@@ -185,6 +185,7 @@ struct Footprint {
     int xMajor;   // 1: columns are x
     int m0;       // first major pixel index (unwrapped, may be negative)
     int mCount;   // number of major columns (<= size)
+    int overlap;  // leading columns that the stroke's far end also covers (one tile on)
     int slopeQ12; // minor/major slope, Q12, signed
     int bandQ8;   // half height of the band of minor pixels around the centre line
     int uScale;   // Q16 factor: (along + halfLen) → profile u in Q8
@@ -215,6 +216,9 @@ HFN Footprint hatchFootprint(HATCH_TABLES_PARAM StrokeSpec st, int halfWidthQ8, 
     f.m0 = -((-lo) >> 8); // ceil(lo / 256)
     int m1 = hi >> 8;     // floor(hi / 256)
     f.mCount = hatchMin(m1 - f.m0 + 1, size);
+    // A stroke (with its caps) longer than the tile meets its own tail: its last columns
+    // wrap onto its first ones, which then take the ink of both ends.
+    f.overlap = hatchMax(m1 - f.m0 + 1 - size, 0);
     // Centre line: minor = minorCentre + (major - majorCentre) * slope.
     int sMinor = f.xMajor != 0 ? f.s : f.c;
     int sMajor = f.xMajor != 0 ? f.c : f.s;
@@ -226,7 +230,8 @@ HFN Footprint hatchFootprint(HATCH_TABLES_PARAM StrokeSpec st, int halfWidthQ8, 
     return f;
 }
 
-// Minor pixel range of column `i` (0 <= i < mCount): [first, first + count).
+// Minor pixel range of column `i` (0 <= i < mCount): [first, first + count). An overlap
+// column spans the bands of both ends of the stroke (one tile apart along the major axis).
 HFN void hatchColumnRange(Footprint f, int i, HOUT(int) majorPixel, HOUT(int) first,
                           HOUT(int) count) {
     majorPixel = f.m0 + i;
@@ -236,6 +241,11 @@ HFN void hatchColumnRange(Footprint f, int i, HOUT(int) majorPixel, HOUT(int) fi
     int centre = nc + ((dm * f.slopeQ12) >> 12);
     int lo = centre - f.bandQ8 - 128;
     int hi = centre + f.bandQ8 - 128;
+    if (i < f.overlap) {
+        int far = centre + (((256 << f.sizeLog) * f.slopeQ12) >> 12);
+        lo = hatchMin(lo, far - f.bandQ8 - 128);
+        hi = hatchMax(hi, far + f.bandQ8 - 128);
+    }
     first = -((-lo) >> 8);
     count = hatchClamp((hi >> 8) - first + 1, 0, 1 << f.sizeLog);
 }
@@ -281,6 +291,19 @@ HFN int hatchCoverage(HATCH_TABLES_PARAM Footprint f, int px, int py) {
     int a, p;
     hatchStrokeCoords(f, px, py, a, p);
     return hatchCoverageAt(HATCH_TABLES_ARG f, a >> 12, p >> 12);
+}
+
+// Coverage of pixel (px, py) of column i: in an overlap column, the stronger of the stroke's
+// two ends (a stroke never inks a pixel twice).
+HFN int hatchColumnCoverage(HATCH_TABLES_PARAM Footprint f, int i, int px, int py) {
+    int cov = hatchCoverage(HATCH_TABLES_ARG f, px, py);
+    if (i < f.overlap) {
+        int far = 1 << f.sizeLog;
+        int other = f.xMajor != 0 ? hatchCoverage(HATCH_TABLES_ARG f, px + far, py)
+                                  : hatchCoverage(HATCH_TABLES_ARG f, px, py + far);
+        cov = hatchMax(cov, other);
+    }
+    return cov;
 }
 
 // Darkness a pixel gains from ink of coverage `cov` (multiplicative ink: only darkens).
