@@ -203,7 +203,8 @@ Result<Ktx2Image> readKtx2(const std::string& path) {
         return bytes.error();
     auto image = decodeKtx2(*bytes);
     if (!image)
-        return makeError("'" + path + "': " + image.error().message);
+        return makeError(
+            std::string(1, '\'').append(path).append("': ").append(image.error().message));
     return image;
 }
 

@@ -15,7 +15,13 @@ namespace {
 // --- parsing of single values; messages omit the key, setSpecField prefixes it ---
 
 std::string quoted(std::string_view value) {
-    return "'" + std::string(value) + "'";
+    // Built by appending: GCC 12 warns falsely (-Wrestrict, PR 105651) on "'" + string at -O3.
+    std::string out;
+    out.reserve(value.size() + 2);
+    out.push_back('\'');
+    out.append(value);
+    out.push_back('\'');
+    return out;
 }
 
 std::string_view trimmed(std::string_view s) {

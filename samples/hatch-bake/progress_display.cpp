@@ -60,8 +60,10 @@ void ProgressDisplay::update(const bake::BakeProgress& progress) {
 void ProgressDisplay::drawBar(const bake::BakeProgress& progress, double elapsed) {
     const double fraction = std::clamp(progress.fraction, 0.0, 1.0);
     const auto filled = static_cast<size_t>(std::lround(fraction * double(kBarCells)));
-    std::string line = "[" + std::string(filled, '#') + std::string(kBarCells - filled, '-') +
-                       "] " + statusText(progress, elapsed);
+    // Built by appending: GCC 12 warns falsely (-Wrestrict, PR 105651) on "[" + string at -O3.
+    std::string line(1, '[');
+    line.append(filled, '#').append(kBarCells - filled, '-').append("] ");
+    line.append(statusText(progress, elapsed));
     const size_t width = line.size();
     if (width < barWidth_)
         line += std::string(barWidth_ - width, ' ');
