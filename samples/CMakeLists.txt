@@ -1,2 +1,3 @@
 add_subdirectory(hatch-bake)
 add_subdirectory(bench-bake)
+add_subdirectory(bench-render)

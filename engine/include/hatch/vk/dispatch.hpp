@@ -26,6 +26,14 @@ namespace hatch::vk {
     X(vkCmdBindDescriptorSets)                                                                     \
     X(vkCmdBindPipeline)                                                                           \
     X(vkCmdCopyBuffer)                                                                             \
+    X(vkCmdBeginRendering)                                                                         \
+    X(vkCmdEndRendering)                                                                           \
+    X(vkCmdSetViewport)                                                                            \
+    X(vkCmdSetScissor)                                                                             \
+    X(vkCmdBindVertexBuffers)                                                                      \
+    X(vkCmdBindIndexBuffer)                                                                        \
+    X(vkCmdDrawIndexed)                                                                            \
+    X(vkCreateGraphicsPipelines)                                                                   \
     X(vkCmdCopyBufferToImage)                                                                      \
     X(vkCmdCopyImageToBuffer)                                                                      \
     X(vkCmdDispatch)                                                                               \

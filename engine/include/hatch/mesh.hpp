@@ -1,0 +1,116 @@
+// Mesh data: the vertex format the renderer consumes, procedural test meshes and the
+// helpers that derive normals and tangents.
+//
+// Conventions used throughout: right-handed coordinates, +Y up; an indexed triangle list
+// whose front faces are counter-clockwise when seen from outside; unit normals; tangents in
+// the glTF convention (bitangent = cross(normal, tangent.xyz) * tangent.w, pointing along
+// +v, with tangent.xyz pointing along +u). Every generator fills positions, normals, UVs and
+// tangents, centres the mesh at the origin and makes it about unit size. UV seams are
+// duplicated vertices (same position, different uv), so uv is continuous within every
+// triangle; closed meshes are watertight once such duplicates are welded by position.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace hatch {
+
+/// One vertex, 48 bytes, tightly packed (usable directly as a Vulkan vertex buffer element:
+/// position at offset 0, normal at 12, uv at 24, tangent at 32).
+struct Vertex {
+    float position[3];
+    /// Unit length.
+    float normal[3];
+    float uv[2];
+    /// xyz: unit tangent along +u, orthogonal to the normal; w: handedness, +1 or -1.
+    float tangent[4];
+};
+static_assert(sizeof(Vertex) == 48, "Vertex must stay 48 bytes (it is the GPU layout)");
+static_assert(std::is_standard_layout_v<Vertex>, "Vertex must be standard layout");
+
+/// An indexed triangle list.
+struct MeshData {
+    std::vector<Vertex> vertices;
+    /// Three per triangle, counter-clockwise seen from the front.
+    std::vector<uint32_t> indices;
+    /// False when the uv attribute carries no parameterisation; the renderer then falls back
+    /// to object-space triplanar mapping and computeTangents() picks arbitrary tangents.
+    bool hasUvs = true;
+};
+
+/// A UV sphere of the given radius.
+///
+/// u in [0, 1] runs once around the Y axis (u = 0 and u = 1 lie on the +X half of the XY
+/// plane; u grows towards -Z, i.e. counter-clockwise seen from below); v in [0, 1] runs from
+/// the south pole (v = 0, -Y) to the north pole (v = 1). The u seam is duplicated. Each pole
+/// is a ring of `longitudeSegments` coincident vertices, one per pole triangle, with the exact
+/// pole normal, u at the middle of its triangle and a tangent along that meridian's +u
+/// direction, so there are no degenerate triangles and no NaNs.
+///
+/// Counts: (latitudeSegments - 1) * (longitudeSegments + 1) + 2 * longitudeSegments
+/// vertices, 2 * longitudeSegments * (latitudeSegments - 1) triangles.
+/// longitudeSegments is clamped to at least 3, latitudeSegments to at least 2.
+MeshData makeSphere(uint32_t longitudeSegments = 64, uint32_t latitudeSegments = 32,
+                    float radius = 1.0f);
+
+/// A torus around the Y axis: a tube of radius minorRadius whose core circle (radius
+/// majorRadius) lies in the XZ plane.
+///
+/// u in [0, 1] runs once around the Y axis (the same direction as the sphere's u); v in
+/// [0, 1] runs once around the tube, starting on the outer equator and going up first. Both
+/// seams are duplicated. Counts: (majorSegments + 1) * (minorSegments + 1) vertices,
+/// 2 * majorSegments * minorSegments triangles; both segment counts are clamped to at least 3.
+MeshData makeTorus(uint32_t majorSegments = 96, uint32_t minorSegments = 48,
+                   float majorRadius = 0.7f, float minorRadius = 0.3f);
+
+/// A square in the XZ plane, side `size`, facing +Y, split into subdivisions x subdivisions
+/// quads of two triangles each.
+///
+/// u in [0, 1] grows with +X; v in [0, 1] grows towards -Z (so seen from above with -Z "up"
+/// the texture is upright); handedness +1. The renderer applies any texture tiling.
+/// Counts: (subdivisions + 1)^2 vertices, 2 * subdivisions^2 triangles; subdivisions is
+/// clamped to at least 1.
+MeshData makePlane(uint32_t subdivisions = 1, float size = 2.0f);
+
+/// A tube of radius tubeRadius around a trefoil knot, scaled so that the whole tube fits in
+/// the unit sphere (the curve's farthest point lies at 1 - tubeRadius from the origin).
+///
+/// The curve is sampled at equal arc-length steps. The tube's frame is parallel-transported
+/// along the curve (no Frenet flips) and its holonomy is spread evenly along the length, so
+/// the tube closes without a twist jump. u runs along the curve from 0 to k, where k is the
+/// positive integer nearest to length / (2 pi tubeRadius), which makes texels roughly square
+/// and lets a repeating texture wrap seamlessly; v in [0, 1] runs once around the tube. Both
+/// seams are duplicated. Tubes thicker than about 0.17 intersect themselves.
+/// Counts: (segments + 1) * (tubeSegments + 1) vertices, 2 * segments * tubeSegments
+/// triangles; both counts are clamped to at least 3 and tubeRadius to [0.001, 0.5].
+MeshData makeTrefoilKnot(uint32_t segments = 256, uint32_t tubeSegments = 24,
+                         float tubeRadius = 0.12f);
+
+/// Replaces every normal by the angle-weighted average of the adjacent face normals (each
+/// face counts by its angle at the vertex: independent of how a surface is triangulated, and
+/// on a UV sphere ten times closer to the true normal next to the poles than area weighting).
+/// Vertices with bit-identical positions (UV-seam duplicates) are treated as one, so the
+/// result is smooth across seams; author hard edges explicitly if you need them. A vertex
+/// with no non-degenerate adjacent face gets +Y. Out-of-range indices are ignored.
+void computeNormals(MeshData& mesh);
+
+/// Replaces every tangent by one derived from the UVs: the per-vertex sum of the faces'
+/// dP/du, made orthogonal to the normal (Gram-Schmidt) and normalised, with w = +1 when the
+/// faces' dP/dv agrees with cross(normal, tangent) and -1 when it opposes it. Where the UVs
+/// are degenerate, or mesh.hasUvs is false, the tangent is an arbitrary unit vector
+/// perpendicular to the normal (w = +1). Needs unit normals; out-of-range indices are ignored.
+void computeTangents(MeshData& mesh);
+
+/// The number of triangles, indices.size() / 3.
+size_t triangleCount(const MeshData& mesh);
+
+/// Checks the mesh; returns an empty string when it is valid, otherwise a one-line
+/// description of the first problem found: no vertices or no indices, an index count that is
+/// not a multiple of 3, an index out of range, a non-finite position, normal or (when
+/// hasUvs) uv, or a normal whose length differs from 1 by more than 1e-3.
+std::string validateMesh(const MeshData& mesh);
+
+} // namespace hatch

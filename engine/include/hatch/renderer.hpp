@@ -1,0 +1,157 @@
+// Renderer: draws meshes hatched with a Tonal Art Map into the caller's frame (GUIDE §3, §5).
+//
+// The host engine owns the instance, the device, the queue and the frame. The renderer
+// creates its pipelines, samplers, mesh buffers and TAM images on the caller's device, and
+// draw() only *records* into the caller's command buffer: it never submits or waits.
+//
+// Synchronization contract of draw():
+//  - `RenderTarget::color` is in VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL and `depth` in
+//    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL when the recorded commands execute. Any earlier
+//    access must be made visible to VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT /
+//    EARLY_FRAGMENT_TESTS_BIT by the caller's barriers.
+//  - draw() begins and ends one dynamic-rendering pass (vkCmdBeginRendering), with loadOp
+//    CLEAR or LOAD as the target asks and storeOp STORE. It leaves both attachments in the
+//    same layouts, written at COLOR_ATTACHMENT_OUTPUT / LATE_FRAGMENT_TESTS. The caller's
+//    barrier must cover those stages before the next use of the attachments.
+//  - Per-frame data goes to uniform slot `frameIndex % framesInFlight`. The caller must not
+//    reuse a slot while the GPU may still be reading it: wait for the fence of the frame that
+//    last used it, as engines do for their own per-frame buffers.
+//  - uploadMesh() and setTam() copy through a staging buffer and submit to the queue given
+//    in DeviceHandles, then wait. Call them outside frame recording; they must not run
+//    concurrently with other submissions to that queue.
+#pragma once
+
+#include "hatch/device.hpp"
+#include "hatch/mesh.hpp"
+#include "hatch/result.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+namespace hatch {
+
+inline constexpr uint32_t kMaxLights = 8;
+
+/// Formats and counts fixed when the renderer is created.
+struct RendererDesc {
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    uint32_t framesInFlight = 2;
+};
+
+/// A Tonal Art Map ready to sample: R8 intensities (255 = white paper), `layers` tones from
+/// light to dark, a full mip chain from `size` down to 1×1. Texels are mip-major: for mip m,
+/// for layer t, (size >> m)² bytes row-major (the layout of hatch::bake::Tam and of KTX2).
+struct TamTexture {
+    uint32_t size = 0;
+    uint32_t layers = 0;
+    uint32_t mipLevels = 0;
+    std::span<const uint8_t> texels;
+};
+
+/// How the tone is evaluated (thesis §6.5).
+enum class ToneEvaluation : uint32_t {
+    PerVertex = 0,   ///< lookup value at the vertices, interpolated
+    PerFragment = 1, ///< lookup per fragment (sharp, but can skip TAM columns: dots)
+    Filtered = 2,    ///< ours: per fragment, box-filtered over the tone range each pixel
+                     ///< spans, so steep tone gradients blend columns instead of skipping
+};
+
+enum class LookupSource : uint32_t { Diffuse = 0, Specular = 1, DiffuseAndSpecular = 2 };
+enum class LightCombine : uint32_t { Max = 0, Sum = 1 };
+enum class LightType : uint32_t { Directional = 0, Point = 1, Spot = 2 };
+
+struct Light {
+    LightType type = LightType::Directional;
+    float position[3] = {0, 0, 0};   ///< point and spot
+    float direction[3] = {0, -1, 0}; ///< direction the light travels (directional, spot)
+    float color[3] = {1, 1, 1};
+    float intensity = 1;
+    float attenuationStart = 0; ///< point/spot: full strength up to this distance …
+    float range = 10;           ///< … fading smoothly (smoothstep) to zero at this distance
+    float spotInnerCos = 0.95f; ///< spot: full strength inside this cone (cosine)
+    float spotOuterCos = 0.85f; ///< spot: zero outside this cone
+};
+
+/// Every shading option of GUIDE §5; all switchable per frame.
+struct Shading {
+    float ambientColor[3] = {1, 1, 1};
+    float ambientStrength = 0.0f;
+    float diffuseStrength = 1.0f;
+    float specularStrength = 0.0f;
+    float specularIndex = 32.0f;
+    LookupSource lookup = LookupSource::Diffuse;
+    LightCombine combine = LightCombine::Max;
+    ToneEvaluation tone = ToneEvaluation::PerFragment;
+    bool objectColorInLookup = false;     ///< darker object colours select darker tones
+    bool showObjectColor = false;         ///< multiply the hatching by the object colour
+    bool showLightColors = false;         ///< multiply the hatching by the lights' colour
+    bool plainPhong = false;              ///< "no hatching": ordinary Phong shading
+    float hatchForeground[3] = {0, 0, 0}; ///< ink colour
+    float hatchBackground[3] = {1, 1, 1}; ///< paper colour
+    float tiling = 1.0f;                  ///< TAM repetitions per UV unit
+    float lodBias = 0.0f;                 ///< added to the hardware-selected mip level
+    /// Mip level from which box-filtered mips replace the TAM's (thesis §6.2.5), with a
+    /// one-level transition; a large value never switches.
+    float boxFilterLevel = 1000.0f;
+};
+
+/// Column-major 4×4 matrices (OpenGL/GLM convention), Vulkan clip space (y down, z 0…1).
+struct Camera {
+    float view[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    float projection[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    float position[3] = {0, 0, 0};
+};
+
+struct FrameParams {
+    Camera camera;
+    Shading shading;
+    std::span<const Light> lights; ///< at most kMaxLights
+    uint32_t frameIndex = 0;
+};
+
+struct RenderTarget {
+    VkImageView color = VK_NULL_HANDLE;
+    VkImageView depth = VK_NULL_HANDLE;
+    VkExtent2D extent{0, 0};
+    bool clear = true;
+    float clearColor[4] = {1, 1, 1, 1};
+};
+
+using MeshId = uint32_t;
+
+struct DrawItem {
+    MeshId mesh = 0;
+    float model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    float objectColor[4] = {1, 1, 1, 1};
+};
+
+class Renderer {
+public:
+    /// Creates pipelines for the target formats. The device must have the features of
+    /// requiredDeviceFeatures() enabled and the queue must support graphics.
+    static Result<Renderer> create(const DeviceHandles& device, const RendererDesc& desc = {});
+
+    Renderer(Renderer&&) noexcept;
+    Renderer& operator=(Renderer&&) noexcept;
+    ~Renderer();
+
+    /// Uploads a mesh (validated: see validateMesh) and returns its id.
+    Result<MeshId> uploadMesh(const MeshData& mesh);
+
+    /// Uploads a TAM (replacing the previous one). Also builds the box-filtered mips that
+    /// Shading::boxFilterLevel switches to.
+    Result<void> setTam(const TamTexture& tam);
+
+    /// Records the items into `cmd` (see the synchronization contract above).
+    Result<void> draw(VkCommandBuffer cmd, const RenderTarget& target, const FrameParams& frame,
+                      std::span<const DrawItem> items);
+
+private:
+    struct Impl;
+    explicit Renderer(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace hatch

@@ -1,0 +1,370 @@
+// The hatching renderer: resources on the caller's device, draw() records only.
+#include "hatch/renderer.hpp"
+
+#include "hatch/vk/buffer.hpp"
+#include "hatch/vk/image.hpp"
+#include "hatch/vk/one_shot.hpp"
+#include "hatch/vk/transfer.hpp"
+#include "render_pipeline.hpp"
+#include "render_uniforms.hpp"
+
+#include <array>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hatch {
+
+using namespace detail;
+
+namespace {
+
+struct GpuMesh {
+    vk::Buffer vertices;
+    vk::Buffer indices;
+    uint32_t indexCount = 0;
+};
+
+/// The box-filtered twin of a TAM: each mip is the 2×2 average of the mip above, from the
+/// finest level down (what an ordinary mipmapped texture of the finest level would hold).
+std::vector<uint8_t> boxFilteredMips(const TamTexture& tam) {
+    std::vector<uint8_t> out(tam.texels.begin(), tam.texels.end());
+    size_t offset = 0;
+    for (uint32_t m = 0; m + 1 < tam.mipLevels; ++m) {
+        const uint32_t size = tam.size >> m;
+        const uint32_t half = size / 2;
+        const size_t next = offset + size_t(size) * size * tam.layers;
+        for (uint32_t t = 0; t < tam.layers; ++t) {
+            const uint8_t* src = out.data() + offset + size_t(size) * size * t;
+            uint8_t* dst = out.data() + next + size_t(half) * half * t;
+            for (uint32_t y = 0; y < half; ++y)
+                for (uint32_t x = 0; x < half; ++x) {
+                    const uint32_t sum = src[2 * y * size + 2 * x] + src[2 * y * size + 2 * x + 1] +
+                                         src[(2 * y + 1) * size + 2 * x] +
+                                         src[(2 * y + 1) * size + 2 * x + 1];
+                    dst[y * half + x] = uint8_t((sum + 2) / 4);
+                }
+        }
+        offset = next;
+    }
+    return out;
+}
+
+} // namespace
+
+struct Renderer::Impl {
+    std::unique_ptr<vk::Dispatch> fn;
+    vk::DeviceRef device;
+    vk::MemoryContext memory;
+    VkQueue queue = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0;
+    RendererDesc desc;
+    VkDeviceSize uniformStride = 0;
+
+    vk::Unique<VkDescriptorSetLayout> setLayout;
+    vk::Unique<VkPipelineLayout> layout;
+    vk::Unique<VkPipeline> pipeline;
+    vk::Unique<VkSampler> sampler;
+    vk::Unique<VkDescriptorPool> pool;
+    std::vector<VkDescriptorSet> sets; // one per frame slot
+    vk::Buffer uniforms;               // framesInFlight slots
+    vk::Image tam, boxTam;
+    uint32_t toneCount = 0;
+    std::vector<GpuMesh> meshes;
+
+    Result<void> submitOnce(const std::function<void(VkCommandBuffer)>& record) {
+        auto oneShot = vk::OneShot::create(device, queue, queueFamily);
+        if (!oneShot)
+            return oneShot.error();
+        auto cmd = oneShot->begin();
+        if (!cmd)
+            return cmd.error();
+        record(*cmd);
+        return oneShot->submitAndWait();
+    }
+
+    void writeDescriptors() {
+        for (uint32_t i = 0; i < sets.size(); ++i) {
+            VkDescriptorBufferInfo ubo{uniforms.get(), uniformStride * i, sizeof(FrameUniforms)};
+            VkDescriptorImageInfo images[2] = {
+                {sampler.get(), tam.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+                {sampler.get(), boxTam.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
+            std::array<VkWriteDescriptorSet, 3> writes{};
+            for (uint32_t b = 0; b < 3; ++b) {
+                writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+                writes[b].dstSet = sets[i];
+                writes[b].dstBinding = b;
+                writes[b].descriptorCount = 1;
+                writes[b].descriptorType = b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                  : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+                if (b == 0)
+                    writes[b].pBufferInfo = &ubo;
+                else
+                    writes[b].pImageInfo = &images[b - 1];
+            }
+            fn->vkUpdateDescriptorSets(device.device, uint32_t(writes.size()), writes.data(), 0,
+                                       nullptr);
+        }
+    }
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+Renderer::~Renderer() = default;
+
+Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDesc& desc) {
+    if (desc.framesInFlight < 1 || desc.framesInFlight > 16)
+        return makeError("framesInFlight must be 1..16");
+    auto dispatch = vk::loadDispatch(handles);
+    if (!dispatch)
+        return dispatch.error();
+    auto impl = std::make_unique<Impl>();
+    impl->fn = std::make_unique<vk::Dispatch>(*dispatch);
+    impl->device = {handles.device, impl->fn.get(), handles.allocator};
+    impl->memory.device = impl->device;
+    impl->fn->vkGetPhysicalDeviceMemoryProperties(handles.physicalDevice, &impl->memory.memory);
+    impl->queue = handles.queue;
+    impl->queueFamily = handles.queueFamily;
+    impl->desc = desc;
+    const vk::DeviceRef& d = impl->device;
+    VkPhysicalDeviceProperties props{};
+    impl->fn->vkGetPhysicalDeviceProperties(handles.physicalDevice, &props);
+    const VkDeviceSize align =
+        std::max<VkDeviceSize>(props.limits.minUniformBufferOffsetAlignment, 16);
+    impl->uniformStride = (sizeof(FrameUniforms) + align - 1) / align * align;
+
+    std::array<VkDescriptorSetLayoutBinding, 3> bindings{};
+    bindings[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    bindings[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+                   nullptr};
+    bindings[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+                   nullptr};
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = uint32_t(bindings.size());
+    setInfo.pBindings = bindings.data();
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    if (VkResult r = d.fn->vkCreateDescriptorSetLayout(d.device, &setInfo, d.allocator, &setLayout);
+        r != VK_SUCCESS)
+        return vk::vkError("vkCreateDescriptorSetLayout", r);
+    impl->setLayout = vk::Unique<VkDescriptorSetLayout>(d, setLayout);
+    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                             sizeof(float) * 20};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &push;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    if (VkResult r = d.fn->vkCreatePipelineLayout(d.device, &layoutInfo, d.allocator, &layout);
+        r != VK_SUCCESS)
+        return vk::vkError("vkCreatePipelineLayout", r);
+    impl->layout = vk::Unique<VkPipelineLayout>(d, layout);
+    auto pipeline = createHatchPipeline(d, layout, desc);
+    if (!pipeline)
+        return pipeline.error();
+    impl->pipeline = std::move(*pipeline);
+
+    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    samplerInfo.magFilter = VK_FILTER_LINEAR;
+    samplerInfo.minFilter = VK_FILTER_LINEAR;
+    samplerInfo.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR; // trilinear (hardware LOD)
+    samplerInfo.addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    samplerInfo.addressModeV = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    samplerInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    samplerInfo.maxLod = VK_LOD_CLAMP_NONE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    if (VkResult r = d.fn->vkCreateSampler(d.device, &samplerInfo, d.allocator, &sampler);
+        r != VK_SUCCESS)
+        return vk::vkError("vkCreateSampler", r);
+    impl->sampler = vk::Unique<VkSampler>(d, sampler);
+
+    auto uniforms = vk::Buffer::create(impl->memory, impl->uniformStride * desc.framesInFlight,
+                                       VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload);
+    if (!uniforms)
+        return uniforms.error();
+    impl->uniforms = std::move(*uniforms);
+
+    const std::array<VkDescriptorPoolSize, 2> sizes{{
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, desc.framesInFlight},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * desc.framesInFlight},
+    }};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = desc.framesInFlight;
+    poolInfo.poolSizeCount = uint32_t(sizes.size());
+    poolInfo.pPoolSizes = sizes.data();
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    if (VkResult r = d.fn->vkCreateDescriptorPool(d.device, &poolInfo, d.allocator, &pool);
+        r != VK_SUCCESS)
+        return vk::vkError("vkCreateDescriptorPool", r);
+    impl->pool = vk::Unique<VkDescriptorPool>(d, pool);
+    std::vector<VkDescriptorSetLayout> layouts(desc.framesInFlight, setLayout);
+    impl->sets.resize(desc.framesInFlight);
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = pool;
+    alloc.descriptorSetCount = desc.framesInFlight;
+    alloc.pSetLayouts = layouts.data();
+    if (VkResult r = d.fn->vkAllocateDescriptorSets(d.device, &alloc, impl->sets.data());
+        r != VK_SUCCESS)
+        return vk::vkError("vkAllocateDescriptorSets", r);
+    return Renderer(std::move(impl));
+}
+
+Result<MeshId> Renderer::uploadMesh(const MeshData& mesh) {
+    if (std::string problem = validateMesh(mesh); !problem.empty())
+        return makeError("mesh: " + problem);
+    Impl& m = *impl_;
+    GpuMesh gpu;
+    const auto vertexBytes =
+        std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(mesh.vertices.data()),
+                                 mesh.vertices.size() * sizeof(Vertex));
+    const auto indexBytes =
+        std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(mesh.indices.data()),
+                                 mesh.indices.size() * sizeof(uint32_t));
+    auto vStage = vk::makeStagingBuffer(m.memory, vertexBytes);
+    auto iStage = vk::makeStagingBuffer(m.memory, indexBytes);
+    auto vertices =
+        vk::Buffer::create(m.memory, vertexBytes.size(),
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           vk::MemoryUse::Device);
+    auto indices = vk::Buffer::create(
+        m.memory, indexBytes.size(),
+        VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Device);
+    for (const Error* e :
+         {vStage ? nullptr : &vStage.error(), iStage ? nullptr : &iStage.error(),
+          vertices ? nullptr : &vertices.error(), indices ? nullptr : &indices.error()})
+        if (e)
+            return *e;
+    auto r = m.submitOnce([&](VkCommandBuffer cmd) {
+        VkBufferCopy v{0, 0, vertexBytes.size()}, i{0, 0, indexBytes.size()};
+        m.fn->vkCmdCopyBuffer(cmd, vStage->get(), vertices->get(), 1, &v);
+        m.fn->vkCmdCopyBuffer(cmd, iStage->get(), indices->get(), 1, &i);
+        VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT;
+        barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.memoryBarrierCount = 1;
+        dep.pMemoryBarriers = &barrier;
+        m.fn->vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    if (!r)
+        return r.error();
+    gpu.vertices = std::move(*vertices);
+    gpu.indices = std::move(*indices);
+    gpu.indexCount = uint32_t(mesh.indices.size());
+    m.meshes.push_back(std::move(gpu));
+    return MeshId(m.meshes.size() - 1);
+}
+
+Result<void> Renderer::setTam(const TamTexture& tam) {
+    Impl& m = *impl_;
+    vk::ImageDesc desc;
+    desc.format = VK_FORMAT_R8_UNORM;
+    desc.width = desc.height = tam.size;
+    desc.mipLevels = tam.mipLevels;
+    desc.layers = tam.layers;
+    uint32_t fullChain = 1;
+    for (uint32_t s = tam.size; s > 1; s >>= 1)
+        ++fullChain;
+    if (tam.size == 0 || (tam.size & (tam.size - 1)) != 0 || tam.layers == 0 ||
+        tam.mipLevels != fullChain)
+        return makeError("TAM texture must be a power-of-two square with a full mip chain");
+    if (tam.texels.size() != vk::packedSize(desc, 1))
+        return makeError("TAM texture holds " + std::to_string(tam.texels.size()) +
+                         " bytes, expected " + std::to_string(vk::packedSize(desc, 1)));
+    const std::vector<uint8_t> box = boxFilteredMips(tam);
+    auto image = vk::Image::create(m.memory, desc);
+    auto boxImage = vk::Image::create(m.memory, desc);
+    auto stage = vk::makeStagingBuffer(m.memory, tam.texels);
+    auto boxStage = vk::makeStagingBuffer(m.memory, box);
+    for (const Error* e :
+         {image ? nullptr : &image.error(), boxImage ? nullptr : &boxImage.error(),
+          stage ? nullptr : &stage.error(), boxStage ? nullptr : &boxStage.error()})
+        if (e)
+            return *e;
+    const auto regions = vk::packedRegions(desc, 1);
+    auto r = m.submitOnce([&](VkCommandBuffer cmd) {
+        for (auto [img, buf] : {std::pair{&*image, &*stage}, std::pair{&*boxImage, &*boxStage}})
+            vk::recordImageUpload(*m.fn, cmd, buf->get(), *img, regions, VK_IMAGE_LAYOUT_UNDEFINED,
+                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
+    if (!r)
+        return r.error();
+    m.tam = std::move(*image);
+    m.boxTam = std::move(*boxImage);
+    m.toneCount = tam.layers;
+    m.writeDescriptors();
+    return {};
+}
+
+Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
+                            const FrameParams& frame, std::span<const DrawItem> items) {
+    Impl& m = *impl_;
+    if (m.toneCount == 0)
+        return makeError("draw: no TAM bound (call setTam first)");
+    if (target.color == VK_NULL_HANDLE || target.depth == VK_NULL_HANDLE ||
+        target.extent.width == 0 || target.extent.height == 0)
+        return makeError("draw: the render target needs colour and depth views and an extent");
+    for (const DrawItem& item : items)
+        if (item.mesh >= m.meshes.size())
+            return makeError("draw: unknown mesh id " + std::to_string(item.mesh));
+    auto uniforms = packFrame(frame, m.toneCount);
+    if (!uniforms)
+        return uniforms.error();
+    const uint32_t slot = frame.frameIndex % m.desc.framesInFlight;
+    std::memcpy(static_cast<uint8_t*>(m.uniforms.mapped()) + m.uniformStride * slot, &*uniforms,
+                sizeof(FrameUniforms));
+    m.uniforms.flush();
+
+    const vk::Dispatch& fn = *m.fn;
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = target.color;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = target.clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    std::memcpy(color.clearValue.color.float32, target.clearColor, sizeof target.clearColor);
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = target.depth;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = target.clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, target.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    fn.vkCmdBeginRendering(cmd, &rendering);
+    const VkViewport viewport{0, 0, float(target.extent.width), float(target.extent.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, target.extent};
+    fn.vkCmdSetViewport(cmd, 0, 1, &viewport);
+    fn.vkCmdSetScissor(cmd, 0, 1, &scissor);
+    fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.pipeline.get());
+    fn.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.layout.get(), 0, 1,
+                               &m.sets[slot], 0, nullptr);
+    for (const DrawItem& item : items) {
+        float push[20];
+        std::memcpy(push, item.model, sizeof item.model);
+        std::memcpy(push + 16, item.objectColor, sizeof item.objectColor);
+        fn.vkCmdPushConstants(cmd, m.layout.get(),
+                              VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                              sizeof push, push);
+        const GpuMesh& mesh = m.meshes[item.mesh];
+        const VkBuffer vb = mesh.vertices.get();
+        const VkDeviceSize offset = 0;
+        fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+        fn.vkCmdBindIndexBuffer(cmd, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
+        fn.vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+    }
+    fn.vkCmdEndRendering(cmd);
+    return {};
+}
+
+} // namespace hatch

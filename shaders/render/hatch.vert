@@ -1,0 +1,26 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "render_common.glsl"
+
+layout(location = 0) in vec3 inPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+
+layout(location = 0) out vec3 outWorld;
+layout(location = 1) out vec3 outNormal;
+layout(location = 2) out vec2 outUv;
+layout(location = 3) out vec4 outVertexLookup; // per-vertex mode: lookup value, light colour
+
+void main() {
+    vec4 world = draw.model * vec4(inPosition, 1.0);
+    outWorld = world.xyz;
+    outNormal = normalize(mat3(transpose(inverse(draw.model))) * inNormal);
+    outUv = inUv;
+    outVertexLookup = vec4(0.0);
+    if (frame.modes.z == TONE_PER_VERTEX) {
+        vec3 lightColor;
+        float v = hatchLookup(outWorld, outNormal, draw.objectColor.rgb, lightColor);
+        outVertexLookup = vec4(v, lightColor);
+    }
+    gl_Position = frame.projection * frame.view * world;
+}
