@@ -1,0 +1,101 @@
+// hatch-render: renders a mesh hatched with a Tonal Art Map, headless, to PNG (and, for an
+// animation, numbered PNGs and a GIF). Every input is checked before the device work; files
+// are written only after every frame has rendered.
+#include "output_plan.hpp"
+#include "render_options.hpp"
+#include "render_session.hpp"
+#include "tam_source.hpp"
+
+#include "hatch/version.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <numeric>
+#include <string>
+#include <string_view>
+#include <vector>
+
+using namespace hatch;
+using namespace hatch::render_cli;
+
+namespace {
+
+int fail(const RenderFailure& failure) {
+    std::string message = failure.message;
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    std::fprintf(stderr, "hatch-render: error: %s\n", message.c_str());
+    return failure.exitCode;
+}
+
+void printSummary(const RenderedFrames& frames, const RenderOptions& options,
+                  const std::vector<std::string>& written) {
+    std::printf("device: %s\n", frames.device.c_str());
+    std::string source = options.tamPath;
+    if (frames.bakeSeconds) {
+        char baked[64];
+        std::snprintf(baked, sizeof baked, "baked in %.3f s", *frames.bakeSeconds);
+        source = baked;
+    }
+    std::printf("tam: %s (%u tones, %u px, %u levels)\n", source.c_str(), frames.toneCount,
+                frames.finestSize, frames.levelCount);
+    const std::vector<double>& seconds = frames.frameSeconds;
+    const double total = std::accumulate(seconds.begin(), seconds.end(), 0.0);
+    const double fastest = *std::min_element(seconds.begin(), seconds.end());
+    std::printf("frame time: %.2f ms (mean of %zu frame%s at %ux%u, fastest %.2f ms)\n",
+                1000.0 * total / double(seconds.size()), seconds.size(),
+                seconds.size() == 1 ? "" : "s", options.width, options.height, 1000.0 * fastest);
+    for (const std::string& path : written)
+        std::printf("wrote %s\n", path.c_str());
+}
+
+int renderAndWrite(const RenderOptions& options) {
+    auto tam = prepareTam(options);
+    if (auto* failure = std::get_if<RenderFailure>(&tam))
+        return fail(*failure);
+    auto plan = planOutputs(options);
+    if (auto* failure = std::get_if<RenderFailure>(&plan))
+        return fail(*failure);
+
+    auto rendered = renderFrames(options, std::move(std::get<TamInput>(tam)));
+    if (auto* failure = std::get_if<RenderFailure>(&rendered))
+        return fail(*failure);
+    const RenderedFrames& frames = std::get<RenderedFrames>(rendered);
+
+    auto written =
+        writeOutputs(std::get<OutputPlan>(plan), frames.images, options.animation.framesPerSecond);
+    if (auto* failure = std::get_if<RenderFailure>(&written))
+        return fail(*failure);
+    printSummary(frames, options, std::get<std::vector<std::string>>(written));
+    return std::fflush(stdout) == 0 ? kExitOk : kExitRuntimeError;
+}
+
+int run(const std::vector<std::string_view>& args) {
+    auto parsed = parseCommandLine(args);
+    if (auto* failure = std::get_if<RenderFailure>(&parsed))
+        return fail(*failure);
+    const ParsedCommandLine& commandLine = std::get<ParsedCommandLine>(parsed);
+    switch (commandLine.command) {
+    case RenderCommand::Help:
+        std::fputs(usageText().c_str(), stdout);
+        return kExitOk;
+    case RenderCommand::Version:
+        std::printf("hatch-render %s\n", versionString());
+        return kExitOk;
+    case RenderCommand::Render:
+        break;
+    }
+    return renderAndWrite(commandLine.options);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(std::vector<std::string_view>(argv + 1, argv + argc));
+    } catch (const std::exception& e) {
+        return fail(runtimeError(std::string("internal error: ") + e.what()));
+    } catch (...) {
+        return fail(runtimeError("internal error"));
+    }
+}

@@ -1,0 +1,131 @@
+// parseCommandLine: flags to RenderOptions. The arguments are split into (name, value) pairs
+// first, then applied in order; the checks that involve several flags come last.
+#include "render_flags.hpp"
+#include "render_options.hpp"
+
+#include "hatch/bake/spec_text.hpp"
+
+#include <optional>
+
+namespace hatch::render_cli {
+
+namespace {
+
+/// All frames are kept in memory until every one has rendered (nothing is written on error).
+constexpr uint64_t kMaxFrameBytes = uint64_t(1) << 30;
+
+struct FlagValue {
+    std::string name;  ///< without "--"
+    std::string value; ///< empty for a switch
+};
+
+bool isSpecKey(std::string_view name) {
+    for (const bake::SpecField& field : bake::specFields())
+        if (field.key == name)
+            return true;
+    return false;
+}
+
+/// nullopt: not a flag of hatch-render; true: takes a value; false: a switch.
+std::optional<bool> takesValue(std::string_view name) {
+    if (isSpecKey(name))
+        return true;
+    if (const RenderFlag* flag = findFlag(name))
+        return !flag->valueHint.empty();
+    return std::nullopt;
+}
+
+/// Splits the arguments into flags. Stops early (and returns just that flag) at --help or
+/// --version, so those work even after a mistake later on the line.
+std::variant<std::vector<FlagValue>, RenderFailure>
+splitFlags(std::span<const std::string_view> args) {
+    std::vector<FlagValue> flags;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string_view arg = args[i];
+        if (arg.size() < 3 || !arg.starts_with("--"))
+            return badInput("unexpected argument " + inQuotes(arg) + " (flags start with --)");
+        const size_t equals = arg.find('=');
+        const std::string name(
+            arg.substr(2, equals == std::string_view::npos ? arg.npos : equals - 2));
+        const std::optional<bool> needsValue = takesValue(name);
+        if (!needsValue)
+            return badInput("unknown flag " + inQuotes("--" + name) + " (see --help)");
+        if (!*needsValue) {
+            if (equals != std::string_view::npos)
+                return badInput("--" + name + " takes no value");
+            if (name == "help" || name == "version")
+                return std::vector<FlagValue>{{name, {}}};
+            flags.push_back({name, {}});
+            continue;
+        }
+        if (equals != std::string_view::npos) {
+            flags.push_back({name, std::string(arg.substr(equals + 1))});
+            continue;
+        }
+        if (i + 1 >= args.size() || args[i + 1].starts_with("--"))
+            return badInput("missing value for --" + name);
+        flags.push_back({name, std::string(args[++i])});
+    }
+    return flags;
+}
+
+std::optional<RenderFailure> applyFlag(const FlagValue& flag, RenderOptions& options) {
+    if (isSpecKey(flag.name)) {
+        if (auto set = bake::setSpecField(options.spec, flag.name, flag.value); !set)
+            return badInput("--" + set.error().message);
+        options.specFlagsGiven = true;
+        return std::nullopt;
+    }
+    const RenderFlag* renderFlag = findFlag(flag.name);
+    if (auto applied = renderFlag->apply(flag.value, options); !applied)
+        return badInput("--" + flag.name + " " + inQuotes(flag.value) + ": " +
+                        applied.error().message);
+    return std::nullopt;
+}
+
+/// The checks that involve more than one flag.
+std::optional<RenderFailure> checkCombination(RenderOptions& options) {
+    if (!options.tamPath.empty() && options.specFlagsGiven)
+        return badInput("TAM spec flags cannot be combined with --tam (the file holds its TAM)");
+    if (options.tamPath.empty())
+        if (const std::string problem = bake::validate(options.spec); !problem.empty())
+            return badInput(problem);
+    const uint64_t bytes = uint64_t(options.width) * options.height * 3 * options.animation.frames;
+    if (bytes > kMaxFrameBytes)
+        return badInput(std::to_string(options.animation.frames) + " frames of " +
+                        std::to_string(options.width) + "x" + std::to_string(options.height) +
+                        " need more than " + std::to_string(kMaxFrameBytes >> 20) +
+                        " MiB; render fewer or smaller frames");
+    if (options.lights.empty())
+        options.lights.push_back(defaultLight());
+    if (!options.tilingGiven)
+        options.shading.tiling = defaultTiling(options.mesh);
+    return std::nullopt;
+}
+
+} // namespace
+
+std::variant<ParsedCommandLine, RenderFailure>
+parseCommandLine(std::span<const std::string_view> args) {
+    auto split = splitFlags(args);
+    if (auto* failure = std::get_if<RenderFailure>(&split))
+        return *failure;
+    const auto& flags = std::get<std::vector<FlagValue>>(split);
+
+    ParsedCommandLine parsed;
+    if (flags.size() == 1 && flags[0].name == "help")
+        parsed.command = RenderCommand::Help;
+    else if (flags.size() == 1 && flags[0].name == "version")
+        parsed.command = RenderCommand::Version;
+    if (parsed.command != RenderCommand::Render)
+        return parsed;
+
+    for (const FlagValue& flag : flags)
+        if (auto failure = applyFlag(flag, parsed.options))
+            return *failure;
+    if (auto failure = checkCombination(parsed.options))
+        return *failure;
+    return parsed;
+}
+
+} // namespace hatch::render_cli

@@ -1,0 +1,94 @@
+// The camera and animation flags.
+#include "render_flags.hpp"
+#include "value_parse.hpp"
+
+namespace hatch::render_cli {
+
+namespace {
+
+constexpr uint32_t kMaxFrames = 1000;
+constexpr uint32_t kMaxFramesPerSecond = 50;
+/// Beyond the far plane of cameraAt() (50) the mesh (radius about 1) disappears.
+const NumberRange kDistance{0.1f, 45.0f, true};
+const NumberRange kElevation{-89.0f, 89.0f};
+
+ApplyFlag cameraNumber(float OrbitCamera::*field, NumberRange range) {
+    return [field, range](std::string_view value, RenderOptions& options) -> Result<void> {
+        auto number = parseNumber(value, range);
+        if (!number)
+            return number.error();
+        options.camera.*field = *number;
+        return {};
+    };
+}
+
+ApplyFlag animationAngle(float Animation::*field) {
+    return [field](std::string_view value, RenderOptions& options) -> Result<void> {
+        auto degrees = parseNumber(value);
+        if (!degrees)
+            return degrees.error();
+        options.animation.*field = *degrees;
+        return {};
+    };
+}
+
+Result<void> setFrames(std::string_view value, RenderOptions& options) {
+    auto frames = parseCount(value, 1, kMaxFrames);
+    if (!frames)
+        return frames.error();
+    options.animation.frames = *frames;
+    options.animation.numbered = true;
+    return {};
+}
+
+Result<void> setZoom(std::string_view value, RenderOptions& options) {
+    auto distances = parseNumbers(value, 2, kDistance);
+    if (!distances)
+        return distances.error();
+    options.animation.zoom = std::array<float, 2>{(*distances)[0], (*distances)[1]};
+    return {};
+}
+
+Result<void> setFramesPerSecond(std::string_view value, RenderOptions& options) {
+    auto fps = parseCount(value, 1, kMaxFramesPerSecond);
+    if (!fps)
+        return fps.error();
+    options.animation.framesPerSecond = *fps;
+    return {};
+}
+
+} // namespace
+
+std::vector<RenderFlag> cameraFlags() {
+    return {
+        {"camera-distance", "D",
+         "distance from the camera to the origin, which it looks at (0.1..45, default: 3)",
+         cameraNumber(&OrbitCamera::distance, kDistance)},
+        {"camera-azimuth", "DEG",
+         "camera direction about +Y in degrees; 0 = on +Z, 90 = on +X (default: 0)",
+         cameraNumber(&OrbitCamera::azimuthDegrees, {})},
+        {"camera-elevation", "DEG",
+         "camera height above the XZ plane in degrees (-89..89, default: 20)",
+         cameraNumber(&OrbitCamera::elevationDegrees, kElevation)},
+        {"frames", "N",
+         "render N frames (1.." + std::to_string(kMaxFrames) +
+             ") as FILE_0000.png ...; more than one also makes FILE.gif",
+         setFrames},
+        {"orbit", "DEG",
+         "turn the camera azimuth by DEG over the frames: frame i at DEG*i/N, so 360 loops "
+         "seamlessly (default: 0)",
+         animationAngle(&Animation::orbitDegrees)},
+        {"zoom", "A,B",
+         "camera distance from A at the first frame to B at the last, linearly (replaces "
+         "--camera-distance)",
+         setZoom},
+        {"light-orbit", "DEG",
+         "rotate every light about +Y by DEG over the frames: frame i by DEG*i/N (default: 0)",
+         animationAngle(&Animation::lightOrbitDegrees)},
+        {"fps", "N",
+         "frame rate of the GIF (1.." + std::to_string(kMaxFramesPerSecond) + ", default: 10)",
+         setFramesPerSecond},
+    };
+}
+
+} // namespace hatch::render_cli

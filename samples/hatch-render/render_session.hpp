@@ -1,0 +1,38 @@
+// renderFrames: the device work of one run. Creates the Vulkan context, bakes the TAM when
+// there is no --tam, renders every frame into memory and, with --validation, fails on any
+// validation message. Writes nothing.
+#pragma once
+
+#include "render_failure.hpp"
+#include "render_options.hpp"
+#include "tam_source.hpp"
+
+#include "hatch/bake/contact_sheet.hpp"
+#include "hatch/device.hpp"
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace hatch::render_cli {
+
+struct RenderedFrames {
+    std::vector<bake::Image8> images; ///< RGB, one per frame
+    std::vector<double> frameSeconds; ///< per frame: record, submit, wait and read back
+    std::string device;
+    std::optional<double> bakeSeconds; ///< set when the TAM was baked here
+    uint32_t toneCount = 0;            ///< of the TAM
+    uint32_t finestSize = 0;
+    uint32_t levelCount = 0;
+};
+
+std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& options,
+                                                         TamInput tam);
+
+/// Creates the renderer and an offscreen target on `device`, uploads the mesh and `tam`, and
+/// renders every frame of options.animation into `frames`.
+std::optional<RenderFailure> drawFrames(const DeviceHandles& device, const RenderOptions& options,
+                                        const bake::Tam& tam, RenderedFrames& frames);
+
+} // namespace hatch::render_cli

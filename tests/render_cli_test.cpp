@@ -1,0 +1,412 @@
+// hatch-render end to end: runs the built binary and checks its exit codes, stdout/stderr and
+// the files it writes. A render writes a PNG (and, with --frames, numbered PNGs and a GIF);
+// bad input fails with exit code 2, one error line and no output files.
+#include "hatch/bake/atomic_file.hpp"
+#include "hatch/bake/baker.hpp"
+#include "hatch/bake/ktx2.hpp"
+#include "hatch/bake/stroke_profile.hpp"
+
+#include "test_paths.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+using namespace hatch::bake;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The binary is built by the hatch-render target of the same build tree.
+const std::string kRenderBinary = HATCH_BINARY_DIR "/samples/hatch-render/hatch-render";
+
+struct RunResult {
+    int exitCode = -1; ///< 128 + signal when killed
+    std::string out;
+    std::string err;
+};
+
+/// Reads both pipes to their end without letting either fill up.
+void drain(int outFd, int errFd, RunResult& result) {
+    pollfd fds[2] = {{outFd, POLLIN, 0}, {errFd, POLLIN, 0}};
+    std::string* sinks[2] = {&result.out, &result.err};
+    int open = 2;
+    while (open > 0) {
+        if (::poll(fds, 2, -1) < 0)
+            break;
+        for (int i = 0; i < 2; ++i) {
+            if (fds[i].fd < 0 || fds[i].revents == 0)
+                continue;
+            char buffer[4096];
+            const ssize_t n = ::read(fds[i].fd, buffer, sizeof buffer);
+            if (n > 0) {
+                sinks[i]->append(buffer, size_t(n));
+            } else {
+                ::close(fds[i].fd);
+                fds[i].fd = -1;
+                --open;
+            }
+        }
+    }
+}
+
+/// Runs hatch-render with `args`, in the test's environment (VK_ICD_FILENAMES from ctest).
+RunResult runHatchRender(const std::vector<std::string>& args) {
+    RunResult result;
+    int outPipe[2];
+    int errPipe[2];
+    if (::pipe2(outPipe, O_CLOEXEC) != 0 || ::pipe2(errPipe, O_CLOEXEC) != 0) {
+        ADD_FAILURE() << "pipe2 failed";
+        return result;
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, outPipe[1], STDOUT_FILENO);
+    posix_spawn_file_actions_adddup2(&actions, errPipe[1], STDERR_FILENO);
+
+    std::vector<std::string> storage = {kRenderBinary};
+    storage.insert(storage.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& arg : storage)
+        argv.push_back(arg.data());
+    argv.push_back(nullptr);
+
+    pid_t pid = 0;
+    const int spawned =
+        posix_spawn(&pid, kRenderBinary.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(outPipe[1]);
+    ::close(errPipe[1]);
+    if (spawned != 0) {
+        ::close(outPipe[0]);
+        ::close(errPipe[0]);
+        ADD_FAILURE() << "cannot start " << kRenderBinary;
+        return result;
+    }
+    drain(outPipe[0], errPipe[0], result);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return result;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> result;
+    size_t start = 0;
+    while (start < text.size()) {
+        size_t end = text.find('\n', start);
+        if (end == std::string::npos)
+            end = text.size();
+        result.push_back(text.substr(start, end - start));
+        start = end + 1;
+    }
+    return result;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+std::set<std::string> entriesOf(const std::string& dir) {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir))
+        names.insert(entry.path().filename().string());
+    return names;
+}
+
+std::vector<uint8_t> fileBytes(const std::string& path) {
+    auto bytes = readFile(path);
+    EXPECT_TRUE(bytes.ok()) << bytes.error().message;
+    return bytes.ok() ? *bytes : std::vector<uint8_t>{};
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+uint32_t bigEndian32(const std::vector<uint8_t>& bytes, size_t at) {
+    return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 |
+           uint32_t(bytes[at + 2]) << 8 | uint32_t(bytes[at + 3]);
+}
+
+uint32_t littleEndian16(const std::vector<uint8_t>& bytes, size_t at) {
+    return uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8;
+}
+
+constexpr uint32_t kWidth = 160;
+constexpr uint32_t kHeight = 120;
+
+/// A PNG of kWidth x kHeight RGB (its signature and IHDR chunk), of a plausible size.
+void expectRgbPng(const std::string& path) {
+    const std::vector<uint8_t> png = fileBytes(path);
+    ASSERT_GT(png.size(), 1000u) << path; // a hatched mesh, not an empty page
+    const std::vector<uint8_t> signature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    EXPECT_TRUE(std::equal(signature.begin(), signature.end(), png.begin())) << path;
+    EXPECT_EQ(std::string(png.begin() + 12, png.begin() + 16), "IHDR") << path;
+    EXPECT_EQ(bigEndian32(png, 16), kWidth) << path;
+    EXPECT_EQ(bigEndian32(png, 20), kHeight) << path;
+    EXPECT_EQ(png[24], 8) << path; // bit depth
+    EXPECT_EQ(png[25], 2) << path; // colour type RGB
+}
+
+/// The image decoded as ink (the library's stroke-image reader: dark = ink) has some ink
+/// and mostly white paper around the mesh.
+void expectInkOnPaper(const std::string& path) {
+    auto image = loadStrokeProfile(path);
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    EXPECT_EQ(image->width, kWidth);
+    EXPECT_EQ(image->height, kHeight);
+    const double ink = std::accumulate(image->darkness.begin(), image->darkness.end(), 0.0) /
+                       255.0 / double(image->darkness.size());
+    EXPECT_GT(ink, 0.01) << path;
+    EXPECT_LT(ink, 0.6) << path;
+}
+
+/// A tiny TAM bake, as flags: quick on lavapipe.
+const std::vector<std::string> kTinySpecFlags = {"--tone-count",      "4",  "--candidates",  "16",
+                                                 "--candidates-dark", "16", "--finest-size", "64",
+                                                 "--level-count",     "2"};
+
+std::vector<std::string> smallRender(std::vector<std::string> args) {
+    std::vector<std::string> all = {"--width", std::to_string(kWidth), "--height",
+                                    std::to_string(kHeight)};
+    all.insert(all.end(), args.begin(), args.end());
+    return all;
+}
+
+std::vector<std::string> withTinySpec(std::vector<std::string> args) {
+    args.insert(args.end(), kTinySpecFlags.begin(), kTinySpecFlags.end());
+    return smallRender(args);
+}
+
+class RenderCli : public testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(fs::exists(kRenderBinary))
+            << kRenderBinary << " does not exist: build the hatch-render target first";
+    }
+};
+
+TEST_F(RenderCli, HelpListsEveryFlag) {
+    const RunResult run = runHatchRender({"--help"});
+    EXPECT_EQ(run.exitCode, 0);
+    EXPECT_EQ(run.err, "");
+    for (const char* flag : {"--mesh sphere|torus|plane|knot",
+                             "--tam FILE.ktx2",
+                             "--width N",
+                             "--height N",
+                             "--camera-distance D",
+                             "--camera-azimuth DEG",
+                             "--camera-elevation DEG",
+                             "--light dir:X,Y,Z",
+                             "--light point:X,Y,Z",
+                             "--ambient F",
+                             "--ambient-color R,G,B",
+                             "--diffuse F",
+                             "--specular F",
+                             "--spec-index F",
+                             "--lookup diffuse|specular|both",
+                             "--combine max|sum",
+                             "--tone vertex|fragment|filtered",
+                             "--object-color R,G,B",
+                             "--object-color-in-lookup",
+                             "--show-object-color",
+                             "--show-light-colors",
+                             "--phong",
+                             "--ink R,G,B",
+                             "--paper R,G,B",
+                             "--tiling F",
+                             "--lod-bias F",
+                             "--box-level F",
+                             "--device",
+                             "--validation",
+                             "--out FILE.png",
+                             "--frames N",
+                             "--orbit DEG",
+                             "--zoom A,B",
+                             "--light-orbit DEG",
+                             "--fps N",
+                             "--style",
+                             "--tone-count N",
+                             "--seed N",
+                             "--candidates N",
+                             "--help"})
+        EXPECT_TRUE(contains(run.out, flag)) << flag;
+}
+
+TEST_F(RenderCli, SmallRenderWritesOnePng) {
+    const std::string dir = hatch::test::scratchDir("render_cli_small");
+    const std::string png = dir + "/out/r.png"; // out/ does not exist yet
+    const RunResult run = runHatchRender(withTinySpec({"--validation", "--out", png}));
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_EQ(run.err, ""); // no validation message, no progress noise
+    EXPECT_TRUE(contains(run.out, "\nframe time: ")) << run.out;
+    EXPECT_TRUE(contains(run.out, "wrote " + png + "\n")) << run.out;
+    EXPECT_EQ(entriesOf(dir + "/out"), std::set<std::string>{"r.png"});
+    expectRgbPng(png);
+    expectInkOnPaper(png);
+}
+
+TEST_F(RenderCli, FramesWriteNumberedPngsAndAGif) {
+    const std::string dir = hatch::test::scratchDir("render_cli_frames");
+    const RunResult run = runHatchRender(withTinySpec(
+        {"--frames", "3", "--orbit", "120", "--light-orbit", "30", "--out", dir + "/a.png"}));
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const std::set<std::string> expected = {"a_0000.png", "a_0001.png", "a_0002.png", "a.gif"};
+    EXPECT_EQ(entriesOf(dir), expected);
+    for (const std::string& name : expected)
+        EXPECT_TRUE(contains(run.out, "wrote " + dir + "/" + name + "\n")) << name;
+    for (const char* name : {"/a_0000.png", "/a_0001.png", "/a_0002.png"})
+        expectRgbPng(dir + name);
+    // The camera orbits: every frame differs.
+    EXPECT_NE(fileBytes(dir + "/a_0000.png"), fileBytes(dir + "/a_0001.png"));
+    EXPECT_NE(fileBytes(dir + "/a_0001.png"), fileBytes(dir + "/a_0002.png"));
+
+    const std::vector<uint8_t> gif = fileBytes(dir + "/a.gif");
+    ASSERT_GT(gif.size(), 13u);
+    EXPECT_EQ(std::string(gif.begin(), gif.begin() + 6), "GIF89a");
+    EXPECT_EQ(littleEndian16(gif, 6), kWidth);
+    EXPECT_EQ(littleEndian16(gif, 8), kHeight);
+    const std::string netscape = "NETSCAPE2.0"; // the looping extension of an animation
+    EXPECT_NE(std::search(gif.begin(), gif.end(), netscape.begin(), netscape.end()), gif.end());
+    expectInkOnPaper(dir + "/a.gif");
+}
+
+TEST_F(RenderCli, RendersATamFile) {
+    const std::string dir = hatch::test::scratchDir("render_cli_tam_file");
+    TamSpec spec;
+    spec.finestSize = 32;
+    spec.levelCount = 2;
+    spec.toneCount = 3;
+    spec.candidates = spec.candidatesDark = 16;
+    auto tam = bakeCpu(spec, builtinPenProfile());
+    ASSERT_TRUE(tam.ok()) << tam.error().message;
+    ASSERT_TRUE(writeKtx2(*tam, dir + "/tam.ktx2").ok());
+
+    // One explicit frame: numbered, and no GIF.
+    const RunResult run =
+        runHatchRender(smallRender({"--tam", dir + "/tam.ktx2", "--mesh", "sphere", "--frames", "1",
+                                    "--tone", "filtered", "--out", dir + "/out/s.png"}));
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(contains(run.out, "tam: " + dir + "/tam.ktx2 (3 tones, 32 px, 2 levels)"))
+        << run.out;
+    EXPECT_EQ(entriesOf(dir + "/out"), std::set<std::string>{"s_0000.png"});
+    expectRgbPng(dir + "/out/s_0000.png");
+}
+
+// --- bad input: exit 2, one error line, nothing written ---
+
+struct BadInputCase {
+    std::string name;
+    std::vector<std::string> args; ///< "@" at the start of an argument = the scratch folder
+    std::string messagePart;       ///< expected somewhere in the error line
+};
+
+void PrintTo(const BadInputCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+class RenderCliBadInput : public testing::TestWithParam<BadInputCase> {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(fs::exists(kRenderBinary))
+            << kRenderBinary << " does not exist: build the hatch-render target first";
+    }
+};
+
+/// Runs `c` in a fresh scratch folder and expects exit code 2, one error line that starts
+/// with the program's prefix and names the problem, nothing on stdout and no new files.
+void expectBadInput(const BadInputCase& c) {
+    SCOPED_TRACE(c.name);
+    const std::string dir = hatch::test::scratchDir("render_cli_bad_" + c.name);
+    fs::create_directory(dir + "/out");
+    writeText(dir + "/file", "a regular file\n");
+    writeText(dir + "/bad.ktx2", "this is text, not a KTX2 file\n");
+    fs::create_directory(dir + "/out.png"); // a directory where a file would go
+    const std::set<std::string> before = entriesOf(dir);
+
+    // The tiny spec keeps a run that wrongly gets as far as baking short; a --tam run takes
+    // no spec flags.
+    const bool usesTam = std::find(c.args.begin(), c.args.end(), "--tam") != c.args.end();
+    std::vector<std::string> args = usesTam ? smallRender({"--out", dir + "/out/r.png"})
+                                            : withTinySpec({"--out", dir + "/out/r.png"});
+    for (const std::string& arg : c.args)
+        args.push_back(arg.starts_with("@") ? dir + arg.substr(1) : arg);
+    const RunResult run = runHatchRender(args);
+
+    EXPECT_EQ(run.exitCode, 2);
+    const std::vector<std::string> errLines = lines(run.err);
+    ASSERT_EQ(errLines.size(), 1u) << run.err;
+    EXPECT_TRUE(errLines[0].starts_with("hatch-render: error: ")) << errLines[0];
+    EXPECT_TRUE(contains(errLines[0], c.messagePart)) << errLines[0];
+    EXPECT_EQ(run.out, "");
+    EXPECT_EQ(entriesOf(dir), before);
+    EXPECT_TRUE(entriesOf(dir + "/out").empty());
+}
+
+TEST_P(RenderCliBadInput, ExitsTwoWithOneErrorLineAndNoFiles) {
+    expectBadInput(GetParam());
+}
+
+// Range checks, in one test: each run costs a process start, not a test binary start too.
+TEST_F(RenderCli, OutOfRangeValuesAreBadInput) {
+    for (const BadInputCase& c : std::vector<BadInputCase>{
+             {"width_zero", {"--width", "0"}, "--width '0': expected an integer in 1..8192"},
+             {"negative_diffuse", {"--diffuse", "-1"}, "--diffuse '-1'"},
+             {"elevation_90", {"--camera-elevation", "90"}, "--camera-elevation '90'"},
+             {"frames_zero", {"--frames", "0"}, "--frames '0'"},
+             {"zoom_one_value", {"--zoom", "3"}, "--zoom '3'"},
+             {"zero_light_direction", {"--light", "dir:0,0,0"}, "zero"},
+             {"bad_point_range", {"--light", "point:0,2,0:1:5,2"}, "RANGE"},
+             {"tone_count_0", {"--tone-count", "0"}, "tone count 0"},
+         })
+        expectBadInput(c);
+}
+
+std::vector<std::string> nineLights() {
+    std::vector<std::string> args;
+    for (int i = 0; i < 9; ++i)
+        args.insert(args.end(), {"--light", "dir:0,-1,0"});
+    return args;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RenderCli, RenderCliBadInput,
+    testing::Values(BadInputCase{"unknown_flag", {"--bogus", "1"}, "unknown flag '--bogus'"},
+                    BadInputCase{"missing_value", {"--tiling"}, "missing value for --tiling"},
+                    BadInputCase{"not_a_number", {"--tiling", "lots"}, "--tiling 'lots'"},
+                    BadInputCase{"trailing_garbage", {"--width", "160px"}, "--width '160px'"},
+                    BadInputCase{"not_finite", {"--lod-bias", "nan"}, "--lod-bias 'nan'"},
+                    BadInputCase{"bad_choice", {"--tone", "smooth"}, "vertex|fragment|filtered"},
+                    BadInputCase{"bad_colour", {"--ink", "1,0"}, "--ink '1,0'"},
+                    BadInputCase{"nine_lights", nineLights(), "at most 8 lights"},
+                    BadInputCase{"bad_light_type", {"--light", "sun:0,1,0"}, "--light 'sun:0,1,0'"},
+                    BadInputCase{"bad_spec_value", {"--tone-count", "many"}, "tone-count"},
+                    BadInputCase{"bad_spec", {"--finest-size", "100"}, "power of two"},
+                    BadInputCase{"missing_tam", {"--tam", "@/none.ktx2"}, "none.ktx2"},
+                    BadInputCase{"malformed_tam", {"--tam", "@/bad.ktx2"}, "bad.ktx2"},
+                    BadInputCase{"tam_with_spec_flags",
+                                 {"--tam", "@/bad.ktx2", "--seed", "3"},
+                                 "cannot be combined with --tam"},
+                    BadInputCase{"out_not_png", {"--out", "@/out/r.jpg"}, ".png"},
+                    BadInputCase{
+                        "out_parent_is_file", {"--out", "@/file/r.png"}, "not a directory"},
+                    BadInputCase{"out_is_directory", {"--out", "@/out.png"}, "out.png"},
+                    BadInputCase{"stray_argument", {"extra"}, "unexpected argument 'extra'"}),
+    [](const testing::TestParamInfo<BadInputCase>& param) { return param.param.name; });
+
+} // namespace
