@@ -24,6 +24,20 @@ void main() {
     uint img = imageOffset[l];
     int major, first, count;
     hatchColumnRange(f, c, major, first, count);
+    if (c < f.overlap) { // shared by both ends of a stroke longer than the tile (rare)
+        for (int j = 0; j < count; ++j) {
+            int px, py;
+            hatchPixel(f, major, first + j, px, py);
+            int cov = hatchColumnCoverage(f, c, px, py);
+            if (cov == 0)
+                continue;
+            uint at = img + hatchWrapIndex(px, py, sizeLog);
+            uint word = pixels[at];
+            uint d = word >> 16;
+            pixels[at] = ((d + hatchInk(d, cov)) << 16) | (word & 0xffffu);
+        }
+        return;
+    }
     int da, dp;
     hatchRowSteps(f, da, dp);
     int px, py, a, q;
@@ -31,10 +45,6 @@ void main() {
     hatchStrokeCoords(f, px, py, a, q);
     for (int j = 0; j < count; ++j, a += da, q += dp) {
         int cov = hatchCoverageAt(f, a >> 12, q >> 12);
-        if (c < f.overlap) { // rare: the stroke's far end shares this column
-            hatchPixel(f, major, first + j, px, py);
-            cov = hatchColumnCoverage(f, c, px, py);
-        }
         if (cov == 0)
             continue;
         hatchPixel(f, major, first + j, px, py);

@@ -16,6 +16,46 @@ uint64_t laneSum(uint v) {
     return (uint64_t(hi) << 16) + uint64_t(lo);
 }
 
+// The ink of column c: the stroke coordinates step incrementally down the column (exactly
+// the values hatchCoverage computes directly).
+void column(Footprint f, int c, uint img, uint sizeLog, uint measure, int da, int dp,
+            inout uint score, inout uint added) {
+    int major, first, count;
+    hatchColumnRange(f, c, major, first, count);
+    int px, py, a, q;
+    hatchPixel(f, major, first, px, py);
+    hatchStrokeCoords(f, px, py, a, q);
+    for (int j = 0; j < count; ++j, a += da, q += dp) {
+        int cov = hatchCoverageAt(f, a >> 12, q >> 12);
+        if (cov == 0)
+            continue;
+        hatchPixel(f, major, first + j, px, py);
+        uint word = pixels[img + hatchWrapIndex(px, py, sizeLog)];
+        uint d = word >> 16;
+        added += hatchMeasureGain(measure, d, hatchInk(d, cov));
+        score += (word & 0xffffu) * uint(cov);
+    }
+}
+
+// A column shared by both ends of a stroke longer than the tile (rare, kept out of the hot
+// loop above).
+void overlapColumn(Footprint f, int c, uint img, uint sizeLog, uint measure, inout uint score,
+                   inout uint added) {
+    int major, first, count;
+    hatchColumnRange(f, c, major, first, count);
+    for (int j = 0; j < count; ++j) {
+        int px, py;
+        hatchPixel(f, major, first + j, px, py);
+        int cov = hatchColumnCoverage(f, c, px, py);
+        if (cov == 0)
+            continue;
+        uint word = pixels[img + hatchWrapIndex(px, py, sizeLog)];
+        uint d = word >> 16;
+        added += hatchMeasureGain(measure, d, hatchInk(d, cov));
+        score += (word & 0xffffu) * uint(cov);
+    }
+}
+
 void main() {
     uint cand = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID;
     if (state.done != 0u || cand >= params.candidateCount)
@@ -36,27 +76,11 @@ void main() {
         hatchRowSteps(f, da, dp);
         uint score = 0u; // this lane's columns: < 2^8 × 2^11 × 2^12 for any footprint
         uint added = 0u; // < 65535 × 2^15 px
-        for (int c = int(lane); c < f.mCount; c += int(lanes)) {
-            int major, first, count;
-            hatchColumnRange(f, c, major, first, count);
-            int px, py, a, q;
-            hatchPixel(f, major, first, px, py);
-            hatchStrokeCoords(f, px, py, a, q);
-            for (int j = 0; j < count; ++j, a += da, q += dp) {
-                int cov = hatchCoverageAt(f, a >> 12, q >> 12);
-                if (c < f.overlap) { // rare: the stroke's far end shares this column
-                    hatchPixel(f, major, first + j, px, py);
-                    cov = hatchColumnCoverage(f, c, px, py);
-                }
-                if (cov == 0)
-                    continue;
-                hatchPixel(f, major, first + j, px, py);
-                uint word = pixels[img + hatchWrapIndex(px, py, sizeLog)];
-                uint d = word >> 16;
-                added += hatchMeasureGain(p.measure, d, hatchInk(d, cov));
-                score += (word & 0xffffu) * uint(cov);
-            }
-        }
+        // Overlap columns (if any) first, then the rest: no branch in the hot loop.
+        for (int c = int(lane); c < f.overlap; c += int(lanes))
+            overlapColumn(f, c, img, sizeLog, p.measure, score, added);
+        for (int c = f.overlap + int(lane); c < f.mCount; c += int(lanes))
+            column(f, c, img, sizeLog, p.measure, da, dp, score, added);
         result.measureAdded[l] = laneSum(added);
         total += laneSum(score) << hatchLevelShift(p, sizeLog);
     }
