@@ -1,118 +1,35 @@
 // hatch-bake end to end: runs the built binary (HATCH_BAKE_EXE) and checks its exit codes,
 // stdout/stderr and the files it writes. Bad input must fail with exit code 2, one error line
 // and no output files; a good bake writes the four outputs, identically on the GPU and CPU.
-#include "hatch/bake/atomic_file.hpp"
 #include "hatch/bake/ktx2.hpp"
 #include "hatch/bake/spec_text.hpp"
 
+#include "process_runner.hpp"
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-extern char** environ;
 
 using namespace hatch::bake;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct RunResult {
-    int exitCode = -1; ///< 128 + signal when killed
-    std::string out;
-    std::string err;
-};
-
-/// Reads both pipes to their end without letting either fill up.
-void drain(int outFd, int errFd, RunResult& result) {
-    pollfd fds[2] = {{outFd, POLLIN, 0}, {errFd, POLLIN, 0}};
-    std::string* sinks[2] = {&result.out, &result.err};
-    int open = 2;
-    while (open > 0) {
-        if (::poll(fds, 2, -1) < 0)
-            break;
-        for (int i = 0; i < 2; ++i) {
-            if (fds[i].fd < 0 || fds[i].revents == 0)
-                continue;
-            char buffer[4096];
-            const ssize_t n = ::read(fds[i].fd, buffer, sizeof buffer);
-            if (n > 0) {
-                sinks[i]->append(buffer, size_t(n));
-            } else {
-                ::close(fds[i].fd);
-                fds[i].fd = -1;
-                --open;
-            }
-        }
-    }
-}
+using hatch::test::contains;
+using hatch::test::entriesOf;
+using hatch::test::fileBytes;
+using hatch::test::lines;
+using hatch::test::RunResult;
+using hatch::test::writeText;
 
 /// Runs hatch-bake with `args`, in the test's environment (VK_ICD_FILENAMES from ctest).
 RunResult runHatchBake(const std::vector<std::string>& args) {
-    RunResult result;
-    int outPipe[2];
-    int errPipe[2];
-    if (::pipe2(outPipe, O_CLOEXEC) != 0 || ::pipe2(errPipe, O_CLOEXEC) != 0) {
-        ADD_FAILURE() << "pipe2 failed";
-        return result;
-    }
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, outPipe[1], STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, errPipe[1], STDERR_FILENO);
-
-    std::vector<std::string> storage = {HATCH_BAKE_EXE};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& arg : storage)
-        argv.push_back(arg.data());
-    argv.push_back(nullptr);
-
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, HATCH_BAKE_EXE, &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(outPipe[1]);
-    ::close(errPipe[1]);
-    if (spawned != 0) {
-        ::close(outPipe[0]);
-        ::close(errPipe[0]);
-        ADD_FAILURE() << "cannot start " << HATCH_BAKE_EXE;
-        return result;
-    }
-    drain(outPipe[0], errPipe[0], result);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return result;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> result;
-    size_t start = 0;
-    while (start < text.size()) {
-        size_t end = text.find('\n', start);
-        if (end == std::string::npos)
-            end = text.size();
-        result.push_back(text.substr(start, end - start));
-        start = end + 1;
-    }
-    return result;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
+    return hatch::test::runProgram(HATCH_BAKE_EXE, args);
 }
 
 /// The small spec every bake here uses, as flags and as the TamSpec it must produce.
@@ -133,23 +50,6 @@ TamSpec smallSpec() {
 std::vector<std::string> withSmallSpec(std::vector<std::string> args) {
     args.insert(args.begin(), kSmallSpecFlags.begin(), kSmallSpecFlags.end());
     return args;
-}
-
-std::set<std::string> entriesOf(const std::string& dir) {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir))
-        names.insert(entry.path().filename().string());
-    return names;
-}
-
-std::vector<uint8_t> fileBytes(const std::string& path) {
-    auto bytes = readFile(path);
-    EXPECT_TRUE(bytes.ok()) << bytes.error().message;
-    return bytes.ok() ? *bytes : std::vector<uint8_t>{};
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary) << text;
 }
 
 const std::vector<std::string> kOutputFiles = {"tam.ktx2", "tam_sheet.png", "tam_report.txt",

@@ -1,5 +1,6 @@
 // makeTrefoilKnot: a tube around a trefoil knot, framed by parallel transport.
 #include "hatch/mesh.hpp"
+#include "mesh_vec3.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,27 +10,7 @@ namespace hatch {
 namespace {
 
 // Double precision inside: the frame is transported over hundreds of steps.
-struct Vec3 {
-    double x, y, z;
-};
-Vec3 operator+(Vec3 a, Vec3 b) {
-    return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-Vec3 operator-(Vec3 a, Vec3 b) {
-    return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-Vec3 operator*(double s, Vec3 a) {
-    return {s * a.x, s * a.y, s * a.z};
-}
-double dot(Vec3 a, Vec3 b) {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-Vec3 cross(Vec3 a, Vec3 b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-Vec3 normalize(Vec3 a) {
-    return (1.0 / std::sqrt(dot(a, a))) * a;
-}
+using detail::Vec3;
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // The farthest the unscaled curve gets from the origin: |c|^2 = 6 - 4 cos 3t - cos^2 3t <= 9.

@@ -1,5 +1,6 @@
 // computeNormals, computeTangents, triangleCount and validateMesh.
 #include "hatch/mesh.hpp"
+#include "mesh_vec3.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -8,27 +9,8 @@
 namespace hatch {
 namespace {
 
-struct Vec3 {
-    double x, y, z;
-};
-Vec3 operator+(Vec3 a, Vec3 b) {
-    return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-Vec3 operator-(Vec3 a, Vec3 b) {
-    return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-Vec3 operator*(double s, Vec3 a) {
-    return {s * a.x, s * a.y, s * a.z};
-}
-double dot(Vec3 a, Vec3 b) {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-Vec3 cross(Vec3 a, Vec3 b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double length(Vec3 a) {
-    return std::sqrt(dot(a, a));
-}
+using detail::Vec3;
+
 Vec3 load(const float (&v)[3]) {
     return {v[0], v[1], v[2]};
 }

@@ -1,0 +1,33 @@
+// For end-to-end tests of the command-line programs: runs a built binary as a child process
+// and captures its exit code, stdout and stderr; small text and file helpers for the checks.
+#pragma once
+
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace hatch::test {
+
+struct RunResult {
+    int exitCode = -1; ///< 128 + signal when killed
+    std::string out;
+    std::string err;
+};
+
+/// Runs the program at `path` with `args` (argv[0] is `path`), in the test's environment
+/// (VK_ICD_FILENAMES from ctest), and waits for it. stdout and stderr are read separately and
+/// concurrently, so neither pipe can fill up and stall the child. A failure to start it is a
+/// test failure, and leaves exitCode at -1.
+RunResult runProgram(const std::string& path, const std::vector<std::string>& args);
+
+/// `text` split at '\n'; a final newline does not add an empty line.
+std::vector<std::string> lines(const std::string& text);
+bool contains(const std::string& text, const std::string& part);
+/// The names of the entries of the folder `dir`.
+std::set<std::string> entriesOf(const std::string& dir);
+/// The file's bytes; a read failure is a test failure, and returns nothing.
+std::vector<uint8_t> fileBytes(const std::string& path);
+void writeText(const std::string& path, const std::string& text);
+
+} // namespace hatch::test
