@@ -52,9 +52,12 @@ template <class T> Result<T> parseChoice(std::string_view text, const Choices<T>
     for (const auto& [name, value] : choices) {
         if (name == text)
             return value;
-        names += (names.empty() ? "" : "|") + std::string(name);
+        // Appended piecewise: GCC 12 warns falsely (-Wrestrict, PR 105651) on "|" + string.
+        if (!names.empty())
+            names.push_back('|');
+        names.append(name);
     }
-    return makeError("expected one of " + names);
+    return makeError(std::string("expected one of ").append(names));
 }
 
 } // namespace hatch::render_cli

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string_view>
 
 namespace hatch {
@@ -27,21 +28,21 @@ struct DeviceHandles {
     MessageCallback onMessage; ///< optional
 };
 
-/// Device extensions the library needs (none beyond Vulkan 1.3 core today).
-inline constexpr const char* const* requiredDeviceExtensions(uint32_t* count) {
-    *count = 0;
-    return nullptr;
+/// Device extensions the library needs: none beyond Vulkan 1.3 core today.
+inline std::span<const char* const> requiredDeviceExtensions() {
+    return {};
 }
 
 /// Features the library needs enabled on the device (Vulkan 1.3 core structs). Chain the
 /// returned structs' values into your own VkPhysicalDeviceFeatures2 chain: the caller owns
-/// device creation.
+/// device creation. The baker also needs subgroup arithmetic in compute shaders
+/// (VkPhysicalDeviceSubgroupProperties, a property rather than a feature); GpuBaker::create
+/// reports its absence as an error.
 struct RequiredFeatures {
     VkBool32 shaderInt64 = VK_TRUE;      ///< baker: exact 64-bit integer scores
     VkBool32 maintenance4 = VK_TRUE;     ///< SPIR-V 1.6 LocalSizeId (glslang vulkan1.3)
     VkBool32 synchronization2 = VK_TRUE; ///< barriers
     VkBool32 dynamicRendering = VK_TRUE; ///< renderer
-    VkBool32 timelineSemaphore = VK_FALSE;
 };
 inline RequiredFeatures requiredDeviceFeatures() {
     return {};
