@@ -12,6 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(HatchWarnings)
 include(HatchShaders)
 
@@ -22,6 +23,10 @@ find_package(Threads REQUIRED)
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(bake)
+
+if(HATCH_INSTALL)
+  include(HatchInstall)
+endif()
 
 if(HATCH_BUILD_SAMPLES)
   add_subdirectory(samples)

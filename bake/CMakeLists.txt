@@ -7,7 +7,7 @@ target_include_directories(hatch_bake
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/shaders/bake)
-target_link_libraries(hatch_bake PUBLIC hatch PRIVATE hatch_bake_shaders PkgConfig::OIIO
+target_link_libraries(hatch_bake PUBLIC hatch PRIVATE $<BUILD_INTERFACE:hatch_bake_shaders> PkgConfig::OIIO
                       Threads::Threads)
 set_target_properties(hatch_bake PROPERTIES POSITION_INDEPENDENT_CODE ON)
 hatch_warnings(hatch_bake)

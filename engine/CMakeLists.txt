@@ -7,7 +7,7 @@ target_include_directories(hatch PUBLIC
 # The library never links the Vulkan loader: every entry point comes from the caller's
 # vkGetInstanceProcAddr.
 target_compile_definitions(hatch PUBLIC VK_NO_PROTOTYPES)
-target_link_libraries(hatch PUBLIC Vulkan::Headers PRIVATE hatch_render_shaders)
+target_link_libraries(hatch PUBLIC Vulkan::Headers PRIVATE $<BUILD_INTERFACE:hatch_render_shaders>)
 set_target_properties(hatch PROPERTIES POSITION_INDEPENDENT_CODE ON)
 hatch_warnings(hatch)
 

@@ -44,3 +44,11 @@ if(CLANG_FORMAT)
   add_test(NAME ClangFormat.SourcesAreFormatted
     COMMAND ${CLANG_FORMAT} --dry-run --Werror ${HATCH_FORMATTED_SOURCES})
 endif()
+
+# Packaging: install the build tree and build an external project with find_package(hatch).
+if(HATCH_INSTALL)
+  add_test(NAME Package.FindPackageConsumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+            -P ${PROJECT_SOURCE_DIR}/cmake/TestPackage.cmake)
+endif()

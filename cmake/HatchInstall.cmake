@@ -1,0 +1,25 @@
+# install(EXPORT) of the libraries: find_package(hatch) gives hatch::hatch, hatch::bake and
+# hatch::context (the headless context / offscreen helper).
+include(CMakePackageConfigHelpers)
+
+set_target_properties(hatch PROPERTIES EXPORT_NAME hatch)
+set_target_properties(hatch_bake PROPERTIES EXPORT_NAME bake)
+set_target_properties(hatch_context PROPERTIES EXPORT_NAME context)
+
+install(TARGETS hatch hatch_bake hatch_context EXPORT hatchTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/hatch
+                  ${PROJECT_SOURCE_DIR}/bake/include/hatch
+                  ${PROJECT_SOURCE_DIR}/engine/context/include/hatch
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT hatchTargets NAMESPACE hatch::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hatch)
+
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hatchConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/hatchConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hatch)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hatchConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hatchConfig.cmake ${PROJECT_BINARY_DIR}/hatchConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hatch)
