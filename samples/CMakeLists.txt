@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(hatch-bake)
 add_subdirectory(bench-bake)
 add_subdirectory(bench-render)

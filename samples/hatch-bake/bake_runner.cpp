@@ -2,7 +2,7 @@
 #include "bake_runner.hpp"
 
 #include "hatch/bake/gpu_baker.hpp"
-#include "hatch/context.hpp"
+#include "hatch/samples/context.hpp"
 
 namespace hatch::cli {
 
@@ -11,11 +11,7 @@ namespace {
 std::variant<bake::Tam, CliFailure> bakeOnGpu(const CliOptions& options,
                                               const bake::StrokeProfile& profile,
                                               const bake::ProgressCallback& progress) {
-    ContextOptions contextOptions;
-    contextOptions.device = options.device;
-    contextOptions.validation = options.validation;
-    contextOptions.printDevice = false; // the device is reported on stdout at the end
-    auto context = HeadlessContext::create(contextOptions);
+    auto context = samples::createContext(options.device, options.validation);
     if (!context)
         return runtimeError(context.error().message);
 

@@ -7,6 +7,7 @@
 #include "hatch/bake/contact_sheet.hpp"
 #include "hatch/bake/ktx2.hpp"
 #include "hatch/bake/spec_text.hpp"
+#include "hatch/samples/flag_split.hpp"
 
 #include <charconv>
 #include <optional>
@@ -16,20 +17,7 @@ namespace hatch::cli {
 
 namespace {
 
-struct FlagValue {
-    std::string name;  ///< without "--"
-    std::string value; ///< empty for a switch
-};
-
-std::string quoted(std::string_view text) {
-    // Built by appending: GCC 12 warns falsely (-Wrestrict, PR 105651) on "'" + string at -O3.
-    std::string out;
-    out.reserve(text.size() + 2);
-    out.push_back('\'');
-    out.append(text);
-    out.push_back('\'');
-    return out;
-}
+using samples::FlagValue;
 
 bool isSpecKey(std::string_view name) {
     for (const bake::SpecField& field : bake::specFields())
@@ -46,40 +34,6 @@ std::optional<bool> takesValue(std::string_view name) {
         if (flag.name == name)
             return !flag.valueHint.empty();
     return std::nullopt;
-}
-
-/// Splits the arguments into flags. Stops early (and returns just that flag) at --help or
-/// --version, so those work even after a mistake later on the line.
-std::variant<std::vector<FlagValue>, CliFailure>
-splitFlags(std::span<const std::string_view> args) {
-    std::vector<FlagValue> flags;
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string_view arg = args[i];
-        if (arg.size() < 3 || !arg.starts_with("--"))
-            return badInput("unexpected argument " + quoted(arg) + " (flags start with --)");
-        const size_t equals = arg.find('=');
-        const std::string name(
-            arg.substr(2, equals == std::string_view::npos ? arg.npos : equals - 2));
-        const std::optional<bool> needsValue = takesValue(name);
-        if (!needsValue)
-            return badInput("unknown flag " + quoted("--" + name) + " (see --help)");
-        if (!*needsValue) {
-            if (equals != std::string_view::npos)
-                return badInput("--" + name + " takes no value");
-            if (name == "help" || name == "version")
-                return std::vector<FlagValue>{{name, {}}};
-            flags.push_back({name, {}});
-            continue;
-        }
-        if (equals != std::string_view::npos) {
-            flags.push_back({name, std::string(arg.substr(equals + 1))});
-            continue;
-        }
-        if (i + 1 >= args.size() || args[i + 1].starts_with("--"))
-            return badInput("missing value for --" + name);
-        flags.push_back({name, std::string(args[++i])});
-    }
-    return flags;
 }
 
 std::optional<CliFailure> loadSpecFile(const std::string& path, bake::TamSpec& spec) {
@@ -156,7 +110,7 @@ std::optional<CliFailure> applyFlag(const FlagValue& flag, CliOptions& options) 
 
 std::variant<ParsedCommandLine, CliFailure>
 parseCommandLine(std::span<const std::string_view> args) {
-    auto split = splitFlags(args);
+    auto split = samples::splitFlags(args, takesValue);
     if (auto* failure = std::get_if<CliFailure>(&split))
         return *failure;
     const auto& flags = std::get<std::vector<FlagValue>>(split);

@@ -1,27 +1,21 @@
 // CliFailure: why hatch-bake stops early, with the exit code that goes with it.
 #pragma once
 
-#include <string>
-#include <utility>
+#include "hatch/samples/failure.hpp"
 
 namespace hatch::cli {
 
-/// Exit codes of hatch-bake.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitRuntimeError = 1; ///< no device, bake or write failure
-inline constexpr int kExitBadInput = 2;     ///< flags, spec, stroke image or output path
+/// Exit codes of hatch-bake: 1 for no device, bake or write failure; 2 for bad flags, spec,
+/// stroke image or output path.
+using samples::kExitBadInput;
+using samples::kExitOk;
+using samples::kExitRuntimeError;
 
-struct CliFailure {
-    int exitCode = kExitBadInput;
-    std::string message; ///< one line, without the "hatch-bake: error: " prefix
-};
+/// The message is one line, without the "hatch-bake: error: " prefix.
+using CliFailure = samples::Failure;
 
-inline CliFailure badInput(std::string message) {
-    return {kExitBadInput, std::move(message)};
-}
-
-inline CliFailure runtimeError(std::string message) {
-    return {kExitRuntimeError, std::move(message)};
-}
+using samples::badInput;
+using samples::quoted;
+using samples::runtimeError;
 
 } // namespace hatch::cli

@@ -6,11 +6,10 @@
 #include "progress_display.hpp"
 
 #include "hatch/bake/report.hpp"
+#include "hatch/samples/main_guard.hpp"
 #include "hatch/version.hpp"
 
-#include <algorithm>
 #include <cstdio>
-#include <exception>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,10 +20,7 @@ using namespace hatch::cli;
 namespace {
 
 int fail(const CliFailure& failure) {
-    std::string message = failure.message;
-    std::replace(message.begin(), message.end(), '\n', ' ');
-    std::fprintf(stderr, "hatch-bake: error: %s\n", message.c_str());
-    return failure.exitCode;
+    return samples::reportFailure("hatch-bake", failure);
 }
 
 /// Everything that can be checked without baking: the spec, the stroke image, the output
@@ -91,11 +87,5 @@ int run(const std::vector<std::string_view>& args) {
 } // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(std::vector<std::string_view>(argv + 1, argv + argc));
-    } catch (const std::exception& e) {
-        return fail(runtimeError(std::string("internal error: ") + e.what()));
-    } catch (...) {
-        return fail(runtimeError("internal error"));
-    }
+    return samples::runMain("hatch-bake", argc, argv, run);
 }

@@ -14,16 +14,6 @@ namespace hatch::cli {
 
 namespace {
 
-std::string quoted(const std::string& text) {
-    // Built by appending: GCC 12 warns falsely (-Wrestrict, PR 105651) on "'" + string at -O3.
-    std::string out;
-    out.reserve(text.size() + 2);
-    out.push_back('\'');
-    out.append(text);
-    out.push_back('\'');
-    return out;
-}
-
 std::optional<CliFailure> createDirectory(const std::string& directory) {
     std::error_code ec;
     const fs::file_status status = fs::status(directory, ec);

@@ -3,7 +3,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 file(GLOB HATCH_RENDER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(hatch-render ${HATCH_RENDER_CLI_SOURCES})
-target_link_libraries(hatch-render PRIVATE hatch::bake hatch::context PkgConfig::OIIO)
+target_link_libraries(hatch-render PRIVATE hatch_samples_common hatch::bake hatch::context PkgConfig::OIIO)
 hatch_warnings(hatch-render)
 
 if(HATCH_INSTALL)

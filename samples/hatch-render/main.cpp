@@ -6,11 +6,11 @@
 #include "render_session.hpp"
 #include "tam_source.hpp"
 
+#include "hatch/samples/main_guard.hpp"
 #include "hatch/version.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <exception>
 #include <numeric>
 #include <string>
 #include <string_view>
@@ -22,10 +22,7 @@ using namespace hatch::render_cli;
 namespace {
 
 int fail(const RenderFailure& failure) {
-    std::string message = failure.message;
-    std::replace(message.begin(), message.end(), '\n', ' ');
-    std::fprintf(stderr, "hatch-render: error: %s\n", message.c_str());
-    return failure.exitCode;
+    return samples::reportFailure("hatch-render", failure);
 }
 
 void printSummary(const RenderedFrames& frames, const RenderOptions& options,
@@ -91,11 +88,5 @@ int run(const std::vector<std::string_view>& args) {
 } // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(std::vector<std::string_view>(argv + 1, argv + argc));
-    } catch (const std::exception& e) {
-        return fail(runtimeError(std::string("internal error: ") + e.what()));
-    } catch (...) {
-        return fail(runtimeError("internal error"));
-    }
+    return samples::runMain("hatch-render", argc, argv, run);
 }

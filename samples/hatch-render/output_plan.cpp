@@ -42,15 +42,15 @@ std::optional<RenderFailure> checkDirectory(const fs::path& directory) {
     }
     const fs::file_status status = fs::status(existing, ec);
     if (!fs::exists(status))
-        return badInput("cannot create output directory " + inQuotes(directory.string()));
+        return badInput("cannot create output directory " + quoted(directory.string()));
     if (!fs::is_directory(status))
         return badInput(existing == directory
-                            ? "output directory " + inQuotes(directory.string()) +
+                            ? "output directory " + quoted(directory.string()) +
                                   " is not a directory"
-                            : "cannot create output directory " + inQuotes(directory.string()) +
-                                  ": " + inQuotes(existing.string()) + " is not a directory");
+                            : "cannot create output directory " + quoted(directory.string()) +
+                                  ": " + quoted(existing.string()) + " is not a directory");
     if (::access(existing.c_str(), W_OK | X_OK) != 0)
-        return badInput("cannot write to output directory " + inQuotes(existing.string()) + ": " +
+        return badInput("cannot write to output directory " + quoted(existing.string()) + ": " +
                         std::generic_category().message(errno));
     return std::nullopt;
 }
@@ -58,7 +58,7 @@ std::optional<RenderFailure> checkDirectory(const fs::path& directory) {
 std::optional<RenderFailure> checkFileSlot(const std::string& path) {
     std::error_code ec;
     if (fs::is_directory(path, ec))
-        return badInput("output path " + inQuotes(path) + " is a directory");
+        return badInput("output path " + quoted(path) + " is a directory");
     return std::nullopt;
 }
 
@@ -67,7 +67,7 @@ std::optional<RenderFailure> checkFileSlot(const std::string& path) {
 std::variant<OutputPlan, RenderFailure> planOutputs(const RenderOptions& options) {
     const fs::path out(options.out);
     if (!hasPngExtension(out))
-        return badInput("--out " + inQuotes(options.out) + ": expected a file name ending in .png");
+        return badInput("--out " + quoted(options.out) + ": expected a file name ending in .png");
     OutputPlan plan;
     plan.directory = out.has_parent_path() ? out.parent_path().string() : std::string(".");
     if (auto failure = checkDirectory(plan.directory))

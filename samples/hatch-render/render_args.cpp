@@ -4,6 +4,7 @@
 #include "render_options.hpp"
 
 #include "hatch/bake/spec_text.hpp"
+#include "hatch/samples/flag_split.hpp"
 
 #include <optional>
 
@@ -14,10 +15,7 @@ namespace {
 /// All frames are kept in memory until every one has rendered (nothing is written on error).
 constexpr uint64_t kMaxFrameBytes = uint64_t(1) << 30;
 
-struct FlagValue {
-    std::string name;  ///< without "--"
-    std::string value; ///< empty for a switch
-};
+using samples::FlagValue;
 
 bool isSpecKey(std::string_view name) {
     for (const bake::SpecField& field : bake::specFields())
@@ -35,40 +33,6 @@ std::optional<bool> takesValue(std::string_view name) {
     return std::nullopt;
 }
 
-/// Splits the arguments into flags. Stops early (and returns just that flag) at --help or
-/// --version, so those work even after a mistake later on the line.
-std::variant<std::vector<FlagValue>, RenderFailure>
-splitFlags(std::span<const std::string_view> args) {
-    std::vector<FlagValue> flags;
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string_view arg = args[i];
-        if (arg.size() < 3 || !arg.starts_with("--"))
-            return badInput("unexpected argument " + inQuotes(arg) + " (flags start with --)");
-        const size_t equals = arg.find('=');
-        const std::string name(
-            arg.substr(2, equals == std::string_view::npos ? arg.npos : equals - 2));
-        const std::optional<bool> needsValue = takesValue(name);
-        if (!needsValue)
-            return badInput("unknown flag " + inQuotes("--" + name) + " (see --help)");
-        if (!*needsValue) {
-            if (equals != std::string_view::npos)
-                return badInput("--" + name + " takes no value");
-            if (name == "help" || name == "version")
-                return std::vector<FlagValue>{{name, {}}};
-            flags.push_back({name, {}});
-            continue;
-        }
-        if (equals != std::string_view::npos) {
-            flags.push_back({name, std::string(arg.substr(equals + 1))});
-            continue;
-        }
-        if (i + 1 >= args.size() || args[i + 1].starts_with("--"))
-            return badInput("missing value for --" + name);
-        flags.push_back({name, std::string(args[++i])});
-    }
-    return flags;
-}
-
 std::optional<RenderFailure> applyFlag(const FlagValue& flag, RenderOptions& options) {
     if (isSpecKey(flag.name)) {
         if (auto set = bake::setSpecField(options.spec, flag.name, flag.value); !set)
@@ -78,7 +42,7 @@ std::optional<RenderFailure> applyFlag(const FlagValue& flag, RenderOptions& opt
     }
     const RenderFlag* renderFlag = findFlag(flag.name);
     if (auto applied = renderFlag->apply(flag.value, options); !applied)
-        return badInput("--" + flag.name + " " + inQuotes(flag.value) + ": " +
+        return badInput("--" + flag.name + " " + quoted(flag.value) + ": " +
                         applied.error().message);
     return std::nullopt;
 }
@@ -107,7 +71,7 @@ std::optional<RenderFailure> checkCombination(RenderOptions& options) {
 
 std::variant<ParsedCommandLine, RenderFailure>
 parseCommandLine(std::span<const std::string_view> args) {
-    auto split = splitFlags(args);
+    auto split = samples::splitFlags(args, takesValue);
     if (auto* failure = std::get_if<RenderFailure>(&split))
         return *failure;
     const auto& flags = std::get<std::vector<FlagValue>>(split);

@@ -1,7 +1,7 @@
 // renderFrames: context, TAM, frames, then the validation verdict.
 #include "render_session.hpp"
 
-#include "hatch/context.hpp"
+#include "hatch/samples/context.hpp"
 
 #include <chrono>
 
@@ -26,11 +26,7 @@ std::optional<RenderFailure> validationVerdict(const HeadlessContext& context) {
 
 std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& options,
                                                          TamInput tam) {
-    ContextOptions contextOptions;
-    contextOptions.device = options.device;
-    contextOptions.validation = options.validation;
-    contextOptions.printDevice = false; // the device is reported on stdout at the end
-    auto context = HeadlessContext::create(contextOptions);
+    auto context = samples::createContext(options.device, options.validation);
     if (!context)
         return runtimeError(context.error().message);
 

@@ -15,7 +15,7 @@ std::variant<TamInput, RenderFailure> loadTamFile(const std::string& path) {
         return badInput("--tam: " + image.error().message);
     auto tam = bake::tamFromKtx2(*image);
     if (!tam)
-        return badInput("--tam " + inQuotes(path) + ": " + tam.error().message);
+        return badInput("--tam " + quoted(path) + ": " + tam.error().message);
     TamInput input;
     input.loaded = std::move(*tam);
     return input;

@@ -3,50 +3,15 @@
 #include "render_options.hpp"
 
 #include "hatch/bake/spec_text.hpp"
+#include "hatch/samples/usage.hpp"
 
 namespace hatch::render_cli {
 
+using samples::flagColumn;
+using samples::UsageLine;
+using samples::usageSection;
+
 namespace {
-
-struct UsageLine {
-    std::string flag; ///< "--key HINT"
-    std::string help;
-};
-
-std::string flagColumn(const std::string& name, const std::string& hint) {
-    return "--" + name + (hint.empty() ? "" : " " + hint);
-}
-
-constexpr size_t kHelpIndent = 6;
-constexpr size_t kHelpWidth = 80;
-
-/// `text` word-wrapped to kHelpWidth columns, every line indented by kHelpIndent.
-std::string wrapped(const std::string& text) {
-    const std::string indent(kHelpIndent, ' ');
-    std::string out;
-    std::string line;
-    size_t start = 0;
-    while (start < text.size()) {
-        size_t end = text.find(' ', start);
-        if (end == std::string::npos)
-            end = text.size();
-        const std::string word = text.substr(start, end - start);
-        if (!line.empty() && indent.size() + line.size() + 1 + word.size() > kHelpWidth) {
-            out += indent + line + "\n";
-            line.clear();
-        }
-        line += (line.empty() ? "" : " ") + word;
-        start = end + 1;
-    }
-    return out + indent + line + "\n";
-}
-
-std::string section(const std::string& title, const std::vector<UsageLine>& lines) {
-    std::string text = "\n" + title + ":\n";
-    for (const UsageLine& line : lines)
-        text += "  " + line.flag + "\n" + wrapped(line.help);
-    return text;
-}
 
 /// The field's help with the default of defaultRenderSpec(), which differs from TamSpec's.
 std::string specHelp(const bake::SpecField& field) {
@@ -72,12 +37,13 @@ std::string usageText() {
         std::vector<UsageLine> lines;
         for (const RenderFlag& flag : flags.flags)
             lines.push_back({flagColumn(flag.name, flag.valueHint), flag.help});
-        text += section(flags.title, lines);
+        text += usageSection(flags.title, lines);
     }
     std::vector<UsageLine> spec;
     for (const bake::SpecField& field : bake::specFields())
         spec.push_back({flagColumn(field.key, field.valueHint), specHelp(field)});
-    text += section("TAM spec, for the TAM baked when there is no --tam (as in hatch-bake)", spec);
+    text +=
+        usageSection("TAM spec, for the TAM baked when there is no --tam (as in hatch-bake)", spec);
     return text + "\n"
                   "Exit status: 0 success, 1 runtime failure (no device, bake, render, "
                   "validation or\n"

@@ -1,0 +1,30 @@
+// splitFlags: the arguments after the program name as (name, value) pairs.
+#pragma once
+
+#include "hatch/samples/failure.hpp"
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace hatch::samples {
+
+struct FlagValue {
+    std::string name;  ///< without "--"
+    std::string value; ///< empty for a switch
+};
+
+/// nullopt: not a flag of the program; true: takes a value; false: a switch.
+using TakesValue = std::function<std::optional<bool>(std::string_view name)>;
+
+/// Splits the arguments into flags, each as '--flag VALUE' or '--flag=VALUE' (a switch takes
+/// no value). Stops early (and returns just that flag) at --help or --version, so those work
+/// even after a mistake later on the line.
+std::variant<std::vector<FlagValue>, Failure> splitFlags(std::span<const std::string_view> args,
+                                                         const TakesValue& takesValue);
+
+} // namespace hatch::samples
