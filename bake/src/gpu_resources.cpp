@@ -1,5 +1,7 @@
 #include "gpu_resources.hpp"
 
+#include "hatch/vk/layouts.hpp"
+
 #include "bake_plan.hpp"
 
 #include <hatch_spv/begin_cell_comp.h>
@@ -72,25 +74,15 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
         bindings[i].descriptorCount = 1;
         bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
     }
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = kBindingCount;
-    setInfo.pBindings = bindings.data();
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    if (VkResult r = d.fn->vkCreateDescriptorSetLayout(d.device, &setInfo, d.allocator, &setLayout);
-        r != VK_SUCCESS)
-        return vk::vkError("vkCreateDescriptorSetLayout", r);
-    p.setLayout = vk::Unique<VkDescriptorSetLayout>(d, setLayout);
+    auto setLayout = vk::createSetLayout(d, bindings);
+    if (!setLayout)
+        return setLayout.error();
+    p.setLayout = std::move(*setLayout);
     VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, 2 * sizeof(uint32_t)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &push;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    if (VkResult r = d.fn->vkCreatePipelineLayout(d.device, &layoutInfo, d.allocator, &layout);
-        r != VK_SUCCESS)
-        return vk::vkError("vkCreatePipelineLayout", r);
-    p.layout = vk::Unique<VkPipelineLayout>(d, layout);
+    auto layout = vk::createPipelineLayout(d, p.setLayout.get(), push);
+    if (!layout)
+        return layout.error();
+    p.layout = std::move(*layout);
 
     struct Entry {
         vk::ComputePipeline* target;
@@ -111,7 +103,7 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
         {&p.draw, hatch_spv_draw_comp, "draw.comp"},
     };
     for (const Entry& e : entries) {
-        auto pipeline = vk::ComputePipeline::create(d, layout, e.code, e.name);
+        auto pipeline = vk::ComputePipeline::create(d, p.layout.get(), e.code, e.name);
         if (!pipeline)
             return pipeline.error();
         *e.target = std::move(*pipeline);

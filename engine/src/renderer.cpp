@@ -3,6 +3,7 @@
 
 #include "hatch/vk/buffer.hpp"
 #include "hatch/vk/image.hpp"
+#include "hatch/vk/layouts.hpp"
 #include "hatch/vk/one_shot.hpp"
 #include "hatch/vk/transfer.hpp"
 #include "render_pipeline.hpp"
@@ -142,27 +143,17 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
                    nullptr};
     bindings[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
                    nullptr};
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = uint32_t(bindings.size());
-    setInfo.pBindings = bindings.data();
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    if (VkResult r = d.fn->vkCreateDescriptorSetLayout(d.device, &setInfo, d.allocator, &setLayout);
-        r != VK_SUCCESS)
-        return vk::vkError("vkCreateDescriptorSetLayout", r);
-    impl->setLayout = vk::Unique<VkDescriptorSetLayout>(d, setLayout);
+    auto setLayout = vk::createSetLayout(d, bindings);
+    if (!setLayout)
+        return setLayout.error();
+    impl->setLayout = std::move(*setLayout);
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                              sizeof(float) * 20};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &push;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    if (VkResult r = d.fn->vkCreatePipelineLayout(d.device, &layoutInfo, d.allocator, &layout);
-        r != VK_SUCCESS)
-        return vk::vkError("vkCreatePipelineLayout", r);
-    impl->layout = vk::Unique<VkPipelineLayout>(d, layout);
-    auto pipeline = createHatchPipeline(d, layout, desc);
+    auto layout = vk::createPipelineLayout(d, impl->setLayout.get(), push);
+    if (!layout)
+        return layout.error();
+    impl->layout = std::move(*layout);
+    auto pipeline = createHatchPipeline(d, impl->layout.get(), desc);
     if (!pipeline)
         return pipeline.error();
     impl->pipeline = std::move(*pipeline);
@@ -200,7 +191,7 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
         r != VK_SUCCESS)
         return vk::vkError("vkCreateDescriptorPool", r);
     impl->pool = vk::Unique<VkDescriptorPool>(d, pool);
-    std::vector<VkDescriptorSetLayout> layouts(desc.framesInFlight, setLayout);
+    std::vector<VkDescriptorSetLayout> layouts(desc.framesInFlight, impl->setLayout.get());
     impl->sets.resize(desc.framesInFlight);
     VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     alloc.descriptorPool = pool;
