@@ -36,3 +36,7 @@ if(HATCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(HATCH_BUILD_SAMPLES) # figure programs for docs/
+  add_subdirectory(tools/figures)
+endif()

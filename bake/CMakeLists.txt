@@ -7,6 +7,7 @@ target_include_directories(hatch_bake
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/shaders/bake)
+target_compile_definitions(hatch_bake PRIVATE VK_NO_PROTOTYPES) # entry points: the dispatch table
 target_link_libraries(hatch_bake PUBLIC hatch PRIVATE $<BUILD_INTERFACE:hatch_bake_shaders> PkgConfig::OIIO
                       Threads::Threads)
 set_target_properties(hatch_bake PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -5,8 +5,9 @@ target_include_directories(hatch PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The library never links the Vulkan loader: every entry point comes from the caller's
-# vkGetInstanceProcAddr.
-target_compile_definitions(hatch PUBLIC VK_NO_PROTOTYPES)
+# vkGetInstanceProcAddr. VK_NO_PROTOTYPES is private, so a stray direct call fails to compile
+# here while callers keep the loader's prototypes if they want them.
+target_compile_definitions(hatch PRIVATE VK_NO_PROTOTYPES)
 target_link_libraries(hatch PUBLIC Vulkan::Headers PRIVATE $<BUILD_INTERFACE:hatch_render_shaders>)
 set_target_properties(hatch PROPERTIES POSITION_INDEPENDENT_CODE ON)
 hatch_warnings(hatch)

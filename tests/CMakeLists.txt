@@ -5,10 +5,13 @@ include(GoogleTest)
 file(GLOB HATCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(hatch_test_support STATIC ${HATCH_TEST_SUPPORT})
 target_include_directories(hatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(hatch_test_support PUBLIC hatch_bake hatch_context GTest::gtest)
-# White-box tests (stroke_raster_test) include the bakers' private headers.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO) # image_compare reads/writes PNGs
+target_link_libraries(hatch_test_support PUBLIC hatch_bake hatch_context GTest::gtest
+                                         PRIVATE PkgConfig::OIIO)
+# White-box tests (stroke_raster_test, texture_layout_test) include private headers.
 target_include_directories(hatch_test_support PUBLIC ${PROJECT_SOURCE_DIR}/bake/src
-                                                     ${PROJECT_SOURCE_DIR}/shaders/bake)
+                                                     ${PROJECT_SOURCE_DIR}/shaders/bake
+                                                     ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(hatch_test_support PUBLIC
   HATCH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   HATCH_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -21,6 +24,12 @@ foreach(src ${HATCH_TESTS})
   target_link_libraries(${name} PRIVATE hatch_test_support GTest::gtest_main)
   hatch_warnings(${name})
   if(name STREQUAL "render_cli_test" AND TARGET hatch-render)
+    add_dependencies(${name} hatch-render)
+  endif()
+  if(name STREQUAL "assets_test")
+    target_link_libraries(${name} PRIVATE hatch_assets)
+  endif()
+  if(name STREQUAL "render_scene_test" AND TARGET hatch-render)
     add_dependencies(${name} hatch-render)
   endif()
   if(name STREQUAL "cli_test" AND TARGET hatch-bake)
@@ -51,4 +60,17 @@ if(HATCH_INSTALL)
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
             -P ${PROJECT_SOURCE_DIR}/cmake/TestPackage.cmake)
+endif()
+
+# The stand-in host engine (samples/engine-integration), run end to end under validation.
+if(TARGET engine_integration_test)
+  if(NOT TARGET PkgConfig::OIIO)
+    pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  endif()
+  target_link_libraries(engine_integration_test PRIVATE PkgConfig::OIIO)
+  if(TARGET hatch-engine-integration)
+    add_dependencies(engine_integration_test hatch-engine-integration)
+    target_compile_definitions(engine_integration_test PRIVATE
+      HATCH_ENGINE_INTEGRATION_EXE="$<TARGET_FILE:hatch-engine-integration>")
+  endif()
 endif()

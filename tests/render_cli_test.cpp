@@ -104,7 +104,15 @@ TEST_F(RenderCli, HelpListsEveryFlag) {
     const RunResult run = runHatchRender({"--help"});
     EXPECT_EQ(run.exitCode, 0);
     EXPECT_EQ(run.err, "");
-    for (const char* flag : {"--mesh sphere|torus|plane|knot",
+    for (const char* flag : {"--scene FILE.json",
+                             "--mesh sphere|torus|plane|knot",
+                             "--model FILE",
+                             "--camera-fov DEG",
+                             "--light spot:X,Y,Z:DX,DY,DZ:INNER,OUTER",
+                             "--surface off|as-is|hatched",
+                             "--mapping auto|uv|triplanar",
+                             "--outline-width PX",
+                             "--outline-color R,G,B",
                              "--tam FILE.ktx2",
                              "--width N",
                              "--height N",

@@ -4,7 +4,7 @@
 #include "hatch/mesh.hpp"
 #include "hatch/offscreen.hpp"
 #include "hatch/renderer.hpp"
-#include "vulkan_fixture.hpp"
+#include "renderer_fixture.hpp"
 
 #include <cmath>
 #include <numeric>
@@ -13,59 +13,24 @@ namespace {
 
 using namespace hatch;
 
-class RendererTest : public test::VulkanTest {
+class RendererTest : public test::RendererFixture {
 protected:
-    static constexpr uint32_t kSize = 96;
-
     void SetUp() override {
-        test::VulkanTest::SetUp();
-        auto& ctx = test::lavapipeContext();
-        auto renderer = Renderer::create(ctx.handles());
-        ASSERT_TRUE(renderer.ok()) << renderer.error().message;
-        renderer_.emplace(std::move(*renderer));
-        bake::TamSpec spec;
-        spec.finestSize = 64;
-        spec.levelCount = 3;
-        spec.toneCount = 6;
-        spec.candidates = spec.candidatesDark = 32;
-        auto tam = bake::bakeCpu(spec, bake::builtinPenProfile());
-        ASSERT_TRUE(tam.ok()) << tam.error().message;
-        tam_ = std::move(*tam);
-        ASSERT_TRUE(
-            renderer_->setTam({tam_.finestSize, tam_.toneCount, tam_.mipCount, tam_.texels}).ok());
+        test::RendererFixture::SetUp();
+        if (HasFatalFailure())
+            return;
         auto sphere = renderer_->uploadMesh(makeSphere(48, 24));
         ASSERT_TRUE(sphere.ok()) << sphere.error().message;
         sphere_ = *sphere;
-        auto offscreen = Offscreen::create(ctx.handles(), kSize, kSize);
-        ASSERT_TRUE(offscreen.ok()) << offscreen.error().message;
-        offscreen_.emplace(std::move(*offscreen));
     }
 
-    /// Renders the sphere lit by one directional light from the camera side.
+    /// Renders the sphere lit by `lights` from a camera on +Z.
     std::vector<uint8_t> renderSphere(const Shading& shading, std::vector<Light> lights,
                                       float objectGrey = 1.0f) {
-        FrameParams frame;
-        frame.camera = cameraAt({0, 0, 3}, 1.0f);
-        frame.shading = shading;
-        frame.lights = lights;
         DrawItem item;
         item.mesh = sphere_;
         item.objectColor[0] = item.objectColor[1] = item.objectColor[2] = objectGrey;
-        auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
-            auto r = renderer_->draw(cmd, offscreen_->target(), frame, std::span(&item, 1));
-            EXPECT_TRUE(r.ok()) << r.error().message;
-        });
-        EXPECT_TRUE(pixels.ok()) << pixels.error().message;
-        return pixels ? *pixels : std::vector<uint8_t>{};
-    }
-
-    static Light frontLight(float intensity) {
-        Light l;
-        l.direction[0] = 0;
-        l.direction[1] = 0;
-        l.direction[2] = -1; // travelling from the camera towards the sphere
-        l.intensity = intensity;
-        return l;
+        return render(shading, lights, std::span(&item, 1));
     }
 
     /// Mean darkness (1 - red/255) over the disc of the sphere.
@@ -83,9 +48,6 @@ protected:
         return sum / n;
     }
 
-    std::optional<Renderer> renderer_;
-    std::optional<Offscreen> offscreen_;
-    bake::Tam tam_;
     MeshId sphere_ = 0;
 };
 

@@ -5,6 +5,9 @@
 
 #include <chrono>
 
+static_assert(hatch::bake::kAngleSteps == HATCH_ANGLE_STEPS,
+              "the public angle unit must match the bakers' table");
+
 namespace hatch::bake {
 
 using namespace detail;

@@ -2,6 +2,8 @@
 
 #include <hatch_spv/hatch_frag.h>
 #include <hatch_spv/hatch_vert.h>
+#include <hatch_spv/outline_frag.h>
+#include <hatch_spv/outline_vert.h>
 
 #include <array>
 #include <cstddef>
@@ -21,29 +23,33 @@ Result<vk::Unique<VkShaderModule>> module(const vk::DeviceRef& d, std::span<cons
     return vk::Unique<VkShaderModule>(d, m);
 }
 
-} // namespace
+/// What differs between the renderer's pipelines.
+struct PipelineShape {
+    VkShaderModule vert = VK_NULL_HANDLE;
+    VkShaderModule frag = VK_NULL_HANDLE;
+    const VkSpecializationInfo* specialization = nullptr;
+    VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
+    uint32_t attributeCount = 3; ///< position, normal[, uv]
+    const char* name = "";
+};
 
-Result<vk::Unique<VkPipeline>> createHatchPipeline(const vk::DeviceRef& d, VkPipelineLayout layout,
-                                                   const RendererDesc& desc) {
-    auto vert = module(d, hatch_spv_hatch_vert, "vkCreateShaderModule hatch.vert");
-    auto frag = module(d, hatch_spv_hatch_frag, "vkCreateShaderModule hatch.frag");
-    if (!vert)
-        return vert.error();
-    if (!frag)
-        return frag.error();
+Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipelineLayout layout,
+                                              const RendererDesc& desc,
+                                              const PipelineShape& shape) {
     std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
-    for (auto& s : stages)
+    for (auto& s : stages) {
         s.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+        s.pName = "main";
+        s.pSpecializationInfo = shape.specialization;
+    }
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vert->get();
-    stages[0].pName = "main";
+    stages[0].module = shape.vert;
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = frag->get();
-    stages[1].pName = "main";
+    stages[1].module = shape.frag;
 
     const VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    // The tangent stays in the vertex layout for the surface-texture features to come; the
-    // shaders do not read it yet, so it is not bound as an attribute.
+    // The tangent stays in the vertex layout for normal-mapped surfaces; no shader reads it
+    // yet, so it is not bound as an attribute.
     const std::array<VkVertexInputAttributeDescription, 3> attributes{{
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
@@ -53,7 +59,7 @@ Result<vk::Unique<VkPipeline>> createHatchPipeline(const vk::DeviceRef& d, VkPip
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = 1;
     vertexInput.pVertexBindingDescriptions = &binding;
-    vertexInput.vertexAttributeDescriptionCount = uint32_t(attributes.size());
+    vertexInput.vertexAttributeDescriptionCount = shape.attributeCount;
     vertexInput.pVertexAttributeDescriptions = attributes.data();
     VkPipelineInputAssemblyStateCreateInfo assembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
@@ -65,7 +71,7 @@ Result<vk::Unique<VkPipeline>> createHatchPipeline(const vk::DeviceRef& d, VkPip
     VkPipelineRasterizationStateCreateInfo raster{
         VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_BACK_BIT;
+    raster.cullMode = shape.cull;
     raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{
@@ -110,8 +116,58 @@ Result<vk::Unique<VkPipeline>> createHatchPipeline(const vk::DeviceRef& d, VkPip
     if (VkResult r = d.fn->vkCreateGraphicsPipelines(d.device, VK_NULL_HANDLE, 1, &info,
                                                      d.allocator, &pipeline);
         r != VK_SUCCESS)
-        return vk::vkError("vkCreateGraphicsPipelines (hatch)", r);
+        return vk::vkError(shape.name, r);
     return vk::Unique<VkPipeline>(d, pipeline);
+}
+
+} // namespace
+
+Result<RenderShaders> RenderShaders::create(const vk::DeviceRef& d) {
+    auto hatchVert = module(d, hatch_spv_hatch_vert, "vkCreateShaderModule hatch.vert");
+    auto hatchFrag = module(d, hatch_spv_hatch_frag, "vkCreateShaderModule hatch.frag");
+    auto outlineVert = module(d, hatch_spv_outline_vert, "vkCreateShaderModule outline.vert");
+    auto outlineFrag = module(d, hatch_spv_outline_frag, "vkCreateShaderModule outline.frag");
+    for (const Error* e :
+         {hatchVert ? nullptr : &hatchVert.error(), hatchFrag ? nullptr : &hatchFrag.error(),
+          outlineVert ? nullptr : &outlineVert.error(),
+          outlineFrag ? nullptr : &outlineFrag.error()})
+        if (e)
+            return *e;
+    return RenderShaders{std::move(*hatchVert), std::move(*hatchFrag), std::move(*outlineVert),
+                         std::move(*outlineFrag)};
+}
+
+Result<vk::Unique<VkPipeline>>
+createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipelineLayout layout,
+                    const RendererDesc& desc, const PipelineVariant& variant) {
+    const SpecializationValues values = specializationValues(variant);
+    const std::array<VkSpecializationMapEntry, 4> entries{{
+        {0, uint32_t(offsetof(SpecializationValues, path)), sizeof(uint32_t)},
+        {1, uint32_t(offsetof(SpecializationValues, boxBlend)), sizeof(VkBool32)},
+        {2, uint32_t(offsetof(SpecializationValues, triplanar)), sizeof(VkBool32)},
+        {3, uint32_t(offsetof(SpecializationValues, surface)), sizeof(uint32_t)},
+    }};
+    const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
+                                              sizeof values, &values};
+    PipelineShape shape;
+    shape.vert = shaders.hatchVert.get();
+    shape.frag = shaders.hatchFrag.get();
+    shape.specialization = &specialization;
+    shape.name = "vkCreateGraphicsPipelines (hatch)";
+    return createPipeline(d, layout, desc, shape);
+}
+
+Result<vk::Unique<VkPipeline>> createOutlinePipeline(const vk::DeviceRef& d,
+                                                     const RenderShaders& shaders,
+                                                     VkPipelineLayout layout,
+                                                     const RendererDesc& desc) {
+    PipelineShape shape;
+    shape.vert = shaders.outlineVert.get();
+    shape.frag = shaders.outlineFrag.get();
+    shape.cull = VK_CULL_MODE_FRONT_BIT;
+    shape.attributeCount = 2;
+    shape.name = "vkCreateGraphicsPipelines (outline)";
+    return createPipeline(d, layout, desc, shape);
 }
 
 } // namespace hatch::detail

@@ -1,12 +1,31 @@
-// The hatching graphics pipeline (dynamic rendering, dynamic viewport and scissor).
+// The renderer's graphics pipelines (dynamic rendering, dynamic viewport and scissor): the
+// hatching pipeline in each variant, and the outline pipeline.
 #pragma once
 
 #include "hatch/renderer.hpp"
 #include "hatch/vk/unique.hpp"
+#include "render_variant.hpp"
 
 namespace hatch::detail {
 
-Result<vk::Unique<VkPipeline>>
-createHatchPipeline(const vk::DeviceRef& device, VkPipelineLayout layout, const RendererDesc& desc);
+/// The shader modules, created once per renderer.
+struct RenderShaders {
+    vk::Unique<VkShaderModule> hatchVert, hatchFrag, outlineVert, outlineFrag;
+
+    static Result<RenderShaders> create(const vk::DeviceRef& device);
+};
+
+/// The hatching pipeline specialised for `variant`.
+Result<vk::Unique<VkPipeline>> createHatchPipeline(const vk::DeviceRef& device,
+                                                   const RenderShaders& shaders,
+                                                   VkPipelineLayout layout,
+                                                   const RendererDesc& desc,
+                                                   const PipelineVariant& variant);
+
+/// The outline pipeline: front faces culled, the hull pushed out by the outline width.
+Result<vk::Unique<VkPipeline>> createOutlinePipeline(const vk::DeviceRef& device,
+                                                     const RenderShaders& shaders,
+                                                     VkPipelineLayout layout,
+                                                     const RendererDesc& desc);
 
 } // namespace hatch::detail

@@ -24,11 +24,25 @@ struct FrameUniforms {
     float sampling[4];
     uint32_t modes[4];
     uint32_t flags[4];
+    float outline[4];
+    float viewport[4];
     LightUniform lights[kMaxLights];
 };
-static_assert(sizeof(FrameUniforms) == 2 * 64 + 8 * 16 + kMaxLights * 64);
+static_assert(sizeof(FrameUniforms) == 2 * 64 + 10 * 16 + kMaxLights * 64);
 
-/// Packs `frame` for a TAM of `toneCount` tones. Lights beyond kMaxLights are an error.
-Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount);
+/// The push constants of one draw item, mirroring `Draw` in render_common.glsl.
+struct DrawPush {
+    float model[16];
+    float objectColor[4];
+    float normalMatrix[12]; ///< three vec4 columns of inverse-transpose(upper 3×3 of model)
+};
+static_assert(sizeof(DrawPush) == 128, "128 bytes: the guaranteed push-constant size");
+
+/// Packs `frame` for a TAM of `toneCount` tones and a target of `extent`. Lights beyond
+/// kMaxLights are an error.
+Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, VkExtent2D extent);
+
+/// Packs an item; a singular model matrix (no normal matrix) is an error.
+Result<DrawPush> packDraw(const DrawItem& item);
 
 } // namespace hatch::detail

@@ -8,10 +8,14 @@
 #include "hatch/vk/transfer.hpp"
 #include "render_pipeline.hpp"
 #include "render_uniforms.hpp"
+#include "render_variant.hpp"
+#include "surface_textures.hpp"
+#include "tam_layers.hpp"
 
 #include <array>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,32 +29,8 @@ struct GpuMesh {
     vk::Buffer vertices;
     vk::Buffer indices;
     uint32_t indexCount = 0;
+    bool hasUvs = true;
 };
-
-/// The box-filtered twin of a TAM: each mip is the 2×2 average of the mip above, from the
-/// finest level down (what an ordinary mipmapped texture of the finest level would hold).
-std::vector<uint8_t> boxFilteredMips(const TamTexture& tam) {
-    std::vector<uint8_t> out(tam.texels.begin(), tam.texels.end());
-    size_t offset = 0;
-    for (uint32_t m = 0; m + 1 < tam.mipLevels; ++m) {
-        const uint32_t size = tam.size >> m;
-        const uint32_t half = size / 2;
-        const size_t next = offset + size_t(size) * size * tam.layers;
-        for (uint32_t t = 0; t < tam.layers; ++t) {
-            const uint8_t* src = out.data() + offset + size_t(size) * size * t;
-            uint8_t* dst = out.data() + next + size_t(half) * half * t;
-            for (uint32_t y = 0; y < half; ++y)
-                for (uint32_t x = 0; x < half; ++x) {
-                    const uint32_t sum = src[2 * y * size + 2 * x] + src[2 * y * size + 2 * x + 1] +
-                                         src[(2 * y + 1) * size + 2 * x] +
-                                         src[(2 * y + 1) * size + 2 * x + 1];
-                    dst[y * half + x] = uint8_t((sum + 2) / 4);
-                }
-        }
-        offset = next;
-    }
-    return out;
-}
 
 } // namespace
 
@@ -63,16 +43,42 @@ struct Renderer::Impl {
     RendererDesc desc;
     VkDeviceSize uniformStride = 0;
 
-    vk::Unique<VkDescriptorSetLayout> setLayout;
+    RenderShaders shaders;
+    vk::Unique<VkDescriptorSetLayout> setLayout;        // set 0: frame uniforms and the TAM
+    vk::Unique<VkDescriptorSetLayout> textureSetLayout; // set 1: the item's surface texture
     vk::Unique<VkPipelineLayout> layout;
-    vk::Unique<VkPipeline> pipeline;
+    std::array<vk::Unique<VkPipeline>, kVariantCount> pipelines; // compiled on first use
+    vk::Unique<VkPipeline> outlinePipeline;                      // compiled on first use
     vk::Unique<VkSampler> sampler;
     vk::Unique<VkDescriptorPool> pool;
     std::vector<VkDescriptorSet> sets; // one per frame slot
     vk::Buffer uniforms;               // framesInFlight slots
     vk::Image tam, boxTam;
     uint32_t toneCount = 0;
+    uint32_t tamMipLevels = 0;
     std::vector<GpuMesh> meshes;
+    std::optional<SurfaceTextures> textures;
+
+    Result<VkPipeline> pipelineFor(const PipelineVariant& variant) {
+        vk::Unique<VkPipeline>& slot = pipelines[variant.index()];
+        if (!slot) {
+            auto created = createHatchPipeline(device, shaders, layout.get(), desc, variant);
+            if (!created)
+                return created.error();
+            slot = std::move(*created);
+        }
+        return slot.get();
+    }
+
+    Result<VkPipeline> outline() {
+        if (!outlinePipeline) {
+            auto created = createOutlinePipeline(device, shaders, layout.get(), desc);
+            if (!created)
+                return created.error();
+            outlinePipeline = std::move(*created);
+        }
+        return outlinePipeline.get();
+    }
 
     Result<void> submitOnce(const std::function<void(VkCommandBuffer)>& record) {
         auto oneShot = vk::OneShot::create(device, queue, queueFamily);
@@ -147,16 +153,24 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
     if (!setLayout)
         return setLayout.error();
     impl->setLayout = std::move(*setLayout);
-    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                             sizeof(float) * 20};
-    auto layout = vk::createPipelineLayout(d, impl->setLayout.get(), push);
+    const VkDescriptorSetLayoutBinding textureBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                                      1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    auto textureSetLayout = vk::createSetLayout(d, std::span(&textureBinding, 1));
+    if (!textureSetLayout)
+        return textureSetLayout.error();
+    impl->textureSetLayout = std::move(*textureSetLayout);
+    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                   sizeof(DrawPush)};
+    const std::array<VkDescriptorSetLayout, 2> setLayouts{impl->setLayout.get(),
+                                                          impl->textureSetLayout.get()};
+    auto layout = vk::createPipelineLayout(d, setLayouts, push);
     if (!layout)
         return layout.error();
     impl->layout = std::move(*layout);
-    auto pipeline = createHatchPipeline(d, impl->layout.get(), desc);
-    if (!pipeline)
-        return pipeline.error();
-    impl->pipeline = std::move(*pipeline);
+    auto shaders = RenderShaders::create(d);
+    if (!shaders)
+        return shaders.error();
+    impl->shaders = std::move(*shaders);
 
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     samplerInfo.magFilter = VK_FILTER_LINEAR;
@@ -200,6 +214,15 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
     if (VkResult r = d.fn->vkAllocateDescriptorSets(d.device, &alloc, impl->sets.data());
         r != VK_SUCCESS)
         return vk::vkError("vkAllocateDescriptorSets", r);
+    Impl* raw = impl.get();
+    auto textures =
+        SurfaceTextures::create(impl->memory, impl->textureSetLayout.get(),
+                                [raw](const std::function<void(VkCommandBuffer)>& record) {
+                                    return raw->submitOnce(record);
+                                });
+    if (!textures)
+        return textures.error();
+    impl->textures.emplace(std::move(*textures));
     return Renderer(std::move(impl));
 }
 
@@ -247,6 +270,7 @@ Result<MeshId> Renderer::uploadMesh(const MeshData& mesh) {
     gpu.vertices = std::move(*vertices);
     gpu.indices = std::move(*indices);
     gpu.indexCount = uint32_t(mesh.indices.size());
+    gpu.hasUvs = mesh.hasUvs;
     m.meshes.push_back(std::move(gpu));
     return MeshId(m.meshes.size() - 1);
 }
@@ -267,17 +291,20 @@ Result<void> Renderer::setTam(const TamTexture& tam) {
     if (tam.texels.size() != vk::packedSize(desc, 1))
         return makeError("TAM texture holds " + std::to_string(tam.texels.size()) +
                          " bytes, expected " + std::to_string(vk::packedSize(desc, 1)));
-    const std::vector<uint8_t> box = boxFilteredMips(tam);
+    const std::vector<uint8_t> pairs = tonePairs(tam.texels, tam.size, tam.layers, tam.mipLevels);
+    const std::vector<uint8_t> boxPairs =
+        tonePairs(boxFilteredMips(tam), tam.size, tam.layers, tam.mipLevels);
+    desc.format = VK_FORMAT_R8G8_UNORM;
     auto image = vk::Image::create(m.memory, desc);
     auto boxImage = vk::Image::create(m.memory, desc);
-    auto stage = vk::makeStagingBuffer(m.memory, tam.texels);
-    auto boxStage = vk::makeStagingBuffer(m.memory, box);
+    auto stage = vk::makeStagingBuffer(m.memory, pairs);
+    auto boxStage = vk::makeStagingBuffer(m.memory, boxPairs);
     for (const Error* e :
          {image ? nullptr : &image.error(), boxImage ? nullptr : &boxImage.error(),
           stage ? nullptr : &stage.error(), boxStage ? nullptr : &boxStage.error()})
         if (e)
             return *e;
-    const auto regions = vk::packedRegions(desc, 1);
+    const auto regions = vk::packedRegions(desc, 2);
     auto r = m.submitOnce([&](VkCommandBuffer cmd) {
         for (auto [img, buf] : {std::pair{&*image, &*stage}, std::pair{&*boxImage, &*boxStage}})
             vk::recordImageUpload(*m.fn, cmd, buf->get(), *img, regions, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -290,7 +317,31 @@ Result<void> Renderer::setTam(const TamTexture& tam) {
     m.tam = std::move(*image);
     m.boxTam = std::move(*boxImage);
     m.toneCount = tam.layers;
+    m.tamMipLevels = tam.mipLevels;
     m.writeDescriptors();
+    return {};
+}
+
+Result<TextureId> Renderer::uploadTexture(const TextureData& texture) {
+    Impl& m = *impl_;
+    return m.textures->upload(texture, [&m](const std::function<void(VkCommandBuffer)>& record) {
+        return m.submitOnce(record);
+    });
+}
+
+Result<void> Renderer::prepare(const Shading& shading) {
+    Impl& m = *impl_;
+    if (m.toneCount == 0)
+        return makeError("prepare: no TAM bound (call setTam first)");
+    for (bool hasUvs : {true, false})
+        for (bool hasTexture : {false, true}) {
+            auto p = m.pipelineFor(chooseVariant(shading, hasUvs, hasTexture, m.tamMipLevels));
+            if (!p)
+                return p.error();
+        }
+    if (shading.outlineWidth > 0)
+        if (auto p = m.outline(); !p)
+            return p.error();
     return {};
 }
 
@@ -302,12 +353,45 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
     if (target.color == VK_NULL_HANDLE || target.depth == VK_NULL_HANDLE ||
         target.extent.width == 0 || target.extent.height == 0)
         return makeError("draw: the render target needs colour and depth views and an extent");
-    for (const DrawItem& item : items)
-        if (item.mesh >= m.meshes.size())
-            return makeError("draw: unknown mesh id " + std::to_string(item.mesh));
-    auto uniforms = packFrame(frame, m.toneCount);
+    auto uniforms = packFrame(frame, m.toneCount, target.extent);
     if (!uniforms)
         return uniforms.error();
+
+    // Everything that can fail happens before recording starts, so an error never leaves a
+    // half-recorded pass in the caller's command buffer.
+    struct Prepared {
+        VkPipeline pipeline;
+        VkDescriptorSet textureSet;
+        DrawPush push;
+    };
+    std::vector<Prepared> prepared;
+    prepared.reserve(items.size());
+    for (const DrawItem& item : items) {
+        if (item.mesh >= m.meshes.size())
+            return makeError("draw: unknown mesh id " + std::to_string(item.mesh));
+        if (item.texture != kNoTexture && !m.textures->contains(item.texture))
+            return makeError("draw: unknown texture id " + std::to_string(item.texture));
+        const GpuMesh& mesh = m.meshes[item.mesh];
+        const PipelineVariant variant =
+            chooseVariant(frame.shading, mesh.hasUvs, item.texture != kNoTexture, m.tamMipLevels);
+        auto pipeline = m.pipelineFor(variant);
+        if (!pipeline)
+            return pipeline.error();
+        auto push = packDraw(item);
+        if (!push)
+            return push.error();
+        const TextureId texture =
+            variant.surface == SurfaceTexture::Off ? kNoTexture : item.texture;
+        prepared.push_back({*pipeline, m.textures->set(texture), *push});
+    }
+    VkPipeline outline = VK_NULL_HANDLE;
+    if (frame.shading.outlineWidth > 0 && !items.empty()) {
+        auto p = m.outline();
+        if (!p)
+            return p.error();
+        outline = *p;
+    }
+
     const uint32_t slot = frame.frameIndex % m.desc.framesInFlight;
     std::memcpy(static_cast<uint8_t*>(m.uniforms.mapped()) + m.uniformStride * slot, &*uniforms,
                 sizeof(FrameUniforms));
@@ -323,7 +407,7 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = target.depth;
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = target.clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth.loadOp = target.clearDepth ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
     depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     depth.clearValue.depthStencil = {1.0f, 0};
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -337,22 +421,40 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
     const VkRect2D scissor{{0, 0}, target.extent};
     fn.vkCmdSetViewport(cmd, 0, 1, &viewport);
     fn.vkCmdSetScissor(cmd, 0, 1, &scissor);
-    fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.pipeline.get());
     fn.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.layout.get(), 0, 1,
                                &m.sets[slot], 0, nullptr);
-    for (const DrawItem& item : items) {
-        float push[20];
-        std::memcpy(push, item.model, sizeof item.model);
-        std::memcpy(push + 16, item.objectColor, sizeof item.objectColor);
-        fn.vkCmdPushConstants(cmd, m.layout.get(),
-                              VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                              sizeof push, push);
+    constexpr VkShaderStageFlags pushStages =
+        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    auto drawMesh = [&](const DrawItem& item, const DrawPush& push) {
+        fn.vkCmdPushConstants(cmd, m.layout.get(), pushStages, 0, sizeof push, &push);
         const GpuMesh& mesh = m.meshes[item.mesh];
         const VkBuffer vb = mesh.vertices.get();
         const VkDeviceSize offset = 0;
         fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
         fn.vkCmdBindIndexBuffer(cmd, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
         fn.vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+    };
+    VkPipeline bound = VK_NULL_HANDLE;
+    VkDescriptorSet boundTexture = VK_NULL_HANDLE;
+    for (size_t i = 0; i < items.size(); ++i) {
+        const Prepared& p = prepared[i];
+        if (p.pipeline != bound) {
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+            bound = p.pipeline;
+        }
+        if (p.textureSet != boundTexture) {
+            fn.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.layout.get(), 1, 1,
+                                       &p.textureSet, 0, nullptr);
+            boundTexture = p.textureSet;
+        }
+        drawMesh(items[i], p.push);
+    }
+    // Outlines after the surfaces: the hulls' back faces only pass the depth test around
+    // the silhouettes.
+    if (outline != VK_NULL_HANDLE) {
+        fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, outline);
+        for (size_t i = 0; i < items.size(); ++i)
+            drawMesh(items[i], prepared[i].push);
     }
     fn.vkCmdEndRendering(cmd);
     return {};

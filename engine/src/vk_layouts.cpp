@@ -17,9 +17,15 @@ createSetLayout(const DeviceRef& d, std::span<const VkDescriptorSetLayoutBinding
 Result<Unique<VkPipelineLayout>> createPipelineLayout(const DeviceRef& d,
                                                       VkDescriptorSetLayout setLayout,
                                                       const VkPushConstantRange& push) {
+    return createPipelineLayout(d, std::span(&setLayout, 1), push);
+}
+
+Result<Unique<VkPipelineLayout>>
+createPipelineLayout(const DeviceRef& d, std::span<const VkDescriptorSetLayout> setLayouts,
+                     const VkPushConstantRange& push) {
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    info.setLayoutCount = 1;
-    info.pSetLayouts = &setLayout;
+    info.setLayoutCount = uint32_t(setLayouts.size());
+    info.pSetLayouts = setLayouts.data();
     info.pushConstantRangeCount = 1;
     info.pPushConstantRanges = &push;
     VkPipelineLayout layout = VK_NULL_HANDLE;

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -134,32 +135,51 @@ int main(int argc, char** argv) {
     std::printf("scene: trefoil knot, %zu triangles, 3 lights (1 directional, 2 point), %ux%u, "
                 "%u frames per mode (median)\n\n",
                 triangleCount(knot), options.width, options.height, options.frames);
-    std::printf("%-22s %12s %12s %10s\n", "mode", "gpu ms", "wall ms", "vs phong");
+    std::printf("%-28s %10s %10s %10s %10s\n", "mode", "gpu ms", "gpu min", "wall ms", "vs phong");
 
     struct Mode {
         const char* name;
         bool phong;
         ToneEvaluation tone;
+        TextureMapping mapping = TextureMapping::Auto;
+        float outlineWidth = 0;
     };
-    const Mode modes[] = {{"plain Phong", true, ToneEvaluation::PerFragment},
-                          {"hatch per-vertex", false, ToneEvaluation::PerVertex},
-                          {"hatch per-fragment", false, ToneEvaluation::PerFragment},
-                          {"hatch filtered (ours)", false, ToneEvaluation::Filtered}};
+    const Mode modes[] = {
+        {"plain Phong", true, ToneEvaluation::PerFragment},
+        {"hatch per-vertex", false, ToneEvaluation::PerVertex},
+        {"hatch per-fragment", false, ToneEvaluation::PerFragment},
+        {"hatch filtered (ours)", false, ToneEvaluation::Filtered},
+        {"filtered + 2 px outline", false, ToneEvaluation::Filtered, TextureMapping::Auto, 2},
+        {"filtered, triplanar", false, ToneEvaluation::Filtered, TextureMapping::Triplanar},
+    };
+    constexpr size_t modeCount = std::size(modes);
     const std::vector<Light> lights = sceneLights();
-    double phongGpu = 0;
-    for (const Mode& mode : modes) {
-        std::vector<double> gpu, wall;
-        for (uint32_t f = 0; f < options.frames + 2; ++f) { // 2 warm-up frames
+    auto shadingOf = [](const Mode& mode) {
+        Shading s;
+        s.plainPhong = mode.phong;
+        s.tone = mode.tone;
+        s.mapping = mode.mapping;
+        s.outlineWidth = mode.outlineWidth;
+        s.tiling = 6;
+        s.ambientStrength = 0.05f;
+        s.specularStrength = 0.3f;
+        s.lookup = LookupSource::DiffuseAndSpecular;
+        return s;
+    };
+    for (const Mode& mode : modes) // compile every variant before timing
+        if (auto r = renderer->prepare(shadingOf(mode)); !r)
+            return fail(r.error().message);
+
+    // Modes are interleaved frame by frame, so a change in the machine's load (CPU devices
+    // share the host) affects every mode alike.
+    std::vector<std::vector<double>> gpu(modeCount), wall(modeCount);
+    for (uint32_t f = 0; f < options.frames + 1; ++f) { // frame 0 warms up
+        for (size_t m = 0; m < modeCount; ++m) {
             FrameParams frame;
             const float azimuth = 0.3f + 0.05f * float(f);
             frame.camera = cameraAt({2.6f * std::sin(azimuth), 0.8f, 2.6f * std::cos(azimuth)},
                                     float(options.width) / float(options.height));
-            frame.shading.plainPhong = mode.phong;
-            frame.shading.tone = mode.tone;
-            frame.shading.tiling = 6;
-            frame.shading.ambientStrength = 0.05f;
-            frame.shading.specularStrength = 0.3f;
-            frame.shading.lookup = LookupSource::DiffuseAndSpecular;
+            frame.shading = shadingOf(modes[m]);
             frame.lights = lights;
             frame.frameIndex = f;
             DrawItem item;
@@ -182,19 +202,23 @@ int main(int argc, char** argv) {
             fn->vkGetQueryPoolResults(h.device, pool.get(), 0, 2, sizeof stamps, stamps,
                                       sizeof(uint64_t),
                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-            if (f < 2)
+            if (f == 0)
                 continue;
-            gpu.push_back(double(stamps[1] - stamps[0]) * props.limits.timestampPeriod * 1e-6);
-            wall.push_back(ms);
+            gpu[m].push_back(double(stamps[1] - stamps[0]) * props.limits.timestampPeriod * 1e-6);
+            wall[m].push_back(ms);
         }
-        std::sort(gpu.begin(), gpu.end());
-        std::sort(wall.begin(), wall.end());
-        const double g = gpu[gpu.size() / 2], w = wall[wall.size() / 2];
-        if (mode.phong)
-            phongGpu = g;
-        std::printf("%-22s %12.2f %12.2f %9.2fx\n", mode.name, g, w, g / phongGpu);
     }
-    std::printf("\ngpu ms: timestamps around draw() (median); wall ms: record + submit + wait + "
-                "readback of one frame (median)\n");
+    double phongGpu = 0;
+    for (size_t m = 0; m < modeCount; ++m) {
+        std::sort(gpu[m].begin(), gpu[m].end());
+        std::sort(wall[m].begin(), wall[m].end());
+        const double g = gpu[m][gpu[m].size() / 2], w = wall[m][wall[m].size() / 2];
+        if (modes[m].phong)
+            phongGpu = g;
+        std::printf("%-28s %10.2f %10.2f %10.2f %9.2fx\n", modes[m].name, g, gpu[m].front(), w,
+                    g / phongGpu);
+    }
+    std::printf("\ngpu ms: timestamps around draw() (median; min); wall ms: record + submit + "
+                "wait + readback of one frame (median). Modes interleaved frame by frame.\n");
     return 0;
 }

@@ -11,7 +11,8 @@ namespace hatch::render_cli {
 namespace {
 
 constexpr std::string_view kSyntax =
-    "expected dir:X,Y,Z[:INTENSITY[:R,G,B]] or point:X,Y,Z[:INTENSITY[:R,G,B][:START,RANGE]]";
+    "expected dir:X,Y,Z[:INTENSITY[:R,G,B]], point:X,Y,Z[:INTENSITY[:R,G,B][:START,RANGE]] or "
+    "spot:X,Y,Z:DX,DY,DZ:INNER,OUTER[:INTENSITY[:R,G,B][:START,RANGE]]";
 
 Result<void> setDirection(std::string_view text, Light& light) {
     auto xyz = parseNumbers(text, 3);
@@ -62,12 +63,22 @@ Result<void> setAttenuation(std::string_view text, Light& light) {
     return {};
 }
 
-/// The parts after the intensity of a point light: R,G,B and/or START,RANGE, in that order,
-/// told apart by their number of values.
-Result<void> setPointExtras(const std::vector<std::string_view>& parts, Light& light) {
+Result<void> setCones(std::string_view text, Light& light) {
+    auto values = parseNumbers(text, 2, {0.0f, 90.0f});
+    if (!values)
+        return makeError("INNER,OUTER: " + values.error().message);
+    if (auto set = setSpotCones((*values)[0], (*values)[1], light); !set)
+        return makeError("INNER,OUTER: " + set.error().message);
+    return {};
+}
+
+/// The parts after the intensity (parts[first - 1]) of a point or spot light: R,G,B and/or
+/// START,RANGE, in that order, told apart by their number of values.
+Result<void> setPointExtras(const std::vector<std::string_view>& parts, size_t first,
+                            Light& light) {
     bool colorAllowed = true;
     bool attenuationAllowed = true;
-    for (size_t i = 3; i < parts.size(); ++i) {
+    for (size_t i = first; i < parts.size(); ++i) {
         const size_t values = splitAt(parts[i], ',').size();
         if (values == 3 && colorAllowed) {
             if (auto set = setColor(parts[i], light); !set)
@@ -84,7 +95,35 @@ Result<void> setPointExtras(const std::vector<std::string_view>& parts, Light& l
     return {};
 }
 
+Result<Light> parseSpot(const std::vector<std::string_view>& parts) {
+    if (parts.size() < 4 || parts.size() > 7)
+        return makeError(std::string(kSyntax));
+    Light light;
+    light.type = LightType::Spot;
+    if (auto set = setPosition(parts[1], light); !set)
+        return set.error();
+    if (auto set = setDirection(parts[2], light); !set)
+        return set.error();
+    if (auto set = setCones(parts[3], light); !set)
+        return set.error();
+    if (parts.size() > 4)
+        if (auto set = setIntensity(parts[4], light); !set)
+            return set.error();
+    if (auto set = setPointExtras(parts, 5, light); !set)
+        return set.error();
+    return light;
+}
+
 } // namespace
+
+Result<void> setSpotCones(float innerDegrees, float outerDegrees, Light& light) {
+    if (!(innerDegrees >= 0 && innerDegrees < outerDegrees && outerDegrees <= 90))
+        return makeError("expected 0 <= inner < outer <= 90 degrees");
+    const float toRadians = 3.14159265358979f / 180.0f;
+    light.spotInnerCos = std::cos(innerDegrees * toRadians);
+    light.spotOuterCos = std::cos(outerDegrees * toRadians);
+    return {};
+}
 
 Result<Light> parseLight(std::string_view text) {
     const std::vector<std::string_view> parts = splitAt(text, ':');
@@ -104,8 +143,10 @@ Result<Light> parseLight(std::string_view text) {
         light.type = LightType::Point;
         if (auto set = setPosition(parts[1], light); !set)
             return set.error();
-        if (auto set = setPointExtras(parts, light); !set)
+        if (auto set = setPointExtras(parts, 3, light); !set)
             return set.error();
+    } else if (parts[0] == "spot") {
+        return parseSpot(parts);
     } else {
         return makeError(std::string(kSyntax));
     }

@@ -1,9 +1,11 @@
-// hatch-render: renders a mesh hatched with a Tonal Art Map, headless, to PNG (and, for an
-// animation, numbered PNGs and a GIF). Every input is checked before the device work; files
-// are written only after every frame has rendered.
+// hatch-render: renders meshes and models hatched with a Tonal Art Map, headless, to PNG
+// (and, for an animation, numbered PNGs and a GIF). Every input is checked, and every model
+// and texture file loaded, before the device work; files are written only after every frame
+// has rendered.
 #include "output_plan.hpp"
 #include "render_options.hpp"
 #include "render_session.hpp"
+#include "scene_objects.hpp"
 #include "tam_source.hpp"
 
 #include "hatch/samples/main_guard.hpp"
@@ -26,8 +28,13 @@ int fail(const RenderFailure& failure) {
 }
 
 void printSummary(const RenderedFrames& frames, const RenderOptions& options,
-                  const std::vector<std::string>& written) {
+                  const SceneContent& scene, const std::vector<std::string>& written) {
     std::printf("device: %s\n", frames.device.c_str());
+    std::printf("scene: %zu object%s, %zu mesh%s, %zu triangles, %zu texture%s, %zu light%s\n",
+                options.objects.size(), options.objects.size() == 1 ? "" : "s", scene.draws.size(),
+                scene.draws.size() == 1 ? "" : "es", scene.triangles, scene.textures.size(),
+                scene.textures.size() == 1 ? "" : "s", options.lights.size(),
+                options.lights.size() == 1 ? "" : "s");
     std::string source = options.tamPath;
     if (frames.bakeSeconds) {
         char baked[64];
@@ -54,7 +61,12 @@ int renderAndWrite(const RenderOptions& options) {
     if (auto* failure = std::get_if<RenderFailure>(&plan))
         return fail(*failure);
 
-    auto rendered = renderFrames(options, std::move(std::get<TamInput>(tam)));
+    auto scene = buildScene(options);
+    if (auto* failure = std::get_if<RenderFailure>(&scene))
+        return fail(*failure);
+    const SceneContent& content = std::get<SceneContent>(scene);
+
+    auto rendered = renderFrames(options, std::move(std::get<TamInput>(tam)), content);
     if (auto* failure = std::get_if<RenderFailure>(&rendered))
         return fail(*failure);
     const RenderedFrames& frames = std::get<RenderedFrames>(rendered);
@@ -63,7 +75,7 @@ int renderAndWrite(const RenderOptions& options) {
         writeOutputs(std::get<OutputPlan>(plan), frames.images, options.animation.framesPerSecond);
     if (auto* failure = std::get_if<RenderFailure>(&written))
         return fail(*failure);
-    printSummary(frames, options, std::get<std::vector<std::string>>(written));
+    printSummary(frames, options, content, std::get<std::vector<std::string>>(written));
     return std::fflush(stdout) == 0 ? kExitOk : kExitRuntimeError;
 }
 

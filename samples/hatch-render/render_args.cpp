@@ -35,6 +35,10 @@ std::optional<bool> takesValue(std::string_view name) {
 
 std::optional<RenderFailure> applyFlag(const FlagValue& flag, RenderOptions& options) {
     if (isSpecKey(flag.name)) {
+        if (options.sources.tamFromScene) { // the command line's spec replaces the scene's file
+            options.tamPath.clear();
+            options.sources.tamFromScene = false;
+        }
         if (auto set = bake::setSpecField(options.spec, flag.name, flag.value); !set)
             return badInput("--" + set.error().message);
         options.specFlagsGiven = true;
@@ -53,7 +57,9 @@ std::optional<RenderFailure> checkCombination(RenderOptions& options) {
         return badInput("TAM spec flags cannot be combined with --tam (the file holds its TAM)");
     if (options.tamPath.empty())
         if (const std::string problem = bake::validate(options.spec); !problem.empty())
-            return badInput(problem);
+            return badInput(options.sources.specFromScene
+                                ? "--scene " + quoted(options.scenePath) + ": tam: " + problem
+                                : problem);
     const uint64_t bytes = uint64_t(options.width) * options.height * 3 * options.animation.frames;
     if (bytes > kMaxFrameBytes)
         return badInput(std::to_string(options.animation.frames) + " frames of " +
@@ -62,8 +68,11 @@ std::optional<RenderFailure> checkCombination(RenderOptions& options) {
                         " MiB; render fewer or smaller frames");
     if (options.lights.empty())
         options.lights.push_back(defaultLight());
-    if (!options.tilingGiven)
-        options.shading.tiling = defaultTiling(options.mesh);
+    if (options.objects.empty()) {
+        SceneObject knot;
+        knot.origin = "--mesh";
+        options.objects.push_back(knot);
+    }
     return std::nullopt;
 }
 

@@ -34,6 +34,14 @@ const std::vector<FlagSection>& flagSections();
 /// The flag called `name`, or nullptr.
 const RenderFlag* findFlag(std::string_view name);
 
+/// The shading flags that are switches, with the field each enables (a scene file can also
+/// turn them off).
+struct ShadingSwitch {
+    std::string name;
+    bool Shading::*field;
+};
+const std::vector<ShadingSwitch>& shadingSwitches();
+
 // The sections, one file each.
 std::vector<RenderFlag> outputFlags();
 std::vector<RenderFlag> cameraFlags();

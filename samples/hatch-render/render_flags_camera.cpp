@@ -8,9 +8,10 @@ namespace {
 
 constexpr uint32_t kMaxFrames = 1000;
 constexpr uint32_t kMaxFramesPerSecond = 50;
-/// Beyond the far plane of cameraAt() (50) the mesh (radius about 1) disappears.
+/// Beyond the far plane (50, see frameView) a mesh of radius about 1 disappears.
 const NumberRange kDistance{0.1f, 45.0f, true};
 const NumberRange kElevation{-89.0f, 89.0f};
+const NumberRange kFieldOfView{10.0f, 120.0f};
 
 ApplyFlag cameraNumber(float OrbitCamera::*field, NumberRange range) {
     return [field, range](std::string_view value, RenderOptions& options) -> Result<void> {
@@ -70,6 +71,8 @@ std::vector<RenderFlag> cameraFlags() {
         {"camera-elevation", "DEG",
          "camera height above the XZ plane in degrees (-89..89, default: 20)",
          cameraNumber(&OrbitCamera::elevationDegrees, kElevation)},
+        {"camera-fov", "DEG", "vertical field of view in degrees (10..120, default: 45.8)",
+         cameraNumber(&OrbitCamera::fovDegrees, kFieldOfView)},
         {"frames", "N",
          "render N frames (1.." + std::to_string(kMaxFrames) +
              ") as FILE_0000.png ...; more than one also makes FILE.gif",

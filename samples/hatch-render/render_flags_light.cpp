@@ -7,6 +7,10 @@ namespace hatch::render_cli {
 namespace {
 
 Result<void> addLight(std::string_view value, RenderOptions& options) {
+    if (options.sources.lightsFromScene) { // the command line's lights replace the scene's
+        options.lights.clear();
+        options.sources.lightsFromScene = false;
+    }
     if (options.lights.size() >= kMaxLights)
         return makeError("at most " + std::to_string(kMaxLights) + " lights");
     auto light = parseLight(value);
@@ -29,6 +33,10 @@ std::vector<RenderFlag> lightFlags() {
         {"light", "point:X,Y,Z[:INTENSITY[:R,G,B][:START,RANGE]]",
          "a point light at X,Y,Z, at full strength up to distance START and fading to nothing "
          "at RANGE (default: 0,10)",
+         addLight},
+        {"light", "spot:X,Y,Z:DX,DY,DZ:INNER,OUTER[:INTENSITY[:R,G,B][:START,RANGE]]",
+         "a spot light at X,Y,Z shining along DX,DY,DZ, at full strength within INNER degrees "
+         "of that axis and fading to nothing at OUTER (0 <= INNER < OUTER <= 90)",
          addLight},
     };
 }

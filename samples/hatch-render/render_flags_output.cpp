@@ -1,5 +1,6 @@
 // The scene, TAM, image, device and output flags.
 #include "render_flags.hpp"
+#include "scene_json.hpp"
 #include "value_parse.hpp"
 
 namespace hatch::render_cli {
@@ -15,8 +16,42 @@ Result<void> setMesh(std::string_view value, RenderOptions& options) {
                                               {"knot", MeshKind::Knot}});
     if (!mesh)
         return mesh.error();
-    options.mesh = *mesh;
+    SceneObject object;
+    object.mesh = *mesh;
+    object.origin = "--mesh";
+    options.objects = {object};
+    options.sources.objectsFromScene = false;
     return {};
+}
+
+Result<void> setModel(std::string_view value, RenderOptions& options) {
+    if (value.empty())
+        return makeError("expected a model file");
+    SceneObject object;
+    object.mesh = MeshKind::Model;
+    object.modelPath = std::string(value);
+    object.origin = "--model";
+    options.objects = {object};
+    options.sources.objectsFromScene = false;
+    return {};
+}
+
+Result<void> setTam(std::string_view value, RenderOptions& options) {
+    if (value.empty())
+        return makeError("expected a .ktx2 file");
+    options.tamPath = std::string(value);
+    options.sources.tamFromScene = false;
+    if (options.sources.specFromScene) { // the scene's TAM spec gives way to the file
+        options.spec = defaultRenderSpec();
+        options.sources.specFromScene = false;
+    }
+    return {};
+}
+
+Result<void> setScene(std::string_view value, RenderOptions& options) {
+    if (value.empty())
+        return makeError("expected a .json file");
+    return applySceneFile(std::string(value), options);
 }
 
 ApplyFlag imageSize(uint32_t RenderOptions::*field) {
@@ -47,11 +82,19 @@ Result<void> noValue(std::string_view, RenderOptions&) {
 std::vector<RenderFlag> outputFlags() {
     const std::string maxSize = std::to_string(kMaxImageSize);
     return {
+        {"scene", "FILE.json",
+         "read the objects, camera, lights, shading, TAM, image size, animation and output "
+         "from a scene file (docs/scenes.md); flags after --scene override its values",
+         setScene},
         {"mesh", "sphere|torus|plane|knot", "the mesh to draw (default: knot)", setMesh},
+        {"model", "FILE",
+         "draw a model file (glTF 2.0 .gltf/.glb, OBJ, Collada .dae, DirectX .x, ...) instead "
+         "of a mesh, centred and scaled to fit in -1..1 like the meshes",
+         setModel},
         {"tam", "FILE.ktx2",
          "a TAM baked by hatch-bake; without it a TAM is baked on the fly on the GPU from the "
          "TAM spec flags below",
-         nonEmptyText(&RenderOptions::tamPath, "a .ktx2 file")},
+         setTam},
         {"width", "N", "image width in pixels (1.." + maxSize + ", default: 640)",
          imageSize(&RenderOptions::width)},
         {"height", "N", "image height in pixels (1.." + maxSize + ", default: 480)",

@@ -63,11 +63,28 @@ Result<void> setObjectColor(std::string_view value, RenderOptions& options) {
     auto rgb = parseColor(value);
     if (!rgb)
         return rgb.error();
-    std::copy(rgb->begin(), rgb->end(), options.objectColor.begin());
+    options.objectColor = std::array<float, 4>{(*rgb)[0], (*rgb)[1], (*rgb)[2], 1.0f};
+    return {};
+}
+
+ApplyFlag enabling(const std::string& name) {
+    for (const ShadingSwitch& shadingSwitch : shadingSwitches())
+        if (shadingSwitch.name == name)
+            return enabling(shadingSwitch.field);
     return {};
 }
 
 } // namespace
+
+const std::vector<ShadingSwitch>& shadingSwitches() {
+    static const std::vector<ShadingSwitch> switches = {
+        {"object-color-in-lookup", &Shading::objectColorInLookup},
+        {"show-object-color", &Shading::showObjectColor},
+        {"show-light-colors", &Shading::showLightColors},
+        {"phong", &Shading::plainPhong},
+    };
+    return switches;
+}
 
 std::vector<RenderFlag> shadingFlags() {
     return {
@@ -95,22 +112,39 @@ std::vector<RenderFlag> shadingFlags() {
                                                  {"filtered", ToneEvaluation::Filtered}})},
         {"object-color", "R,G,B", "colour of the object (1,1,1)", setObjectColor},
         {"object-color-in-lookup", "", "darker object colours select darker tones",
-         enabling(&Shading::objectColorInLookup)},
+         enabling("object-color-in-lookup")},
         {"show-object-color", "", "multiply the hatching by the object colour",
-         enabling(&Shading::showObjectColor)},
+         enabling("show-object-color")},
         {"show-light-colors", "", "multiply the hatching by the lights' colour",
-         enabling(&Shading::showLightColors)},
-        {"phong", "", "no hatching: plain Phong shading", enabling(&Shading::plainPhong)},
+         enabling("show-light-colors")},
+        {"phong", "", "no hatching: plain Phong shading", enabling("phong")},
         {"ink", "R,G,B", "ink colour of the strokes (0,0,0)", color(&Shading::hatchForeground)},
         {"paper", "R,G,B", "paper colour, also the background (1,1,1)",
          color(&Shading::hatchBackground)},
-        {"tiling", "F", "TAM repetitions per UV unit, > 0 (sphere and torus 4, plane 2, knot 1)",
+        {"tiling", "F",
+         "TAM repetitions per UV unit, > 0, for every object (sphere, torus and models 4, plane "
+         "2, knot 1)",
          setTiling},
         {"lod-bias", "F", "added to the mip level the hardware selects (0)",
          number(&Shading::lodBias, {-16.0f, 16.0f})},
         {"box-level", "F",
          "mip level from which box-filtered mips replace the TAM's, >= 0 (1000: never)",
          number(&Shading::boxFilterLevel, kNonNegative)},
+        {"surface", "off|as-is|hatched",
+         "how objects' surface textures show: not at all, as they are under the hatching, or "
+         "hatched (dark texels select dark tones) (as-is)",
+         choice<SurfaceTexture>(&Shading::surface, {{"off", SurfaceTexture::Off},
+                                                    {"as-is", SurfaceTexture::AsIs},
+                                                    {"hatched", SurfaceTexture::Hatched}})},
+        {"mapping", "auto|uv|triplanar",
+         "where the strokes' texture coordinates come from: UVs, or object-space triplanar for "
+         "meshes without UVs; always UVs; always triplanar (auto)",
+         choice<TextureMapping>(&Shading::mapping, {{"auto", TextureMapping::Auto},
+                                                    {"uv", TextureMapping::Uv},
+                                                    {"triplanar", TextureMapping::Triplanar}})},
+        {"outline-width", "PX", "silhouette outline width in pixels, >= 0; 0 = none (0)",
+         number(&Shading::outlineWidth, kNonNegative)},
+        {"outline-color", "R,G,B", "outline colour (0,0,0)", color(&Shading::outlineColor)},
     };
 }
 

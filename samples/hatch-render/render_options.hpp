@@ -18,13 +18,44 @@
 
 namespace hatch::render_cli {
 
-enum class MeshKind { Sphere, Torus, Plane, Knot };
+enum class MeshKind { Sphere, Torus, Plane, Knot, Model };
+
+/// Applied to an object as translate * rotate * scale; the rotation turns about X first,
+/// then Y, then Z.
+struct Transform {
+    std::array<float, 3> translate = {0, 0, 0};
+    std::array<float, 3> rotateDegrees = {0, 0, 0};
+    std::array<float, 3> scale = {1, 1, 1};
+};
+
+/// Where an object's surface texture (Shading::surface shows it) comes from.
+enum class ObjectTexture {
+    Auto, ///< the model's own base-colour textures; none for a procedural mesh
+    Off,  ///< none
+    File, ///< SceneObject::texturePath, on the mesh's UVs
+};
+
+/// One thing in the scene: a procedural mesh or a model file.
+struct SceneObject {
+    MeshKind mesh = MeshKind::Knot;
+    std::string modelPath;     ///< MeshKind::Model
+    bool normalize = true;     ///< Model: centred and scaled to fit the unit sphere's box
+    uint32_t segments = 0;     ///< 0: the mesh's default tessellation
+    uint32_t tubeSegments = 0; ///< knot and torus, around the tube; 0: default
+    Transform transform;
+    std::array<float, 4> color = {1, 1, 1, 1}; ///< multiplies a model's own base colours
+    ObjectTexture texture = ObjectTexture::Auto;
+    std::string texturePath;     ///< ObjectTexture::File
+    std::optional<float> tiling; ///< else Shading::tiling from --tiling, else defaultTiling
+    std::string origin;          ///< for messages: "objects[2]", "--model", ...
+};
 
 /// The camera orbits the origin, looking at it with +Y up.
 struct OrbitCamera {
     float distance = 3.0f;
     float azimuthDegrees = 0.0f;    ///< 0 = on +Z, growing towards +X
     float elevationDegrees = 20.0f; ///< above the XZ plane
+    float fovDegrees = 45.83662f;   ///< vertical field of view (0.8 radians)
 };
 
 struct Animation {
@@ -42,25 +73,38 @@ bake::TamSpec defaultRenderSpec();
 /// The light used when no --light is given: directional, from the upper left front.
 Light defaultLight();
 
-/// Shading::tiling without --tiling: strokes of about their baked size on each mesh's UVs.
+/// The tiling of an object without its own and without --tiling: strokes of about their
+/// baked size on each mesh's UVs.
 float defaultTiling(MeshKind mesh);
 
+/// Where the values of a RenderOptions field came from, so that flags after --scene can
+/// replace what the scene file set.
+struct ValueSources {
+    bool objectsFromScene = false; ///< --mesh / --model after the scene replace its objects
+    bool lightsFromScene = false;  ///< the first --light after the scene replaces its lights
+    bool tamFromScene = false;     ///< spec flags after the scene replace its TAM file
+    bool specFromScene = false;    ///< --tam after the scene replaces its TAM spec
+};
+
 struct RenderOptions {
-    MeshKind mesh = MeshKind::Knot;
+    std::vector<SceneObject> objects;         ///< empty: one knot
     std::string tamPath;                      ///< empty: bake `spec` on the fly
     bake::TamSpec spec = defaultRenderSpec(); ///< only without --tam
-    bool specFlagsGiven = false;
+    bool specFlagsGiven = false;              ///< on the command line
     uint32_t width = 640;
     uint32_t height = 480;
     OrbitCamera camera;
     std::vector<Light> lights; ///< at most kMaxLights; empty: defaultLight()
     Shading shading;
-    bool tilingGiven = false; ///< else shading.tiling = defaultTiling(mesh)
-    std::array<float, 4> objectColor = {1, 1, 1, 1};
+    bool tilingGiven = false; ///< --tiling: shading.tiling for every object
+    /// --object-color: the colour of every object, replacing the scene's.
+    std::optional<std::array<float, 4>> objectColor;
     Animation animation;
     std::string device = "auto"; ///< ContextOptions::device
     bool validation = false;     ///< any validation message fails the run
     std::string out = "out/render.png";
+    std::string scenePath; ///< the --scene file, for messages
+    ValueSources sources;
 };
 
 enum class RenderCommand { Render, Help, Version };

@@ -24,8 +24,8 @@ std::optional<RenderFailure> validationVerdict(const HeadlessContext& context) {
 
 } // namespace
 
-std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& options,
-                                                         TamInput tam) {
+std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& options, TamInput tam,
+                                                         const SceneContent& content) {
     auto context = samples::createContext(options.device, options.validation);
     if (!context)
         return runtimeError(context.error().message);
@@ -46,7 +46,7 @@ std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& op
     frames.levelCount = tam.loaded->spec.levelCount;
 
     // The renderer's resources are gone before the context that owns the device.
-    if (auto failure = drawFrames(context->handles(), options, *tam.loaded, frames))
+    if (auto failure = drawFrames(context->handles(), options, *tam.loaded, content, frames))
         return *failure;
     if (auto failure = validationVerdict(*context))
         return *failure;

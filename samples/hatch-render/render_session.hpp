@@ -1,10 +1,11 @@
 // renderFrames: the device work of one run. Creates the Vulkan context, bakes the TAM when
-// there is no --tam, renders every frame into memory and, with --validation, fails on any
-// validation message. Writes nothing.
+// there is no --tam, uploads the scene, renders every frame into memory and, with
+// --validation, fails on any validation message. Writes nothing.
 #pragma once
 
 #include "render_failure.hpp"
 #include "render_options.hpp"
+#include "scene_objects.hpp"
 #include "tam_source.hpp"
 
 #include "hatch/bake/contact_sheet.hpp"
@@ -27,12 +28,13 @@ struct RenderedFrames {
     uint32_t levelCount = 0;
 };
 
-std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& options,
-                                                         TamInput tam);
+std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& options, TamInput tam,
+                                                         const SceneContent& content);
 
-/// Creates the renderer and an offscreen target on `device`, uploads the mesh and `tam`, and
-/// renders every frame of options.animation into `frames`.
+/// Creates the renderer and an offscreen target on `device`, uploads `tam` and the scene's
+/// meshes and textures, and renders every frame of options.animation into `frames`.
 std::optional<RenderFailure> drawFrames(const DeviceHandles& device, const RenderOptions& options,
-                                        const bake::Tam& tam, RenderedFrames& frames);
+                                        const bake::Tam& tam, const SceneContent& content,
+                                        RenderedFrames& frames);
 
 } // namespace hatch::render_cli

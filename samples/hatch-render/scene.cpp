@@ -1,8 +1,9 @@
-// The mesh and the per-frame camera and lights.
+// The procedural meshes and the per-frame camera and lights.
 #include "scene.hpp"
 
 #include "hatch/offscreen.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -25,18 +26,20 @@ void rotateAboutY(float (&v)[3], float angle) {
 
 } // namespace
 
-MeshData makeMesh(MeshKind kind) {
+MeshData makeMesh(MeshKind kind, uint32_t segments, uint32_t tubeSegments) {
     switch (kind) {
     case MeshKind::Sphere:
-        return makeSphere();
+        return segments ? makeSphere(segments, std::max(2u, segments / 2)) : makeSphere();
     case MeshKind::Torus:
-        return makeTorus();
+        return makeTorus(segments ? segments : 96, tubeSegments ? tubeSegments : 48);
     case MeshKind::Plane:
-        return makePlane(32); // subdivided, so per-vertex tone has vertices to work with
+        // Subdivided, so per-vertex tone has vertices to work with.
+        return makePlane(segments ? segments : 32);
     case MeshKind::Knot:
+    case MeshKind::Model:
         break;
     }
-    return makeTrefoilKnot();
+    return makeTrefoilKnot(segments ? segments : 256, tubeSegments ? tubeSegments : 24);
 }
 
 FrameView frameView(const RenderOptions& options, uint32_t frame) {
@@ -54,7 +57,12 @@ FrameView frameView(const RenderOptions& options, uint32_t frame) {
                                       distance * std::cos(elevation) * std::cos(azimuth)};
 
     FrameView view;
-    view.camera = cameraAt(eye, float(options.width) / float(options.height));
+    const Mat4 viewMatrix = lookAt(eye, {0, 0, 0}, {0, 1, 0});
+    const Mat4 projection = perspective(radians(options.camera.fovDegrees),
+                                        float(options.width) / float(options.height), 0.1f, 50.0f);
+    std::copy(viewMatrix.begin(), viewMatrix.end(), view.camera.view);
+    std::copy(projection.begin(), projection.end(), view.camera.projection);
+    std::copy(eye.begin(), eye.end(), view.camera.position);
     view.lights = options.lights;
     const float lightAngle = radians(animation.lightOrbitDegrees * turn);
     for (Light& light : view.lights) {

@@ -1,4 +1,4 @@
-// What each frame shows: the mesh, and the camera and lights of frame i of the animation.
+// The procedural meshes, and the camera and lights of frame i of the animation.
 #pragma once
 
 #include "render_options.hpp"
@@ -11,7 +11,9 @@
 
 namespace hatch::render_cli {
 
-MeshData makeMesh(MeshKind kind);
+/// A procedural mesh (not MeshKind::Model) at `segments` (0: its default tessellation) and,
+/// for the knot and the torus, `tubeSegments` around the tube (0: default).
+MeshData makeMesh(MeshKind kind, uint32_t segments = 0, uint32_t tubeSegments = 0);
 
 struct FrameView {
     Camera camera;

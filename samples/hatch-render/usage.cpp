@@ -27,12 +27,14 @@ std::string specHelp(const bake::SpecField& field) {
 
 std::string usageText() {
     std::string text =
-        "usage: hatch-render [--mesh NAME] [--tam FILE.ktx2 | --<spec key> VALUE ...] [OPTIONS]\n"
+        "usage: hatch-render [--scene FILE.json] [--mesh NAME | --model FILE]\n"
+        "                    [--tam FILE.ktx2 | --<spec key> VALUE ...] [OPTIONS]\n"
         "\n"
-        "Renders a mesh hatched with a Tonal Art Map on a Vulkan device, without a window,\n"
-        "and writes the image as a PNG (and, with --frames, an animation as numbered PNGs\n"
-        "and a GIF). Every flag takes its value as '--flag VALUE' or '--flag=VALUE'; a value\n"
-        "that starts with '--' must use the '=' form.\n";
+        "Renders meshes and models hatched with a Tonal Art Map on a Vulkan device, without a\n"
+        "window, and writes the image as a PNG (and, with --frames, an animation as numbered\n"
+        "PNGs and a GIF). Every flag takes its value as '--flag VALUE' or '--flag=VALUE'; a\n"
+        "value that starts with '--' must use the '=' form. Flags apply in order: a --scene\n"
+        "file overrides the flags before it, and the flags after it override the file.\n";
     for (const FlagSection& flags : flagSections()) {
         std::vector<UsageLine> lines;
         for (const RenderFlag& flag : flags.flags)

@@ -2,52 +2,119 @@
 #extension GL_GOOGLE_include_directive : require
 #include "render_common.glsl"
 
-layout(set = 0, binding = 1) uniform sampler2DArray tam;     // TAM levels, layers = tones
-layout(set = 0, binding = 2) uniform sampler2DArray boxTam;  // same tones, box-filtered mips
+// TAM levels as tone pairs: layer k holds tone k - 1 (white for k = 0) in r and tone k in g,
+// so one sample fetches both tones of a blend (engine/src/tam_layers.hpp).
+layout(set = 0, binding = 1) uniform sampler2DArray tam;
+layout(set = 0, binding = 2) uniform sampler2DArray boxTam; // the same, box-filtered mips
+layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;
 
 layout(location = 0) in vec3 inWorld;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inVertexLookup;
+layout(location = 4) in vec3 inObject;
+layout(location = 5) in vec3 inObjectNormal;
 
 layout(location = 0) out vec4 outColor;
 
-// One tone layer sampled with hardware trilinear filtering and the LOD bias; below the
-// box-filter level the ordinary box-filtered mips take over over one level (thesis §6.2.5).
-float toneSample(vec2 uv, float layer, float boxWeight) {
-    float t = texture(tam, vec3(uv, layer), frame.sampling.x).r;
-    if (boxWeight <= 0.0)
+// Where the TAM is sampled: coordinates and their screen-space gradients, taken in uniform
+// control flow and scaled by 2^lodBias, so sampling stays well defined inside the
+// per-pixel sample loop of the filtered path (hardware trilinear LOD from the gradients).
+struct TamCoord {
+    vec2 uv;
+    vec2 dx, dy;
+    float boxWeight; // weight of the box-filtered mips (§6.2.5)
+};
+
+TamCoord tamCoord(vec2 uv) {
+    TamCoord c;
+    c.uv = uv;
+    float bias = exp2(frame.sampling.x);
+    c.dx = dFdx(uv) * bias;
+    c.dy = dFdy(uv) * bias;
+    c.boxWeight = 0.0;
+    if (BOX_BLEND) {
+        float lod = textureQueryLod(tam, uv).y + frame.sampling.x;
+        c.boxWeight = clamp(lod - frame.sampling.y + 0.5, 0.0, 1.0);
+    }
+    return c;
+}
+
+// One tone pair (lighter, darker) with trilinear filtering; from the box-filter level on,
+// the ordinary box-filtered mips take over over one level. The filtered path samples inside
+// a per-pixel loop, where implicit derivatives are undefined, so it passes the gradients;
+// the other paths sample in uniform control flow with implicit derivatives (cheaper on
+// lavapipe, which then selects the mip level per quad rather than per pixel).
+vec2 tamSample(sampler2DArray map, TamCoord c, float layer) {
+    if (SHADING_PATH == PATH_FILTERED)
+        return textureGrad(map, vec3(c.uv, layer), c.dx, c.dy).rg;
+    return texture(map, vec3(c.uv, layer), frame.sampling.x).rg;
+}
+
+vec2 tonePair(TamCoord c, float layer) {
+    vec2 t = tamSample(tam, c, layer);
+    if (!BOX_BLEND)
         return t;
-    return mix(t, texture(boxTam, vec3(uv, layer), frame.sampling.x).r, boxWeight);
+    return mix(t, tamSample(boxTam, c, layer), c.boxWeight);
 }
 
 // Appendix B: with T tones the lookup range is split into T + 1 intervals; the brightest is
 // pure white, each other blends two adjacent tones (white counting as the lightest).
 // u = (1 - lookup) (T + 1) - 1: u <= 0 white, (0, 1] white → tone 0, (k, k + 1] tone k-1 → k.
-float toneBlend(vec2 uv, float u, float boxWeight) {
+float toneBlend(TamCoord c, float u) {
     float tones = frame.sampling.z;
     u = clamp(u, 0.0, tones);
-    if (u <= 0.0)
-        return 1.0;
-    float k = min(ceil(u), tones); // darker tone index + 1
-    float w = u - (k - 1.0);
-    float darker = toneSample(uv, k - 1.0, boxWeight);
-    float lighter = k >= 2.0 ? toneSample(uv, k - 2.0, boxWeight) : 1.0;
-    return mix(lighter, darker, w);
+    float k = max(ceil(u), 1.0) - 1.0; // the darker tone of the blend
+    vec2 pair = tonePair(c, k);
+    return mix(pair.x, pair.y, u - k);
+}
+
+// The blend at tone coordinate u on TAM coordinates uv, in the variant's tone path.
+float hatchAt(vec2 uv, float u) {
+    TamCoord c = tamCoord(uv);
+    if (SHADING_PATH != PATH_FILTERED)
+        return toneBlend(c, u);
+    // Ours: the blend box-filtered over the tone range the pixel spans, so a steep lookup
+    // gradient (more than one TAM column per pixel) blends the columns it crosses instead of
+    // skipping them (the dots of thesis §6.5.1). Within one column it is the plain blend.
+    // A loop rather than a branch: SIMD implementations (lavapipe) run it only as often as
+    // the most demanding pixel of a group needs, where both sides of a branch would run. The
+    // count comes from a uniform so the compiler cannot unroll it into branches.
+    float span = fwidth(u);
+    int samples = span > 1.0 ? int(frame.sampling.w) : 1;
+    float step = samples > 1 ? span / float(samples) : 0.0;
+    float first = u - 0.5 * step * float(samples - 1);
+    float h = 0.0;
+    for (int s = 0; s < samples; ++s)
+        h += toneBlend(c, first + step * float(s));
+    return h / float(samples);
+}
+
+// Object-space triplanar mapping: three planar projections blended by the normal, sharper
+// than linear weights so most of the surface shows a single projection's strokes.
+float hatchTriplanar(float u) {
+    vec3 weights = pow(abs(normalize(inObjectNormal)), vec3(4.0));
+    weights /= max(weights.x + weights.y + weights.z, 1e-6);
+    vec3 p = inObject * frame.strengths.w;
+    return weights.x * hatchAt(p.zy, u) + weights.y * hatchAt(p.xz, u) +
+           weights.z * hatchAt(p.xy, u);
 }
 
 void main() {
     vec3 n = normalize(inNormal);
     if (!gl_FrontFacing)
         n = -n;
+    vec4 surface = SURFACE != SURFACE_OFF ? texture(surfaceTexture, inUv) : vec4(1.0);
     vec3 objectColor = draw.objectColor.rgb;
 
-    if (frame.flags.x != 0u) { // plain Phong, for comparison
-        vec3 c = frame.ambient.rgb * frame.ambient.a * objectColor;
+    if (SHADING_PATH == PATH_PHONG) { // plain Phong, for comparison
+        vec3 albedo = objectColor * surface.rgb;
+        vec3 c = frame.ambient.rgb * frame.ambient.a * albedo;
+        vec3 view = viewDirection(inWorld);
         for (uint i = 0u; i < frame.modes.w; ++i) {
             float diff, spec;
-            lightTerms(i, inWorld, n, diff, spec);
-            c += (diff * objectColor + spec) * frame.lights[i].color.rgb;
+            lightTerms(i, inWorld, n, view, diff, spec);
+            c += (diff * albedo + spec) * frame.lights[i].color.rgb;
         }
         outColor = vec4(c, 1.0);
         return;
@@ -55,39 +122,22 @@ void main() {
 
     vec3 lightColor;
     float lookup;
-    if (frame.modes.z == TONE_PER_VERTEX) {
+    if (SHADING_PATH == PATH_PER_VERTEX) {
         lookup = inVertexLookup.x;
         lightColor = inVertexLookup.yzw;
     } else {
         lookup = hatchLookup(inWorld, n, objectColor, lightColor);
     }
+    if (SURFACE == SURFACE_HATCHED) // the texture drawn in hatching: dark texels, dark tones
+        lookup *= dot(surface.rgb, vec3(0.2126, 0.7152, 0.0722));
 
-    vec2 uv = inUv * frame.strengths.w;
-    float lod = textureQueryLod(tam, uv).y + frame.sampling.x;
-    float boxWeight = clamp(lod - frame.sampling.y + 0.5, 0.0, 1.0);
-    float tones = frame.sampling.z;
-    float u = (1.0 - lookup) * (tones + 1.0) - 1.0;
-
-    float h;
-    if (frame.modes.z == TONE_FILTERED) {
-        // Ours: per-fragment tone, box-filtered over the tone range the pixel spans, so a
-        // steep lookup gradient (more than one TAM column per pixel) blends the columns it
-        // crosses instead of skipping them (the dots of thesis §6.5.1).
-        float span = fwidth(u);
-        if (span <= 1.0) {
-            h = toneBlend(uv, u, boxWeight);
-        } else {
-            h = 0.0;
-            for (int s = 0; s < 4; ++s)
-                h += toneBlend(uv, u + span * ((float(s) + 0.5) / 4.0 - 0.5), boxWeight);
-            h *= 0.25;
-        }
-    } else {
-        h = toneBlend(uv, u, boxWeight);
-    }
+    float u = (1.0 - lookup) * (frame.sampling.z + 1.0) - 1.0;
+    float h = TRIPLANAR ? hatchTriplanar(u) : hatchAt(inUv * frame.strengths.w, u);
 
     // Colour hatching (thesis §5.2.1): hatch = h·bg + (1 − h)·fg.
     vec3 c = h * frame.hatchBackground.rgb + (1.0 - h) * frame.hatchForeground.rgb;
+    if (SURFACE == SURFACE_AS_IS) // the texture shown as it is, under the strokes
+        c *= surface.rgb;
     if (frame.flags.z != 0u)
         c *= objectColor;
     if (frame.flags.w != 0u)

@@ -9,15 +9,19 @@ layout(location = 2) in vec2 inUv;
 layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
-layout(location = 3) out vec4 outVertexLookup; // per-vertex mode: lookup value, light colour
+layout(location = 3) out vec4 outVertexLookup; // per-vertex path: lookup value, light colour
+layout(location = 4) out vec3 outObject;       // triplanar: object-space position …
+layout(location = 5) out vec3 outObjectNormal; // … and normal
 
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
     outWorld = world.xyz;
-    outNormal = normalize(mat3(transpose(inverse(draw.model))) * inNormal);
+    outNormal = worldNormal(inNormal);
     outUv = inUv;
+    outObject = inPosition;
+    outObjectNormal = inNormal;
     outVertexLookup = vec4(0.0);
-    if (frame.modes.z == TONE_PER_VERTEX) {
+    if (SHADING_PATH == PATH_PER_VERTEX) {
         vec3 lightColor;
         float v = hatchLookup(outWorld, outNormal, draw.objectColor.rgb, lightColor);
         outVertexLookup = vec4(v, lightColor);

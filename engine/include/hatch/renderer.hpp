@@ -6,19 +6,31 @@
 //
 // Synchronization contract of draw():
 //  - `RenderTarget::color` is in VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL and `depth` in
-//    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL when the recorded commands execute. Any earlier
-//    access must be made visible to VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT /
-//    EARLY_FRAGMENT_TESTS_BIT by the caller's barriers.
-//  - draw() begins and ends one dynamic-rendering pass (vkCmdBeginRendering), with loadOp
-//    CLEAR or LOAD as the target asks and storeOp STORE. It leaves both attachments in the
-//    same layouts, written at COLOR_ATTACHMENT_OUTPUT / LATE_FRAGMENT_TESTS. The caller's
-//    barrier must cover those stages before the next use of the attachments.
+//    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL when the recorded commands execute. The
+//    caller's barriers must make earlier accesses available and visible to:
+//      colour: stage COLOR_ATTACHMENT_OUTPUT, access COLOR_ATTACHMENT_READ | _WRITE (LOAD
+//              reads it, CLEAR and drawing write it);
+//      depth:  stages EARLY_FRAGMENT_TESTS | LATE_FRAGMENT_TESTS, access
+//              DEPTH_STENCIL_ATTACHMENT_READ | _WRITE.
+//  - draw() begins and ends one dynamic-rendering pass (vkCmdBeginRendering) over the whole
+//    extent, with loadOp CLEAR or LOAD as RenderTarget::clear / clearDepth ask and storeOp
+//    STORE for both. It leaves both attachments in the same layouts, last written at
+//    COLOR_ATTACHMENT_OUTPUT (COLOR_ATTACHMENT_WRITE) and EARLY | LATE_FRAGMENT_TESTS
+//    (DEPTH_STENCIL_ATTACHMENT_WRITE). The caller's barrier must cover those before the next
+//    use of the attachments.
+//  - The renderer samples only its own images (TAM, surface textures), which are ready
+//    once setTam() / uploadTexture() return.
 //  - Per-frame data goes to uniform slot `frameIndex % framesInFlight`. The caller must not
 //    reuse a slot while the GPU may still be reading it: wait for the fence of the frame that
 //    last used it, as engines do for their own per-frame buffers.
-//  - uploadMesh() and setTam() copy through a staging buffer and submit to the queue given
-//    in DeviceHandles, then wait. Call them outside frame recording; they must not run
-//    concurrently with other submissions to that queue.
+//  - uploadMesh(), uploadTexture() and setTam() copy through a staging buffer and submit to
+//    the queue given in DeviceHandles, then wait. Call them outside frame recording; they
+//    must not run concurrently with other submissions to that queue. setTam() replaces
+//    images that frames in flight may still sample: wait for them (vkDeviceWaitIdle or
+//    their fences) before calling it again.
+//
+// Threads: a Renderer is not internally synchronised. Call its functions from one thread at
+// a time (draw() may compile pipeline variants and update its uniform slot).
 #pragma once
 
 #include "hatch/device.hpp"
@@ -59,6 +71,22 @@ enum class ToneEvaluation : uint32_t {
 };
 
 enum class LookupSource : uint32_t { Diffuse = 0, Specular = 1, DiffuseAndSpecular = 2 };
+
+/// How a draw item's surface texture (DrawItem::texture) appears (thesis §5.2.3, §6.4).
+enum class SurfaceTexture : uint32_t {
+    Off = 0,     ///< ignored
+    AsIs = 1,    ///< shown as it is, under the hatching (the hatching is multiplied by it)
+    Hatched = 2, ///< drawn with hatching: its luminance scales the lookup, so dark texels
+                 ///< select dark tones
+};
+
+/// Where the TAM's texture coordinates come from.
+enum class TextureMapping : uint32_t {
+    Auto = 0,      ///< the mesh's UVs, or triplanar for meshes without them (MeshData::hasUvs)
+    Uv = 1,        ///< always the mesh's UVs
+    Triplanar = 2, ///< always object-space triplanar projection (three planar lookups
+                   ///< blended by the normal; strokes stay fixed to the object as it moves)
+};
 enum class LightCombine : uint32_t { Max = 0, Sum = 1 };
 enum class LightType : uint32_t { Directional = 0, Point = 1, Spot = 2 };
 
@@ -95,6 +123,12 @@ struct Shading {
     /// Mip level from which box-filtered mips replace the TAM's (thesis §6.2.5), with a
     /// one-level transition; a large value never switches.
     float boxFilterLevel = 1000.0f;
+    SurfaceTexture surface = SurfaceTexture::AsIs; ///< for items with a texture
+    TextureMapping mapping = TextureMapping::Auto;
+    /// Outline (silhouette) width in pixels, drawn as an inverted hull behind the surface;
+    /// 0 draws none.
+    float outlineWidth = 0.0f;
+    float outlineColor[3] = {0, 0, 0};
 };
 
 /// Column-major 4×4 matrices (OpenGL/GLM convention), Vulkan clip space (y down, z 0…1).
@@ -115,16 +149,27 @@ struct RenderTarget {
     VkImageView color = VK_NULL_HANDLE;
     VkImageView depth = VK_NULL_HANDLE;
     VkExtent2D extent{0, 0};
-    bool clear = true;
+    bool clear = true;      ///< clear colour to clearColor (else load it)
+    bool clearDepth = true; ///< clear depth to 1 (else load it, e.g. the host's own depth)
     float clearColor[4] = {1, 1, 1, 1};
 };
 
 using MeshId = uint32_t;
+using TextureId = uint32_t;
+inline constexpr TextureId kNoTexture = ~0u;
+
+/// An RGBA8 image, row-major with the top row first (v = 0 at the top, as Vulkan samples it).
+struct TextureData {
+    uint32_t width = 0, height = 0;
+    std::span<const uint8_t> rgba; ///< width × height × 4 bytes
+    bool srgb = true;              ///< colour data in sRGB (photos, albedo maps)
+};
 
 struct DrawItem {
     MeshId mesh = 0;
     float model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     float objectColor[4] = {1, 1, 1, 1};
+    TextureId texture = kNoTexture; ///< surface texture on the mesh's UVs (Shading::surface)
 };
 
 class Renderer {
@@ -144,7 +189,20 @@ public:
     /// Shading::boxFilterLevel switches to.
     Result<void> setTam(const TamTexture& tam);
 
+    /// Uploads a surface texture (mipmapped, trilinear, repeating) and returns its id.
+    Result<TextureId> uploadTexture(const TextureData& texture);
+
+    /// Compiles the pipeline variants `shading` needs for meshes with and without UVs, so the
+    /// first draw() with these options does not. draw() compiles missing variants itself.
+    Result<void> prepare(const Shading& shading);
+
     /// Records the items into `cmd` (see the synchronization contract above).
+    ///
+    /// Each combination of tone evaluation (or plain Phong), mapping, box-filter blending,
+    /// surface texture use and outlines is a pipeline variant specialised at compile time
+    /// (specialization constants), so unused features cost nothing. A variant is compiled
+    /// the first time a draw() needs it, which can take milliseconds to tens of milliseconds;
+    /// call prepare() ahead of time to avoid that hitch.
     Result<void> draw(VkCommandBuffer cmd, const RenderTarget& target, const FrameParams& frame,
                       std::span<const DrawItem> items);
 

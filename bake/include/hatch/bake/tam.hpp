@@ -2,6 +2,7 @@
 #pragma once
 
 #include "hatch/bake/tam_spec.hpp"
+#include "hatch/renderer.hpp"
 
 #include <cstdint>
 #include <span>
@@ -9,6 +10,9 @@
 #include <vector>
 
 namespace hatch::bake {
+
+/// Units of Stroke::angle per full turn (the bakers' trigonometry table).
+inline constexpr uint32_t kAngleSteps = 4096;
 
 /// One stroke as the bakers chose it. Positions and lengths are relative to the image
 /// width, so the same record draws the stroke at every level (GUIDE §4, level nesting).
@@ -60,6 +64,11 @@ struct Tam {
         return report[tone * spec.levelCount + level];
     }
 };
+
+/// The renderer's view of a baked TAM (Renderer::setTam); it borrows tam.texels.
+inline TamTexture toTamTexture(const Tam& tam) {
+    return {tam.finestSize, tam.toneCount, tam.mipCount, tam.texels};
+}
 
 /// Allocates texels for a spec (all white).
 Tam makeEmptyTam(const TamSpec& spec);

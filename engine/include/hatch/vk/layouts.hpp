@@ -1,5 +1,5 @@
-// Descriptor-set and pipeline layouts: the one-set, one-push-range shape every hatch
-// pipeline uses.
+// Descriptor-set and pipeline layouts: the shape every hatch pipeline uses (one or more
+// sets, one push-constant range).
 #pragma once
 
 #include "hatch/vk/unique.hpp"
@@ -15,5 +15,10 @@ createSetLayout(const DeviceRef& device, std::span<const VkDescriptorSetLayoutBi
 Result<Unique<VkPipelineLayout>> createPipelineLayout(const DeviceRef& device,
                                                       VkDescriptorSetLayout setLayout,
                                                       const VkPushConstantRange& push);
+
+/// A pipeline layout of `setLayouts` (set 0, 1, …) and one push-constant range.
+Result<Unique<VkPipelineLayout>>
+createPipelineLayout(const DeviceRef& device, std::span<const VkDescriptorSetLayout> setLayouts,
+                     const VkPushConstantRange& push);
 
 } // namespace hatch::vk

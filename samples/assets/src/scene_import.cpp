@@ -1,0 +1,70 @@
+// importScene: file checks, then assimp with a fixed set of post-processing steps.
+#include "scene_import.hpp"
+
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+
+#include <system_error>
+
+namespace fs = std::filesystem;
+
+namespace hatch::assets {
+
+namespace {
+
+// Every format assimp imports comes out with v = 0 at the bottom of the image (the OpenGL
+// convention): the glTF importer already turns glTF's top-left origin into that. Flipping
+// once more gives the top-left origin Vulkan samples with, for every format alike.
+constexpr unsigned kPostProcess = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_FlipUVs | aiProcess_ValidateDataStructure;
+
+std::string oneLine(std::string text) {
+    for (char& c : text)
+        if (c == '\n' || c == '\r')
+            c = ' ';
+    while (!text.empty() && text.back() == ' ')
+        text.pop_back();
+    return text;
+}
+
+} // namespace
+
+Error modelError(const fs::path& path, const std::string& what) {
+    return makeError(path.string().append(": ").append(what));
+}
+
+Result<ImportedScene> importScene(const fs::path& path, const LoadLimits& limits) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status))
+        return modelError(path, "no such file");
+    if (!fs::is_regular_file(status))
+        return modelError(path, "not a regular file");
+    const uintmax_t bytes = fs::file_size(path, ec);
+    if (ec)
+        return modelError(path, "cannot read: " + ec.message());
+    if (bytes == 0)
+        return modelError(path, "the file is empty");
+    if (bytes > limits.maxFileBytes)
+        return modelError(path, std::to_string(bytes) + " bytes is larger than the limit of " +
+                                    std::to_string(limits.maxFileBytes));
+
+    // No logger is attached: assimp's default logger is the silent NullLogger.
+    ImportedScene imported{std::make_unique<Assimp::Importer>(), nullptr};
+    imported.importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+    try {
+        imported.scene = imported.importer->ReadFile(path.string(), kPostProcess);
+    } catch (const std::exception& e) {
+        return modelError(path, std::string("cannot read the model: ").append(e.what()));
+    } catch (...) {
+        return modelError(path, "cannot read the model");
+    }
+    if (!imported.scene) {
+        const std::string reason = oneLine(imported.importer->GetErrorString());
+        return modelError(path, std::string("cannot read the model: ")
+                                    .append(reason.empty() ? "unknown error" : reason));
+    }
+    return imported;
+}
+
+} // namespace hatch::assets

@@ -1,0 +1,285 @@
+// applySceneFile: reads and parses the file, then applies each section. The camera,
+// animation, image, output, shading and TAM values go through the same flag parsers as the
+// command line (so they have the same range checks); objects and lights have readers of
+// their own (scene_json_objects.cpp, scene_json_lights.cpp).
+#include "scene_json.hpp"
+
+#include "render_flags.hpp"
+#include "scene_json_parts.hpp"
+
+#include "hatch/bake/spec_text.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <span>
+#include <sstream>
+#include <system_error>
+
+namespace fs = std::filesystem;
+
+namespace hatch::render_cli {
+
+namespace {
+
+constexpr uintmax_t kMaxSceneBytes = 16u << 20;
+
+/// A key of a section that stands for a flag.
+struct FlagKey {
+    std::string_view key;
+    JsonType type;
+    std::string_view flag;
+    bool path = false; ///< a file path, relative to the scene file
+};
+
+constexpr FlagKey kTopFlags[] = {
+    {"width", JsonType::Integer, "width"},
+    {"height", JsonType::Integer, "height"},
+    {"output", JsonType::Text, "out", true},
+};
+constexpr FlagKey kCameraFlags[] = {
+    {"distance", JsonType::Number, "camera-distance"},
+    {"azimuth", JsonType::Number, "camera-azimuth"},
+    {"elevation", JsonType::Number, "camera-elevation"},
+    {"fov", JsonType::Number, "camera-fov"},
+};
+constexpr FlagKey kAnimationFlags[] = {
+    {"frames", JsonType::Integer, "frames"},
+    {"orbit", JsonType::Number, "orbit"},
+    {"light-orbit", JsonType::Number, "light-orbit"},
+    {"zoom", JsonType::Numbers2, "zoom"},
+    {"fps", JsonType::Integer, "fps"},
+};
+constexpr FlagKey kShadingFlags[] = {
+    {"ambient", JsonType::Number, "ambient"},
+    {"ambient-color", JsonType::Numbers3, "ambient-color"},
+    {"diffuse", JsonType::Number, "diffuse"},
+    {"specular", JsonType::Number, "specular"},
+    {"spec-index", JsonType::Number, "spec-index"},
+    {"lookup", JsonType::Text, "lookup"},
+    {"combine", JsonType::Text, "combine"},
+    {"tone", JsonType::Text, "tone"},
+    {"ink", JsonType::Numbers3, "ink"},
+    {"paper", JsonType::Numbers3, "paper"},
+    {"tiling", JsonType::Number, "tiling"},
+    {"lod-bias", JsonType::Number, "lod-bias"},
+    {"box-level", JsonType::Number, "box-level"},
+    {"surface", JsonType::Text, "surface"},
+    {"mapping", JsonType::Text, "mapping"},
+    {"outline-width", JsonType::Number, "outline-width"},
+    {"outline-color", JsonType::Numbers3, "outline-color"},
+};
+
+class SceneReader {
+public:
+    SceneReader(RenderOptions& options, fs::path folder)
+        : options_(options), folder_(std::move(folder)) {}
+
+    Result<void> apply(const Json& scene) {
+        std::vector<std::string> keys = {"description", "objects", "lights",   "camera",
+                                         "shading",     "tam",     "animation"};
+        for (const FlagKey& flag : kTopFlags)
+            keys.emplace_back(flag.key);
+        if (auto checked = checkObject(scene, "", keys); !checked)
+            return checked;
+        if (scene.contains("description"))
+            if (auto text = textAt(scene["description"], "description"); !text)
+                return text.error();
+        if (auto applied = applyFlags(scene, "", kTopFlags, false); !applied)
+            return applied;
+        if (scene.contains("objects"))
+            if (auto applied = applyObjects(scene["objects"]); !applied)
+                return applied;
+        if (scene.contains("lights"))
+            if (auto applied = applyLights(scene["lights"]); !applied)
+                return applied;
+        if (scene.contains("camera"))
+            if (auto applied = applyFlags(scene["camera"], "camera", kCameraFlags); !applied)
+                return applied;
+        if (scene.contains("animation"))
+            if (auto applied = applyFlags(scene["animation"], "animation", kAnimationFlags);
+                !applied)
+                return applied;
+        if (scene.contains("shading"))
+            if (auto applied = applyShading(scene["shading"]); !applied)
+                return applied;
+        if (scene.contains("tam"))
+            if (auto applied = applyTam(scene["tam"]); !applied)
+                return applied;
+        return {};
+    }
+
+private:
+    /// Applies each key of `flags` that `section` has through its flag; with `closed`, any
+    /// other key is an error.
+    Result<void> applyFlags(const Json& section, const std::string& path,
+                            std::span<const FlagKey> flags, bool closed = true) {
+        if (closed) {
+            std::vector<std::string> keys;
+            for (const FlagKey& flag : flags)
+                keys.emplace_back(flag.key);
+            if (auto checked = checkObject(section, path, keys); !checked)
+                return checked;
+        }
+        for (const FlagKey& flag : flags) {
+            if (!section.contains(flag.key))
+                continue;
+            if (auto applied = applyFlag(section[flag.key], childPath(path, flag.key), flag);
+                !applied)
+                return applied;
+        }
+        return {};
+    }
+
+    Result<void> applyFlag(const Json& value, const std::string& path, const FlagKey& key) {
+        auto text = flagTextAt(value, path, key.type);
+        if (!text)
+            return text.error();
+        if (key.path)
+            text = resolvePath(folder_, *text);
+        const RenderFlag* flag = findFlag(key.flag);
+        if (auto applied = flag->apply(*text, options_); !applied)
+            return errorAt(path, applied.error().message);
+        return {};
+    }
+
+    Result<void> applyObjects(const Json& value) {
+        auto objects = readObjects(value, "objects", folder_);
+        if (!objects)
+            return objects.error();
+        options_.objects = std::move(*objects);
+        options_.sources.objectsFromScene = true;
+        options_.objectColor.reset(); // earlier flags give way to the scene
+        options_.tilingGiven = false;
+        return {};
+    }
+
+    Result<void> applyLights(const Json& value) {
+        auto lights = readLights(value, "lights");
+        if (!lights)
+            return lights.error();
+        options_.lights = std::move(*lights);
+        options_.sources.lightsFromScene = true;
+        return {};
+    }
+
+    Result<void> applyShading(const Json& shading) {
+        std::vector<std::string> keys;
+        for (const FlagKey& flag : kShadingFlags)
+            keys.emplace_back(flag.key);
+        for (const ShadingSwitch& shadingSwitch : shadingSwitches())
+            keys.push_back(shadingSwitch.name);
+        if (auto checked = checkObject(shading, "shading", keys); !checked)
+            return checked;
+        for (const ShadingSwitch& shadingSwitch : shadingSwitches()) {
+            if (!shading.contains(shadingSwitch.name))
+                continue;
+            auto on = boolAt(shading[shadingSwitch.name], childPath("shading", shadingSwitch.name));
+            if (!on)
+                return on.error();
+            options_.shading.*shadingSwitch.field = *on;
+        }
+        if (auto applied = applyFlags(shading, "shading", kShadingFlags, false); !applied)
+            return applied;
+        if (shading.contains("tiling")) {
+            // The scene's tiling is the default of its objects, which may have their own.
+            for (SceneObject& object : options_.objects)
+                if (!object.tiling)
+                    object.tiling = options_.shading.tiling;
+            options_.tilingGiven = options_.objects.empty();
+        }
+        return {};
+    }
+
+    Result<void> applyTam(const Json& tam) {
+        if (tam.is_string()) {
+            if (tam.get<std::string>().empty())
+                return errorAt("tam", "expected a .ktx2 file");
+            options_.tamPath = resolvePath(folder_, tam.get<std::string>());
+            options_.spec = defaultRenderSpec();
+            options_.specFlagsGiven = false;
+            options_.sources.tamFromScene = true;
+            options_.sources.specFromScene = false;
+            return {};
+        }
+        if (!tam.is_object())
+            return errorAt("tam", "expected a .ktx2 file name or an object of TAM spec fields");
+        std::vector<std::string> keys;
+        for (const bake::SpecField& field : bake::specFields())
+            keys.push_back(field.key);
+        if (auto checked = checkObject(tam, "tam", keys); !checked)
+            return checked;
+        options_.tamPath.clear();
+        options_.spec = defaultRenderSpec();
+        options_.specFlagsGiven = false;
+        options_.sources.tamFromScene = false;
+        options_.sources.specFromScene = true;
+        for (const bake::SpecField& field : bake::specFields()) {
+            if (!tam.contains(field.key))
+                continue;
+            const std::string path = childPath("tam", field.key);
+            auto text = flagTextAt(tam[field.key], path, specType(field));
+            if (!text)
+                return text.error();
+            if (field.valueHint == "PATH" && !text->empty())
+                text = resolvePath(folder_, *text);
+            if (auto set = bake::setSpecField(options_.spec, field.key, *text); !set)
+                return makeError(std::string("tam.").append(set.error().message));
+        }
+        return {};
+    }
+
+    static JsonType specType(const bake::SpecField& field) {
+        if (field.valueHint == "N")
+            return JsonType::Integer;
+        if (field.valueHint == "F")
+            return JsonType::Number;
+        if (field.valueHint.find(",...") != std::string::npos)
+            return JsonType::Numbers;
+        return JsonType::Text;
+    }
+
+    RenderOptions& options_;
+    fs::path folder_;
+};
+
+Result<Json> readJson(const std::string& path) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status))
+        return makeError("no such file");
+    if (!fs::is_regular_file(status))
+        return makeError("not a regular file");
+    if (fs::file_size(path, ec) > kMaxSceneBytes)
+        return makeError("larger than " + std::to_string(kMaxSceneBytes >> 20) + " MiB");
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in && !in.eof())
+        return makeError("cannot read the file");
+    try {
+        return Json::parse(text.str());
+    } catch (const Json::exception& e) {
+        // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+        std::string message = e.what();
+        if (const size_t bracket = message.find("] "); bracket != std::string::npos)
+            message.erase(0, bracket + 2);
+        return makeError(std::string("not valid JSON: ").append(message));
+    }
+}
+
+} // namespace
+
+Result<void> applySceneFile(const std::string& path, RenderOptions& options) {
+    auto scene = readJson(path);
+    if (!scene)
+        return scene.error();
+    options.scenePath = path;
+    SceneReader reader(options, fs::path(path).parent_path());
+    try {
+        return reader.apply(*scene);
+    } catch (const Json::exception& e) { // not expected: every access is checked first
+        return makeError(std::string("unexpected JSON error: ").append(e.what()));
+    }
+}
+
+} // namespace hatch::render_cli

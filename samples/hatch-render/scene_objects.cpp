@@ -1,0 +1,163 @@
+// buildScene: each object's meshes, its model matrix (translate * rotate * scale, and for a
+// model the centring and scaling of its bounding box), colours, textures and tiling.
+#include "scene_objects.hpp"
+
+#include "scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+namespace hatch::render_cli {
+
+namespace {
+
+constexpr size_t kMaxSceneTriangles = 16u << 20;
+
+using Mat4 = std::array<float, 16>; // column-major: element (row r, column c) at c * 4 + r
+
+Mat4 identity() {
+    return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+}
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {
+    Mat4 m{};
+    for (size_t c = 0; c < 4; ++c)
+        for (size_t r = 0; r < 4; ++r)
+            for (size_t k = 0; k < 4; ++k)
+                m[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
+    return m;
+}
+
+Mat4 translation(const std::array<float, 3>& t) {
+    Mat4 m = identity();
+    m[12] = t[0];
+    m[13] = t[1];
+    m[14] = t[2];
+    return m;
+}
+
+Mat4 scaling(const std::array<float, 3>& s) {
+    Mat4 m = identity();
+    m[0] = s[0];
+    m[5] = s[1];
+    m[10] = s[2];
+    return m;
+}
+
+/// A right-handed rotation by `degrees` about axis 0 (X), 1 (Y) or 2 (Z).
+Mat4 rotation(size_t axis, float degrees) {
+    const float angle = degrees * std::numbers::pi_v<float> / 180.0f;
+    const float c = std::cos(angle), s = std::sin(angle);
+    const size_t i = (axis + 1) % 3, j = (axis + 2) % 3; // the plane that turns: i towards j
+    Mat4 m = identity();
+    m[i * 4 + i] = c;
+    m[i * 4 + j] = s;
+    m[j * 4 + i] = -s;
+    m[j * 4 + j] = c;
+    return m;
+}
+
+Mat4 objectMatrix(const Transform& t) {
+    const Mat4 rotate =
+        multiply(rotation(2, t.rotateDegrees[2]),
+                 multiply(rotation(1, t.rotateDegrees[1]), rotation(0, t.rotateDegrees[0])));
+    return multiply(translation(t.translate), multiply(rotate, scaling(t.scale)));
+}
+
+/// Centres the model's box at the origin and makes its largest side 2 (like the meshes,
+/// which fit in -1..1).
+Mat4 normalization(const assets::Bounds& bounds) {
+    const float side = bounds.largestSide();
+    const float scale = side > 0 ? 2.0f / side : 1.0f;
+    const std::array<float, 3> centre = bounds.center();
+    return multiply(scaling({scale, scale, scale}),
+                    translation({-centre[0], -centre[1], -centre[2]}));
+}
+
+std::array<float, 4> times(const std::array<float, 4>& a, const std::array<float, 4>& b) {
+    return {a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]};
+}
+
+class SceneBuilder {
+public:
+    explicit SceneBuilder(const RenderOptions& options) : options_(options) {}
+
+    std::optional<RenderFailure> add(const SceneObject& object) {
+        const Mat4 model = objectMatrix(object.transform);
+        const std::array<float, 4> color =
+            options_.objectColor ? *options_.objectColor : object.color;
+        const float tiling = options_.tilingGiven
+                                 ? options_.shading.tiling
+                                 : object.tiling.value_or(defaultTiling(object.mesh));
+
+        std::optional<size_t> fileTexture;
+        if (object.texture == ObjectTexture::File) {
+            auto texture = assets::loadTexture(object.texturePath);
+            if (!texture)
+                return badInput(object.origin + ": " + texture.error().message);
+            fileTexture = content_.textures.size();
+            content_.textures.push_back(std::move(*texture));
+        }
+
+        if (object.mesh != MeshKind::Model) {
+            SceneDraw draw{makeMesh(object.mesh, object.segments, object.tubeSegments), fileTexture,
+                           model, color, tiling};
+            return push(std::move(draw), object);
+        }
+        auto loaded = assets::loadModel(object.modelPath);
+        if (!loaded)
+            return badInput(object.origin + ": " + loaded.error().message);
+        const Mat4 placed =
+            object.normalize ? multiply(model, normalization(loaded->bounds)) : model;
+        const size_t firstTexture = content_.textures.size();
+        for (assets::Texture& texture : loaded->textures)
+            content_.textures.push_back(std::move(texture));
+        for (assets::Part& part : loaded->parts) {
+            std::optional<size_t> texture = fileTexture;
+            if (object.texture == ObjectTexture::Auto && part.texture)
+                texture = firstTexture + *part.texture;
+            SceneDraw draw{std::move(part.mesh), texture, placed, times(color, part.baseColor),
+                           tiling};
+            if (auto failure = push(std::move(draw), object))
+                return failure;
+        }
+        return std::nullopt;
+    }
+
+    std::variant<SceneContent, RenderFailure> finish() {
+        std::set<float> tilings;
+        for (const SceneDraw& draw : content_.draws)
+            tilings.insert(draw.tiling);
+        if (tilings.size() > kMaxTilings)
+            return badInput("the scene's objects have " + std::to_string(tilings.size()) +
+                            " different tilings; at most " + std::to_string(kMaxTilings));
+        return std::move(content_);
+    }
+
+private:
+    std::optional<RenderFailure> push(SceneDraw draw, const SceneObject& object) {
+        content_.triangles += triangleCount(draw.mesh);
+        if (content_.triangles > kMaxSceneTriangles)
+            return badInput(object.origin + ": the scene has more than " +
+                            std::to_string(kMaxSceneTriangles) + " triangles");
+        content_.draws.push_back(std::move(draw));
+        return std::nullopt;
+    }
+
+    const RenderOptions& options_;
+    SceneContent content_;
+};
+
+} // namespace
+
+std::variant<SceneContent, RenderFailure> buildScene(const RenderOptions& options) {
+    SceneBuilder builder(options);
+    for (const SceneObject& object : options.objects)
+        if (auto failure = builder.add(object))
+            return *failure;
+    return builder.finish();
+}
+
+} // namespace hatch::render_cli

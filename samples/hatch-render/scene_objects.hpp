@@ -1,0 +1,41 @@
+// buildScene: the scene's objects as meshes, textures and model matrices, built on the CPU
+// (procedural meshes made, model and texture files loaded) before any device work.
+#pragma once
+
+#include "render_failure.hpp"
+#include "render_options.hpp"
+
+#include "hatch/assets/model.hpp"
+#include "hatch/mesh.hpp"
+
+#include <array>
+#include <optional>
+#include <variant>
+#include <vector>
+
+namespace hatch::render_cli {
+
+/// The renderer keeps one uniform slot per draw() call: each distinct tiling is one call.
+inline constexpr size_t kMaxTilings = 16;
+
+/// One mesh to draw.
+struct SceneDraw {
+    MeshData mesh;
+    std::optional<size_t> texture; ///< into SceneContent::textures
+    std::array<float, 16> model{}; ///< column-major
+    std::array<float, 4> color{};  ///< the object's colour times the part's base colour
+    float tiling = 1;              ///< Shading::tiling for this mesh
+};
+
+struct SceneContent {
+    std::vector<SceneDraw> draws;
+    std::vector<assets::Texture> textures;
+    size_t triangles = 0;
+};
+
+/// The objects of `options` (at least one). A model or texture file that cannot be loaded,
+/// more than 16M triangles or more than kMaxTilings distinct tilings are bad input, named by
+/// the object's origin.
+std::variant<SceneContent, RenderFailure> buildScene(const RenderOptions& options);
+
+} // namespace hatch::render_cli

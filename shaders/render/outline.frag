@@ -1,0 +1,9 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "render_common.glsl"
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    outColor = vec4(frame.outline.rgb, 1.0);
+}

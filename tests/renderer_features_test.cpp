@@ -1,0 +1,297 @@
+// Renderer features beyond the core shading (issue 3): outlines, triplanar mapping of meshes
+// without UVs, surface textures shown as is or hatched, strokes that stay on the surface
+// under rigid motion, pipeline variants, and their bad inputs. lavapipe, under validation.
+#include "hatch/bake/baker.hpp"
+#include "hatch/mesh.hpp"
+#include "renderer_fixture.hpp"
+
+#include <cmath>
+
+namespace {
+
+using namespace hatch;
+using test::RendererFixture;
+
+class RendererFeaturesTest : public RendererFixture {
+protected:
+    void SetUp() override {
+        RendererFixture::SetUp();
+        if (HasFatalFailure())
+            return;
+        auto sphere = renderer_->uploadMesh(makeSphere(48, 24));
+        ASSERT_TRUE(sphere.ok()) << sphere.error().message;
+        sphere_ = *sphere;
+        MeshData bare = makeSphere(48, 24);
+        for (Vertex& v : bare.vertices)
+            v.uv[0] = v.uv[1] = 0;
+        bare.hasUvs = false;
+        auto noUvs = renderer_->uploadMesh(bare);
+        ASSERT_TRUE(noUvs.ok()) << noUvs.error().message;
+        sphereWithoutUvs_ = *noUvs;
+    }
+
+    /// Mean absolute difference of neighbouring pixels' red values in the middle of the
+    /// image: near 0 for smooth shading, large for strokes.
+    static double roughness(const std::vector<uint8_t>& rgba) {
+        double sum = 0;
+        for (uint32_t y = kSize / 2 - 10; y < kSize / 2 + 10; ++y)
+            for (uint32_t x = kSize / 2 - 10; x < kSize / 2 + 10; ++x)
+                sum += std::abs(red(rgba, x, y) - red(rgba, x + 1, y)) +
+                       std::abs(red(rgba, x, y) - red(rgba, x, y + 1));
+        return sum / 400.0;
+    }
+
+    static bool isColour(const uint8_t* p, int r, int g, int b) {
+        return std::abs(p[0] - r) < 40 && std::abs(p[1] - g) < 40 && std::abs(p[2] - b) < 40;
+    }
+
+    MeshId sphere_ = 0, sphereWithoutUvs_ = 0;
+};
+
+/// A column-major rotation about +Y by `radians`.
+std::array<float, 16> rotationY(float radians) {
+    const float c = std::cos(radians), s = std::sin(radians);
+    return {c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, 0, 0, 0, 1};
+}
+
+TEST_F(RendererFeaturesTest, OutlineIsARingOfTheGivenWidth) {
+    const Light light = frontLight(4); // white paper inside: only the outline is coloured
+    for (float width : {0.0f, 2.0f, 5.0f}) {
+        Shading shading;
+        shading.outlineWidth = width;
+        shading.outlineColor[0] = 1; // red
+        shading.outlineColor[1] = shading.outlineColor[2] = 0;
+        const auto rgba = renderMesh(sphere_, shading, std::span(&light, 1));
+        test::RendererFixture::saveForInspection("outline_" + std::to_string(int(width)), rgba);
+        // Along the middle row and column, from each image edge inwards: the red run
+        // between the white background and the white sphere.
+        auto redRun = [&](int x0, int y0, int dx, int dy) {
+            int run = 0;
+            for (int x = x0, y = y0; x >= 0 && y >= 0 && x < int(kSize) && y < int(kSize);
+                 x += dx, y += dy) {
+                const uint8_t* p = &rgba[(size_t(y) * kSize + size_t(x)) * 4];
+                if (isColour(p, 255, 0, 0))
+                    ++run;
+                else if (run > 0 || !isColour(p, 255, 255, 255))
+                    break;
+            }
+            return run;
+        };
+        const int mid = int(kSize / 2);
+        for (int run : {redRun(0, mid, 1, 0), redRun(int(kSize) - 1, mid, -1, 0),
+                        redRun(mid, 0, 0, 1), redRun(mid, int(kSize) - 1, 0, -1)})
+            EXPECT_NEAR(run, width, 1.01) << "outline width " << width;
+    }
+}
+
+TEST_F(RendererFeaturesTest, MeshesWithoutUvsHatchThroughTriplanarMapping) {
+    const Light light = frontLight(0.5f);
+    Shading shading;
+    shading.tiling = 4;
+    const double withUvs = roughness(renderMesh(sphere_, shading, std::span(&light, 1)));
+    const auto automatic = renderMesh(sphereWithoutUvs_, shading, std::span(&light, 1));
+    test::RendererFixture::saveForInspection("triplanar_auto", automatic);
+    shading.mapping = TextureMapping::Uv; // forced UVs on a mesh whose UVs are all 0: flat
+    const double forcedUv = roughness(renderMesh(sphereWithoutUvs_, shading, std::span(&light, 1)));
+    EXPECT_GT(roughness(automatic), 0.5 * withUvs) << "triplanar should show strokes";
+    EXPECT_LT(forcedUv, 0.1 * withUvs) << "constant UVs should sample one texel";
+}
+
+// Rigid motion moves the strokes with the surface (no swimming, GUIDE §5): rotating the
+// object, the camera and the light together must give the same image as not rotating
+// them, for UV and triplanar mapping, in every tone mode.
+TEST_F(RendererFeaturesTest, StrokesFollowRigidMotion) {
+    for (TextureMapping mapping : {TextureMapping::Uv, TextureMapping::Triplanar})
+        for (ToneEvaluation tone :
+             {ToneEvaluation::PerVertex, ToneEvaluation::PerFragment, ToneEvaluation::Filtered}) {
+            Shading shading;
+            shading.tiling = 4;
+            shading.mapping = mapping;
+            shading.tone = tone;
+            Light light;
+            light.direction[0] = 0.3f;
+            light.direction[1] = -0.4f;
+            light.direction[2] = -0.8f;
+            light.intensity = 0.8f;
+            DrawItem item;
+            item.mesh = sphere_;
+            const auto still = render(shading, std::span(&light, 1), std::span(&item, 1));
+            const float angle = 0.7f;
+            const auto r = rotationY(angle);
+            std::copy(r.begin(), r.end(), item.model);
+            Light turned = light;
+            const float c = std::cos(angle), s = std::sin(angle);
+            turned.direction[0] = c * light.direction[0] + s * light.direction[2];
+            turned.direction[2] = -s * light.direction[0] + c * light.direction[2];
+            const std::array<float, 3> eye = {3 * s, 0, 3 * c};
+            const auto moved = render(shading, std::span(&turned, 1), std::span(&item, 1), eye);
+            size_t differing = 0;
+            for (size_t i = 0; i < still.size(); i += 4)
+                differing += std::abs(int(still[i]) - int(moved[i])) > 24;
+            EXPECT_LT(differing, still.size() / 4 / 200)
+                << "mapping " << int(mapping) << ", tone " << int(tone);
+            // And the strokes really moved on screen relative to a fixed camera.
+            const auto fixedCamera = render(shading, std::span(&turned, 1), std::span(&item, 1));
+            size_t changed = 0;
+            for (size_t i = 0; i < still.size(); i += 4)
+                changed += std::abs(int(still[i]) - int(fixedCamera[i])) > 24;
+            EXPECT_GT(changed, still.size() / 4 / 50);
+        }
+}
+
+TEST_F(RendererFeaturesTest, SurfaceTextureShownAsIsOrHatched) {
+    // Red for u in [0.5, 0.75), white elsewhere: the camera on +Z sees u from 0.5 (left, -X)
+    // to 1 (right, +X), so the left half of the sphere is red.
+    constexpr uint32_t w = 64;
+    std::vector<uint8_t> rgba(w * 4);
+    for (uint32_t x = 0; x < w; ++x) {
+        const bool redTexel = x >= w / 2 && x < 3 * w / 4;
+        rgba[x * 4 + 0] = 255;
+        rgba[x * 4 + 1] = rgba[x * 4 + 2] = redTexel ? 0 : 255;
+        rgba[x * 4 + 3] = 255;
+    }
+    auto texture = renderer_->uploadTexture({w, 1, rgba, true});
+    ASSERT_TRUE(texture.ok()) << texture.error().message;
+    DrawItem item;
+    item.mesh = sphere_;
+    item.texture = *texture;
+    const Light bright = frontLight(1.5f); // mostly white paper: the texture colours it
+    auto countRed = [&](const std::vector<uint8_t>& img) {
+        size_t n = 0;
+        for (size_t i = 0; i < img.size(); i += 4)
+            n += isColour(&img[i], 255, 0, 0);
+        return n;
+    };
+    auto meanRedOfLeftHalf = [&](const std::vector<uint8_t>& img) { // of the sphere
+        double sum = 0;
+        int n = 0;
+        for (uint32_t y = kSize * 2 / 5; y < kSize * 3 / 5; ++y)
+            for (uint32_t x = kSize * 3 / 10; x < kSize * 9 / 20; ++x, ++n)
+                sum += red(img, x, y);
+        return sum / n;
+    };
+    Shading shading;
+    shading.surface = SurfaceTexture::Off;
+    const auto off = render(shading, std::span(&bright, 1), std::span(&item, 1));
+    shading.surface = SurfaceTexture::AsIs;
+    const auto asIs = render(shading, std::span(&bright, 1), std::span(&item, 1));
+    shading.surface = SurfaceTexture::Hatched;
+    const auto hatched = render(shading, std::span(&bright, 1), std::span(&item, 1));
+    shading.plainPhong = true;
+    const auto phong = render(shading, std::span(&bright, 1), std::span(&item, 1));
+    test::RendererFixture::saveForInspection("surface_off", off);
+    test::RendererFixture::saveForInspection("surface_as_is", asIs);
+    test::RendererFixture::saveForInspection("surface_hatched", hatched);
+    const size_t sphereArea = kSize * kSize / 5;
+    EXPECT_EQ(countRed(off), 0u);
+    EXPECT_GT(countRed(asIs), sphereArea / 5) << "the red half should show as is";
+    EXPECT_GT(countRed(phong), sphereArea / 5) << "Phong shows the texture as albedo";
+    EXPECT_EQ(countRed(hatched), 0u) << "a hatched texture is drawn in ink, not colour";
+    // Hatched: the red half (luminance 0.21) is drawn in dark tones under full light.
+    EXPECT_LT(meanRedOfLeftHalf(hatched), meanRedOfLeftHalf(off) - 10);
+    // … exactly as a red object with its colour in the lookup is.
+    DrawItem redItem = item;
+    redItem.texture = kNoTexture;
+    redItem.objectColor[1] = redItem.objectColor[2] = 0;
+    Shading inLookup;
+    inLookup.objectColorInLookup = true;
+    const auto viaColour = render(inLookup, std::span(&bright, 1), std::span(&redItem, 1));
+    for (uint32_t y = kSize * 2 / 5; y < kSize * 3 / 5; ++y)
+        for (uint32_t x = kSize * 3 / 10; x < kSize * 9 / 20; ++x)
+            ASSERT_EQ(red(hatched, x, y), red(viaColour, x, y)) << x << ", " << y;
+    // Items without a texture are unaffected by the surface mode.
+    item.texture = kNoTexture;
+    shading.plainPhong = false;
+    EXPECT_EQ(render(shading, std::span(&bright, 1), std::span(&item, 1)), off);
+}
+
+TEST_F(RendererFeaturesTest, PreparedVariantsDrawTheSame) {
+    Shading shading;
+    shading.tone = ToneEvaluation::Filtered;
+    shading.outlineWidth = 2;
+    shading.mapping = TextureMapping::Triplanar;
+    const Light light = frontLight(0.6f);
+    const auto before = renderMesh(sphere_, shading, std::span(&light, 1));
+    ASSERT_TRUE(renderer_->prepare(shading).ok());
+    EXPECT_EQ(renderMesh(sphere_, shading, std::span(&light, 1)), before);
+}
+
+TEST_F(RendererFeaturesTest, BadInputIsAnErrorNotACrash) {
+    const std::vector<uint8_t> four(4, 255);
+    EXPECT_FALSE(renderer_->uploadTexture({0, 0, {}, true}).ok());
+    EXPECT_FALSE(renderer_->uploadTexture({2, 2, four, true}).ok()); // 16 bytes expected
+    EXPECT_FALSE(renderer_->uploadTexture({20000, 1, four, true}).ok());
+    auto fresh = Renderer::create(test::lavapipeContext().handles());
+    ASSERT_TRUE(fresh.ok());
+    EXPECT_FALSE(fresh->prepare({}).ok()) << "prepare needs a TAM";
+
+    auto drawFails = [&](const Shading& shading, const DrawItem& item) {
+        FrameParams frame;
+        frame.shading = shading;
+        bool failed = false;
+        auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
+            failed = !renderer_->draw(cmd, offscreen_->target(), frame, std::span(&item, 1)).ok();
+        });
+        EXPECT_TRUE(pixels.ok()) << "a failed draw must leave the command buffer usable";
+        return failed;
+    };
+    DrawItem unknownTexture;
+    unknownTexture.mesh = sphere_;
+    unknownTexture.texture = 42;
+    EXPECT_TRUE(drawFails({}, unknownTexture));
+    DrawItem singular;
+    singular.mesh = sphere_;
+    singular.model[0] = singular.model[5] = singular.model[10] = 0;
+    EXPECT_TRUE(drawFails({}, singular));
+    Shading negativeOutline;
+    negativeOutline.outlineWidth = -1;
+    DrawItem fine;
+    fine.mesh = sphere_;
+    EXPECT_TRUE(drawFails(negativeOutline, fine));
+    negativeOutline.outlineWidth = std::nanf("");
+    EXPECT_TRUE(drawFails(negativeOutline, fine));
+}
+
+// Uploads and a frame using every resource kind (TAM, box mips, a surface texture, the
+// outline pass) on a context with synchronization validation: the barriers of upload and
+// draw must satisfy it (the fixture fails the test on any message). A test of its own: it
+// must not share a process with the plain validated context (two validated instances in one
+// process crash the 1.3.239 layers at exit).
+class RendererSyncTest : public test::VulkanTest {};
+
+TEST_F(RendererSyncTest, CleanUnderSynchronizationValidation) {
+    HeadlessContext& ctx = test::syncValidationContext();
+    auto renderer = Renderer::create(ctx.handles());
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    auto tam = bake::bakeCpu(test::smallSpec(bake::HatchStyle::Cross45), bake::builtinPenProfile());
+    ASSERT_TRUE(tam.ok()) << tam.error().message;
+    ASSERT_TRUE(renderer->setTam(bake::toTamTexture(*tam)).ok());
+    auto mesh = renderer->uploadMesh(makeTorus(24, 12));
+    ASSERT_TRUE(mesh.ok());
+    const std::vector<uint8_t> rgba(8 * 8 * 4, 200);
+    auto texture = renderer->uploadTexture({8, 8, rgba, true});
+    ASSERT_TRUE(texture.ok());
+    auto target = Offscreen::create(ctx.handles(), 48, 48);
+    ASSERT_TRUE(target.ok());
+    DrawItem item;
+    item.mesh = *mesh;
+    item.texture = *texture;
+    Light light;
+    light.intensity = 0.7f;
+    for (uint32_t frameIndex = 0; frameIndex < 3; ++frameIndex) {
+        FrameParams frame;
+        frame.camera = cameraAt({0, 1, 2.5f}, 1.0f);
+        frame.shading.outlineWidth = 1.5f;
+        frame.shading.boxFilterLevel = 1;
+        frame.shading.surface = SurfaceTexture::Hatched;
+        frame.lights = std::span(&light, 1);
+        frame.frameIndex = frameIndex;
+        auto pixels = target->render([&](VkCommandBuffer cmd) {
+            auto r = renderer->draw(cmd, target->target(), frame, std::span(&item, 1));
+            EXPECT_TRUE(r.ok()) << r.error().message;
+        });
+        ASSERT_TRUE(pixels.ok()) << pixels.error().message;
+    }
+}
+
+} // namespace
