@@ -4,7 +4,8 @@ namespace hatch::detail {
 
 SpecializationValues specializationValues(const PipelineVariant& variant) {
     return {uint32_t(variant.path), variant.boxBlend ? VK_TRUE : VK_FALSE,
-            variant.triplanar ? VK_TRUE : VK_FALSE, uint32_t(variant.surface)};
+            variant.triplanar ? VK_TRUE : VK_FALSE, uint32_t(variant.surface),
+            variant.lodBias ? VK_TRUE : VK_FALSE};
 }
 
 PipelineVariant chooseVariant(const Shading& shading, bool meshHasUvs, bool itemHasTexture,
@@ -24,6 +25,7 @@ PipelineVariant chooseVariant(const Shading& shading, bool meshHasUvs, bool item
                  shading.boxFilterLevel < float(tamMipLevels) - 0.5f + shading.lodBias;
     v.triplanar = !shading.plainPhong && (shading.mapping == TextureMapping::Triplanar ||
                                           (shading.mapping == TextureMapping::Auto && !meshHasUvs));
+    v.lodBias = !shading.plainPhong && shading.lodBias != 0.0f;
     // A surface texture needs the mesh's UVs.
     v.surface = itemHasTexture && meshHasUvs ? shading.surface : SurfaceTexture::Off;
     if (v.path == ShadingPath::Phong && v.surface == SurfaceTexture::Hatched)

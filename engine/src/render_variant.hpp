@@ -15,15 +15,16 @@ struct PipelineVariant {
     ShadingPath path = ShadingPath::PerFragment;
     bool boxBlend = false;  ///< some pixels may sample the box-filtered mips
     bool triplanar = false; ///< object-space triplanar TAM coordinates
+    bool lodBias = false;   ///< a non-zero LOD bias (an extra sampler operand on lavapipe)
     SurfaceTexture surface = SurfaceTexture::Off;
 
     /// A dense index below kVariantCount.
     uint32_t index() const {
         return uint32_t(path) | (boxBlend ? 4u : 0u) | (triplanar ? 8u : 0u) |
-               (uint32_t(surface) << 4);
+               (lodBias ? 16u : 0u) | (uint32_t(surface) << 5);
     }
 };
-inline constexpr uint32_t kVariantCount = 48;
+inline constexpr uint32_t kVariantCount = 96;
 
 /// The specialization-constant values of a variant, in constant_id order.
 struct SpecializationValues {
@@ -31,6 +32,7 @@ struct SpecializationValues {
     VkBool32 boxBlend;
     VkBool32 triplanar;
     uint32_t surface;
+    VkBool32 lodBias;
 };
 SpecializationValues specializationValues(const PipelineVariant& variant);
 

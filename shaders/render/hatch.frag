@@ -41,53 +41,57 @@ TamCoord tamCoord(vec2 uv) {
 }
 
 // One tone pair (lighter, darker) with trilinear filtering; from the box-filter level on,
-// the ordinary box-filtered mips take over over one level. The filtered path samples inside
-// a per-pixel loop, where implicit derivatives are undefined, so it passes the gradients;
-// the other paths sample in uniform control flow with implicit derivatives (cheaper on
-// lavapipe, which then selects the mip level per quad rather than per pixel).
-vec2 tamSample(sampler2DArray map, TamCoord c, float layer) {
-    if (SHADING_PATH == PATH_FILTERED)
+// the ordinary box-filtered mips take over over one level. `explicitGradients` is for
+// sampling inside the filtered path's per-pixel loop, where implicit derivatives are
+// undefined; elsewhere the implicit form is cheaper (lavapipe then picks the mip level per
+// quad rather than per pixel).
+vec2 tamSample(sampler2DArray map, TamCoord c, float layer, bool explicitGradients) {
+    if (explicitGradients)
         return textureGrad(map, vec3(c.uv, layer), c.dx, c.dy).rg;
-    return texture(map, vec3(c.uv, layer), frame.sampling.x).rg;
+    if (LOD_BIAS) // a bias operand costs lavapipe ~15% of the frame even when it is 0
+        return texture(map, vec3(c.uv, layer), frame.sampling.x).rg;
+    return texture(map, vec3(c.uv, layer)).rg;
 }
 
-vec2 tonePair(TamCoord c, float layer) {
-    vec2 t = tamSample(tam, c, layer);
+vec2 tonePair(TamCoord c, float layer, bool explicitGradients) {
+    vec2 t = tamSample(tam, c, layer, explicitGradients);
     if (!BOX_BLEND)
         return t;
-    return mix(t, tamSample(boxTam, c, layer), c.boxWeight);
+    return mix(t, tamSample(boxTam, c, layer, explicitGradients), c.boxWeight);
 }
 
 // Appendix B: with T tones the lookup range is split into T + 1 intervals; the brightest is
 // pure white, each other blends two adjacent tones (white counting as the lightest).
 // u = (1 - lookup) (T + 1) - 1: u <= 0 white, (0, 1] white → tone 0, (k, k + 1] tone k-1 → k.
-float toneBlend(TamCoord c, float u) {
+float toneBlend(TamCoord c, float u, bool explicitGradients) {
     float tones = frame.sampling.z;
     u = clamp(u, 0.0, tones);
     float k = max(ceil(u), 1.0) - 1.0; // the darker tone of the blend
-    vec2 pair = tonePair(c, k);
+    vec2 pair = tonePair(c, k, explicitGradients);
     return mix(pair.x, pair.y, u - k);
 }
 
 // The blend at tone coordinate u on TAM coordinates uv, in the variant's tone path.
 float hatchAt(vec2 uv, float u) {
     TamCoord c = tamCoord(uv);
+    float plain = toneBlend(c, u, false);
     if (SHADING_PATH != PATH_FILTERED)
-        return toneBlend(c, u);
-    // Ours: the blend box-filtered over the tone range the pixel spans, so a steep lookup
-    // gradient (more than one TAM column per pixel) blends the columns it crosses instead of
-    // skipping them (the dots of thesis §6.5.1). Within one column it is the plain blend.
-    // A loop rather than a branch: SIMD implementations (lavapipe) run it only as often as
-    // the most demanding pixel of a group needs, where both sides of a branch would run. The
-    // count comes from a uniform so the compiler cannot unroll it into branches.
+        return plain;
+    // Ours: where the tone changes by more than one TAM column per pixel, the blend
+    // box-filtered over the tone range the pixel spans (frame.sampling.w samples), so the
+    // columns it crosses are blended instead of skipped (the dots of thesis §6.5.1).
+    // Elsewhere it is the plain blend. A loop rather than a branch: SIMD implementations
+    // (lavapipe) run it only as often as the most demanding pixel of a group needs, and not
+    // at all when no pixel does, where both sides of a branch would run. The count comes
+    // from a uniform so the compiler cannot unroll it into branches.
     float span = fwidth(u);
-    int samples = span > 1.0 ? int(frame.sampling.w) : 1;
-    float step = samples > 1 ? span / float(samples) : 0.0;
-    float first = u - 0.5 * step * float(samples - 1);
+    int samples = span > 1.0 ? int(frame.sampling.w) : 0;
+    float step = span / frame.sampling.w;
+    float first = u - 0.5 * step * (frame.sampling.w - 1.0);
     float h = 0.0;
     for (int s = 0; s < samples; ++s)
-        h += toneBlend(c, first + step * float(s));
-    return h / float(samples);
+        h += toneBlend(c, first + step * float(s), true);
+    return samples > 0 ? h / float(samples) : plain;
 }
 
 // Object-space triplanar mapping: three planar projections blended by the normal, sharper

@@ -14,6 +14,7 @@ layout(constant_id = 0) const uint SHADING_PATH = PATH_PER_FRAGMENT;
 layout(constant_id = 1) const bool BOX_BLEND = false;  // crossfade to box-filtered mips
 layout(constant_id = 2) const bool TRIPLANAR = false;  // object-space triplanar TAM mapping
 layout(constant_id = 3) const uint SURFACE = SURFACE_OFF;
+layout(constant_id = 4) const bool LOD_BIAS = false;   // a non-zero LOD bias to apply
 
 struct Light {
     vec4 position;  // xyz position (point, spot) or the direction towards the light
