@@ -183,8 +183,8 @@ TEST_F(RenderScene, SceneAnimationAndTamFile) {
     EXPECT_NE(fileBytes(dir + "/anim/a_0000.png"), fileBytes(dir + "/anim/a_0001.png"));
 }
 
-// Objects of different tilings are drawn by separate draw() calls: they must still hide each
-// other by depth, so the order of the objects does not change the image.
+// Objects of different tilings (per DrawItem) hide each other by depth, so the order of the
+// objects does not change the image.
 TEST_F(RenderScene, ObjectsOfDifferentTilingsShareTheDepthBuffer) {
     const std::string dir = hatch::test::scratchDir("render_scene_depth");
     const std::string front =

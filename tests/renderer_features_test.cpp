@@ -205,6 +205,49 @@ TEST_F(RendererFeaturesTest, SurfaceTextureShownAsIsOrHatched) {
     EXPECT_EQ(render(shading, std::span(&bright, 1), std::span(&item, 1)), off);
 }
 
+// The depth prepass shades only the nearest surface: the same image as without it, on a
+// torus seen from above at an angle, which hides parts of itself.
+TEST_F(RendererFeaturesTest, DepthPrepassDrawsTheSameImage) {
+    auto torus = renderer_->uploadMesh(makeTorus(48, 24));
+    ASSERT_TRUE(torus.ok());
+    DrawItem item;
+    item.mesh = *torus;
+    const Light light = frontLight(0.7f);
+    for (ToneEvaluation tone : {ToneEvaluation::PerVertex, ToneEvaluation::Filtered}) {
+        Shading shading;
+        shading.tone = tone;
+        shading.tiling = 4;
+        shading.outlineWidth = 1;
+        const auto direct =
+            render(shading, std::span(&light, 1), std::span(&item, 1), {0, 2, 1.5f});
+        shading.depthPrepass = true;
+        const auto prepassed =
+            render(shading, std::span(&light, 1), std::span(&item, 1), {0, 2, 1.5f});
+        size_t differing = 0, drawn = 0;
+        for (size_t i = 0; i < direct.size(); i += 4) {
+            differing += std::abs(int(direct[i]) - int(prepassed[i])) > 24;
+            drawn += direct[i] < 250;
+        }
+        EXPECT_GT(drawn, direct.size() / 4 / 10) << "the torus should be hatched";
+        EXPECT_LE(differing, direct.size() / 4 / 1000) << "tone " << int(tone);
+    }
+}
+
+TEST_F(RendererFeaturesTest, ItemTilingOverridesTheFramesTiling) {
+    const Light light = frontLight(0.5f);
+    DrawItem item;
+    item.mesh = sphere_;
+    Shading byFrame;
+    byFrame.tiling = 4;
+    const auto framed = render(byFrame, std::span(&light, 1), std::span(&item, 1));
+    Shading other;
+    other.tiling = 1;
+    item.tiling = 4;
+    EXPECT_EQ(render(other, std::span(&light, 1), std::span(&item, 1)), framed);
+    item.tiling = 0; // back to the frame's tiling: a different image
+    EXPECT_NE(render(other, std::span(&light, 1), std::span(&item, 1)), framed);
+}
+
 TEST_F(RendererFeaturesTest, PreparedVariantsDrawTheSame) {
     Shading shading;
     shading.tone = ToneEvaluation::Filtered;
@@ -245,6 +288,10 @@ TEST_F(RendererFeaturesTest, BadInputIsAnErrorNotACrash) {
     EXPECT_TRUE(drawFails({}, singular));
     Shading negativeOutline;
     negativeOutline.outlineWidth = -1;
+    DrawItem negativeTiling;
+    negativeTiling.mesh = sphere_;
+    negativeTiling.tiling = -2;
+    EXPECT_TRUE(drawFails({}, negativeTiling));
     DrawItem fine;
     fine.mesh = sphere_;
     EXPECT_TRUE(drawFails(negativeOutline, fine));

@@ -1,5 +1,6 @@
 #include "render_pipeline.hpp"
 
+#include <hatch_spv/depth_vert.h>
 #include <hatch_spv/hatch_frag.h>
 #include <hatch_spv/hatch_vert.h>
 #include <hatch_spv/outline_frag.h>
@@ -30,13 +31,16 @@ struct PipelineShape {
     const VkSpecializationInfo* specialization = nullptr;
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
     uint32_t attributeCount = 3; ///< position, normal[, uv]
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+    bool depthWrite = true;
+    bool colorWrite = true;
     const char* name = "";
 };
 
 Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipelineLayout layout,
                                               const RendererDesc& desc,
                                               const PipelineShape& shape) {
-    std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
+    std::array<VkPipelineShaderStageCreateInfo, 2> stages{}; // no fragment stage: depth only
     for (auto& s : stages) {
         s.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
         s.pName = "main";
@@ -80,11 +84,12 @@ Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipeline
     VkPipelineDepthStencilStateCreateInfo depth{
         VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = VK_TRUE;
-    depth.depthWriteEnable = VK_TRUE;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+    depth.depthWriteEnable = shape.depthWrite ? VK_TRUE : VK_FALSE;
+    depth.depthCompareOp = shape.depthCompare;
     VkPipelineColorBlendAttachmentState blendAttachment{};
-    blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                     VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    if (shape.colorWrite)
+        blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                         VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     VkPipelineColorBlendStateCreateInfo blend{
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = 1;
@@ -101,7 +106,7 @@ Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipeline
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
     info.pNext = &rendering;
-    info.stageCount = uint32_t(stages.size());
+    info.stageCount = shape.frag == VK_NULL_HANDLE ? 1u : uint32_t(stages.size());
     info.pStages = stages.data();
     info.pVertexInputState = &vertexInput;
     info.pInputAssemblyState = &assembly;
@@ -127,14 +132,15 @@ Result<RenderShaders> RenderShaders::create(const vk::DeviceRef& d) {
     auto hatchFrag = module(d, hatch_spv_hatch_frag, "vkCreateShaderModule hatch.frag");
     auto outlineVert = module(d, hatch_spv_outline_vert, "vkCreateShaderModule outline.vert");
     auto outlineFrag = module(d, hatch_spv_outline_frag, "vkCreateShaderModule outline.frag");
+    auto depthVert = module(d, hatch_spv_depth_vert, "vkCreateShaderModule depth.vert");
     for (const Error* e :
-         {hatchVert ? nullptr : &hatchVert.error(), hatchFrag ? nullptr : &hatchFrag.error(),
-          outlineVert ? nullptr : &outlineVert.error(),
+         {depthVert ? nullptr : &depthVert.error(), hatchVert ? nullptr : &hatchVert.error(),
+          hatchFrag ? nullptr : &hatchFrag.error(), outlineVert ? nullptr : &outlineVert.error(),
           outlineFrag ? nullptr : &outlineFrag.error()})
         if (e)
             return *e;
     return RenderShaders{std::move(*hatchVert), std::move(*hatchFrag), std::move(*outlineVert),
-                         std::move(*outlineFrag)};
+                         std::move(*outlineFrag), std::move(*depthVert)};
 }
 
 Result<vk::Unique<VkPipeline>>
@@ -154,7 +160,23 @@ createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipe
     shape.vert = shaders.hatchVert.get();
     shape.frag = shaders.hatchFrag.get();
     shape.specialization = &specialization;
+    if (variant.afterDepthPrepass) { // the prepass wrote the nearest depth: shade only that
+        shape.depthCompare = VK_COMPARE_OP_EQUAL;
+        shape.depthWrite = false;
+    }
     shape.name = "vkCreateGraphicsPipelines (hatch)";
+    return createPipeline(d, layout, desc, shape);
+}
+
+Result<vk::Unique<VkPipeline>> createDepthPrepassPipeline(const vk::DeviceRef& d,
+                                                          const RenderShaders& shaders,
+                                                          VkPipelineLayout layout,
+                                                          const RendererDesc& desc) {
+    PipelineShape shape;
+    shape.vert = shaders.depthVert.get();
+    shape.attributeCount = 1;
+    shape.colorWrite = false;
+    shape.name = "vkCreateGraphicsPipelines (depth prepass)";
     return createPipeline(d, layout, desc, shape);
 }
 

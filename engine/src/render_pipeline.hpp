@@ -10,7 +10,7 @@ namespace hatch::detail {
 
 /// The shader modules, created once per renderer.
 struct RenderShaders {
-    vk::Unique<VkShaderModule> hatchVert, hatchFrag, outlineVert, outlineFrag;
+    vk::Unique<VkShaderModule> hatchVert, hatchFrag, outlineVert, outlineFrag, depthVert;
 
     static Result<RenderShaders> create(const vk::DeviceRef& device);
 };
@@ -21,6 +21,12 @@ Result<vk::Unique<VkPipeline>> createHatchPipeline(const vk::DeviceRef& device,
                                                    VkPipelineLayout layout,
                                                    const RendererDesc& desc,
                                                    const PipelineVariant& variant);
+
+/// The depth prepass: positions only, no fragment shader, no colour writes.
+Result<vk::Unique<VkPipeline>> createDepthPrepassPipeline(const vk::DeviceRef& device,
+                                                          const RenderShaders& shaders,
+                                                          VkPipelineLayout layout,
+                                                          const RendererDesc& desc);
 
 /// The outline pipeline: front faces culled, the hull pushed out by the outline width.
 Result<vk::Unique<VkPipeline>> createOutlinePipeline(const vk::DeviceRef& device,

@@ -43,7 +43,6 @@ Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, Vk
     u.strengths[0] = s.diffuseStrength;
     u.strengths[1] = s.specularStrength;
     u.strengths[2] = s.specularIndex;
-    u.strengths[3] = s.tiling;
     u.sampling[0] = s.lodBias;
     u.sampling[1] = s.boxFilterLevel;
     u.sampling[2] = float(toneCount);
@@ -91,7 +90,7 @@ Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, Vk
     return u;
 }
 
-Result<DrawPush> packDraw(const DrawItem& item) {
+Result<DrawPush> packDraw(const DrawItem& item, float defaultTiling) {
     DrawPush p{};
     std::memcpy(p.model, item.model, sizeof p.model);
     std::memcpy(p.objectColor, item.objectColor, sizeof p.objectColor);
@@ -117,6 +116,10 @@ Result<DrawPush> packDraw(const DrawItem& item) {
         p.normalMatrix[4 + i] = ca[i] / det;
         p.normalMatrix[8 + i] = ab[i] / det;
     }
+    const float tiling = item.tiling == 0.0f ? defaultTiling : item.tiling;
+    if (!std::isfinite(item.tiling) || item.tiling < 0)
+        return makeError("draw item tiling must be finite and not negative (0: Shading::tiling)");
+    p.normalMatrix[3] = tiling;
     return p;
 }
 

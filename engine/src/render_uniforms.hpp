@@ -34,7 +34,9 @@ static_assert(sizeof(FrameUniforms) == 2 * 64 + 10 * 16 + kMaxLights * 64);
 struct DrawPush {
     float model[16];
     float objectColor[4];
-    float normalMatrix[12]; ///< three vec4 columns of inverse-transpose(upper 3×3 of model)
+    /// Three vec4 columns of inverse-transpose(upper 3×3 of model); the first column's w
+    /// holds the item's TAM tiling.
+    float normalMatrix[12];
 };
 static_assert(sizeof(DrawPush) == 128, "128 bytes: the guaranteed push-constant size");
 
@@ -42,7 +44,8 @@ static_assert(sizeof(DrawPush) == 128, "128 bytes: the guaranteed push-constant 
 /// kMaxLights are an error.
 Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, VkExtent2D extent);
 
-/// Packs an item; a singular model matrix (no normal matrix) is an error.
-Result<DrawPush> packDraw(const DrawItem& item);
+/// Packs an item drawn with `defaultTiling` unless it has its own; a singular model matrix
+/// (no normal matrix) or a tiling that is not finite and positive is an error.
+Result<DrawPush> packDraw(const DrawItem& item, float defaultTiling);
 
 } // namespace hatch::detail

@@ -26,6 +26,7 @@ PipelineVariant chooseVariant(const Shading& shading, bool meshHasUvs, bool item
     v.triplanar = !shading.plainPhong && (shading.mapping == TextureMapping::Triplanar ||
                                           (shading.mapping == TextureMapping::Auto && !meshHasUvs));
     v.lodBias = !shading.plainPhong && shading.lodBias != 0.0f;
+    v.afterDepthPrepass = shading.depthPrepass;
     // A surface texture needs the mesh's UVs.
     v.surface = itemHasTexture && meshHasUvs ? shading.surface : SurfaceTexture::Off;
     if (v.path == ShadingPath::Phong && v.surface == SurfaceTexture::Hatched)

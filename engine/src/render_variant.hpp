@@ -17,14 +17,15 @@ struct PipelineVariant {
     bool triplanar = false; ///< object-space triplanar TAM coordinates
     bool lodBias = false;   ///< a non-zero LOD bias (an extra sampler operand on lavapipe)
     SurfaceTexture surface = SurfaceTexture::Off;
+    bool afterDepthPrepass = false; ///< depth test EQUAL, no depth writes
 
     /// A dense index below kVariantCount.
     uint32_t index() const {
         return uint32_t(path) | (boxBlend ? 4u : 0u) | (triplanar ? 8u : 0u) |
-               (lodBias ? 16u : 0u) | (uint32_t(surface) << 5);
+               (lodBias ? 16u : 0u) | (uint32_t(surface) << 5) | (afterDepthPrepass ? 128u : 0u);
     }
 };
-inline constexpr uint32_t kVariantCount = 96;
+inline constexpr uint32_t kVariantCount = 256;
 
 /// The specialization-constant values of a variant, in constant_id order.
 struct SpecializationValues {

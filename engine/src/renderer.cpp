@@ -49,6 +49,7 @@ struct Renderer::Impl {
     vk::Unique<VkPipelineLayout> layout;
     std::array<vk::Unique<VkPipeline>, kVariantCount> pipelines; // compiled on first use
     vk::Unique<VkPipeline> outlinePipeline;                      // compiled on first use
+    vk::Unique<VkPipeline> prepassPipeline;                      // compiled on first use
     vk::Unique<VkSampler> sampler;
     vk::Unique<VkDescriptorPool> pool;
     std::vector<VkDescriptorSet> sets; // one per frame slot
@@ -68,6 +69,16 @@ struct Renderer::Impl {
             slot = std::move(*created);
         }
         return slot.get();
+    }
+
+    Result<VkPipeline> prepass() {
+        if (!prepassPipeline) {
+            auto created = createDepthPrepassPipeline(device, shaders, layout.get(), desc);
+            if (!created)
+                return created.error();
+            prepassPipeline = std::move(*created);
+        }
+        return prepassPipeline.get();
     }
 
     Result<VkPipeline> outline() {
@@ -342,6 +353,9 @@ Result<void> Renderer::prepare(const Shading& shading) {
     if (shading.outlineWidth > 0)
         if (auto p = m.outline(); !p)
             return p.error();
+    if (shading.depthPrepass)
+        if (auto p = m.prepass(); !p)
+            return p.error();
     return {};
 }
 
@@ -377,7 +391,7 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
         auto pipeline = m.pipelineFor(variant);
         if (!pipeline)
             return pipeline.error();
-        auto push = packDraw(item);
+        auto push = packDraw(item, frame.shading.tiling);
         if (!push)
             return push.error();
         const TextureId texture =
@@ -390,6 +404,13 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
         if (!p)
             return p.error();
         outline = *p;
+    }
+    VkPipeline prepass = VK_NULL_HANDLE;
+    if (frame.shading.depthPrepass && !items.empty()) {
+        auto p = m.prepass();
+        if (!p)
+            return p.error();
+        prepass = *p;
     }
 
     const uint32_t slot = frame.frameIndex % m.desc.framesInFlight;
@@ -434,6 +455,11 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
         fn.vkCmdBindIndexBuffer(cmd, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
         fn.vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
     };
+    if (prepass != VK_NULL_HANDLE) {
+        fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, prepass);
+        for (size_t i = 0; i < items.size(); ++i)
+            drawMesh(items[i], prepared[i].push);
+    }
     VkPipeline bound = VK_NULL_HANDLE;
     VkDescriptorSet boundTexture = VK_NULL_HANDLE;
     for (size_t i = 0; i < items.size(); ++i) {

@@ -143,6 +143,7 @@ int main(int argc, char** argv) {
         ToneEvaluation tone;
         TextureMapping mapping = TextureMapping::Auto;
         float outlineWidth = 0;
+        bool depthPrepass = false;
     };
     const Mode modes[] = {
         {"plain Phong", true, ToneEvaluation::PerFragment},
@@ -151,6 +152,9 @@ int main(int argc, char** argv) {
         {"hatch filtered (ours)", false, ToneEvaluation::Filtered},
         {"filtered + 2 px outline", false, ToneEvaluation::Filtered, TextureMapping::Auto, 2},
         {"filtered, triplanar", false, ToneEvaluation::Filtered, TextureMapping::Triplanar},
+        {"per-fragment, depth prepass", false, ToneEvaluation::PerFragment, TextureMapping::Auto, 0,
+         true},
+        {"filtered, depth prepass", false, ToneEvaluation::Filtered, TextureMapping::Auto, 0, true},
     };
     constexpr size_t modeCount = std::size(modes);
     const std::vector<Light> lights = sceneLights();
@@ -160,6 +164,7 @@ int main(int argc, char** argv) {
         s.tone = mode.tone;
         s.mapping = mode.mapping;
         s.outlineWidth = mode.outlineWidth;
+        s.depthPrepass = mode.depthPrepass;
         s.tiling = 6;
         s.ambientStrength = 0.05f;
         s.specularStrength = 0.3f;

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <set>
 
 namespace hatch::render_cli {
 
@@ -126,15 +125,7 @@ public:
         return std::nullopt;
     }
 
-    std::variant<SceneContent, RenderFailure> finish() {
-        std::set<float> tilings;
-        for (const SceneDraw& draw : content_.draws)
-            tilings.insert(draw.tiling);
-        if (tilings.size() > kMaxTilings)
-            return badInput("the scene's objects have " + std::to_string(tilings.size()) +
-                            " different tilings; at most " + std::to_string(kMaxTilings));
-        return std::move(content_);
-    }
+    std::variant<SceneContent, RenderFailure> finish() { return std::move(content_); }
 
 private:
     std::optional<RenderFailure> push(SceneDraw draw, const SceneObject& object) {

@@ -15,16 +15,13 @@
 
 namespace hatch::render_cli {
 
-/// The renderer keeps one uniform slot per draw() call: each distinct tiling is one call.
-inline constexpr size_t kMaxTilings = 16;
-
 /// One mesh to draw.
 struct SceneDraw {
     MeshData mesh;
     std::optional<size_t> texture; ///< into SceneContent::textures
     std::array<float, 16> model{}; ///< column-major
     std::array<float, 4> color{};  ///< the object's colour times the part's base colour
-    float tiling = 1;              ///< Shading::tiling for this mesh
+    float tiling = 1;              ///< DrawItem::tiling for this mesh
 };
 
 struct SceneContent {
@@ -33,9 +30,8 @@ struct SceneContent {
     size_t triangles = 0;
 };
 
-/// The objects of `options` (at least one). A model or texture file that cannot be loaded,
-/// more than 16M triangles or more than kMaxTilings distinct tilings are bad input, named by
-/// the object's origin.
+/// The objects of `options` (at least one). A model or texture file that cannot be loaded
+/// or more than 16M triangles are bad input, named by the object's origin.
 std::variant<SceneContent, RenderFailure> buildScene(const RenderOptions& options);
 
 } // namespace hatch::render_cli

@@ -99,7 +99,7 @@ float hatchAt(vec2 uv, float u) {
 float hatchTriplanar(float u) {
     vec3 weights = pow(abs(normalize(inObjectNormal)), vec3(4.0));
     weights /= max(weights.x + weights.y + weights.z, 1e-6);
-    vec3 p = inObject * frame.strengths.w;
+    vec3 p = inObject * draw.normalMatrix[0].w;
     return weights.x * hatchAt(p.zy, u) + weights.y * hatchAt(p.xz, u) +
            weights.z * hatchAt(p.xy, u);
 }
@@ -136,7 +136,7 @@ void main() {
         lookup *= dot(surface.rgb, vec3(0.2126, 0.7152, 0.0722));
 
     float u = (1.0 - lookup) * (frame.sampling.z + 1.0) - 1.0;
-    float h = TRIPLANAR ? hatchTriplanar(u) : hatchAt(inUv * frame.strengths.w, u);
+    float h = TRIPLANAR ? hatchTriplanar(u) : hatchAt(inUv * draw.normalMatrix[0].w, u);
 
     // Colour hatching (thesis §5.2.1): hatch = h·bg + (1 − h)·fg.
     vec3 c = h * frame.hatchBackground.rgb + (1.0 - h) * frame.hatchForeground.rgb;

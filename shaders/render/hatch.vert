@@ -16,6 +16,10 @@ layout(location = 5) out vec3 outObjectNormal; // … and normal
 void main() {
     vec4 world = draw.model * vec4(inPosition, 1.0);
     outWorld = world.xyz;
+    // `precise` (no contraction or reassociation) keeps it bit-identical to depth.vert's
+    // position, for the depth prepass's EQUAL test.
+    precise vec4 clip = frame.projection * frame.view * (draw.model * vec4(inPosition, 1.0));
+    gl_Position = clip;
     outNormal = worldNormal(inNormal);
     outUv = inUv;
     outObject = inPosition;
@@ -26,5 +30,4 @@ void main() {
         float v = hatchLookup(outWorld, outNormal, draw.objectColor.rgb, lightColor);
         outVertexLookup = vec4(v, lightColor);
     }
-    gl_Position = frame.projection * frame.view * world;
 }

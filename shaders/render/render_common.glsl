@@ -32,7 +32,8 @@ layout(std140, set = 0, binding = 0) uniform Frame {
     vec4 ambient;           // rgb colour, a = strength
     vec4 hatchForeground;   // rgb
     vec4 hatchBackground;   // rgb
-    vec4 strengths;         // x diffuse, y specular, z specular index, w texture tiling
+    vec4 strengths;         // x diffuse, y specular, z specular index, w unused (tiling is
+                            // per item: draw.normalMatrix[0].w)
     vec4 sampling;          // x LOD bias, y box-filter level, z tone count, w unused
     uvec4 modes;            // x lookup source, y light combine, z tone evaluation, w light count
     uvec4 flags;            // x unused, y object colour in lookup, z show object colour,
@@ -45,7 +46,8 @@ layout(std140, set = 0, binding = 0) uniform Frame {
 layout(push_constant) uniform Draw {
     mat4 model;
     vec4 objectColor;
-    vec4 normalMatrix[3]; // columns of the inverse transpose of the model's upper 3×3
+    vec4 normalMatrix[3]; // columns of the inverse transpose of the model's upper 3×3;
+                          // normalMatrix[0].w: the item's TAM tiling
 } draw;
 
 vec3 worldNormal(vec3 n) {

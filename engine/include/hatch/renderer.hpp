@@ -129,6 +129,11 @@ struct Shading {
     /// 0 draws none.
     float outlineWidth = 0.0f;
     float outlineColor[3] = {0, 0, 0};
+    /// Lay down depth first (positions only), then shade only the visible surface (depth
+    /// test EQUAL): each pixel is shaded once however much the scene overlaps itself.
+    /// Worth it when shading dominates (many lights, per-fragment tone, CPU devices); the
+    /// positions are transformed twice.
+    bool depthPrepass = false;
 };
 
 /// Column-major 4×4 matrices (OpenGL/GLM convention), Vulkan clip space (y down, z 0…1).
@@ -170,6 +175,9 @@ struct DrawItem {
     float model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     float objectColor[4] = {1, 1, 1, 1};
     TextureId texture = kNoTexture; ///< surface texture on the mesh's UVs (Shading::surface)
+    /// TAM repetitions per UV unit (per object-space unit with triplanar mapping) for this
+    /// item; 0 uses Shading::tiling.
+    float tiling = 0.0f;
 };
 
 class Renderer {
