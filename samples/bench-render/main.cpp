@@ -1,13 +1,20 @@
-// hatch-bench-render: frame time of the sample scene (a trefoil knot of >= 50k triangles lit
-// by 3 lights) at 1280×720, in each tone-evaluation mode and in plain Phong, in the same run,
-// on the device it runs on: GPU time from timestamps around draw(), and wall time per frame
-// (record + submit + wait). A benchmark, not a test.
+// hatch-bench-render: frame time of the sample scene (scenes/sample.json: a 65,536-triangle
+// trefoil knot over a ground plane, 3 lights) at 1280×720, in each tone-evaluation mode and in
+// plain Phong, plus outlines, triplanar mapping and the depth prepass, in the same run, on the
+// device it runs on: GPU time from timestamps around draw(), and wall time per frame (record +
+// submit + wait + readback). The scene is loaded by hatch-render's own code, so this is the
+// scene `hatch-render --scene scenes/sample.json` draws. A benchmark, not a test.
 //
 //   hatch-bench-render [--device auto|lavapipe|gpu|NAME] [--frames N] [--size WxH]
-//                      [--segments N]   (knot tessellation; 1024 → 65,536 triangles)
+//                      [--scene FILE.json]
+#include "render_options.hpp"
+#include "render_session.hpp"
+#include "scene.hpp"
+#include "scene_objects.hpp"
+#include "tam_source.hpp"
+
 #include "hatch/bake/baker.hpp"
 #include "hatch/context.hpp"
-#include "hatch/mesh.hpp"
 #include "hatch/offscreen.hpp"
 #include "hatch/renderer.hpp"
 #include "hatch/vk/dispatch.hpp"
@@ -20,6 +27,7 @@
 #include <cstdlib>
 #include <iterator>
 #include <string>
+#include <string_view>
 #include <vector>
 
 using namespace hatch;
@@ -30,7 +38,7 @@ struct Options {
     std::string device = "auto";
     uint32_t frames = 20;
     uint32_t width = 1280, height = 720;
-    uint32_t segments = 1024; ///< knot segments along the curve (× 32 around × 2 triangles)
+    std::string scene = HATCH_SAMPLE_SCENE;
 };
 
 bool parse(int argc, char** argv, Options& o) {
@@ -40,14 +48,14 @@ bool parse(int argc, char** argv, Options& o) {
             o.device = argv[++i];
         } else if (a == "--frames" && i + 1 < argc) {
             o.frames = uint32_t(std::max(1, std::atoi(argv[++i])));
-        } else if (a == "--segments" && i + 1 < argc) {
-            o.segments = uint32_t(std::max(3, std::atoi(argv[++i])));
+        } else if (a == "--scene" && i + 1 < argc) {
+            o.scene = argv[++i];
         } else if (a == "--size" && i + 1 < argc &&
                    std::sscanf(argv[++i], "%ux%u", &o.width, &o.height) == 2 && o.width > 0 &&
                    o.height > 0) {
         } else {
             std::fprintf(stderr, "usage: hatch-bench-render [--device auto|lavapipe|gpu|NAME] "
-                                 "[--frames N] [--size WxH] [--segments N]\n");
+                                 "[--frames N] [--size WxH] [--scene FILE.json]\n");
             return false;
         }
     }
@@ -59,59 +67,58 @@ int fail(const std::string& message) {
     return 1;
 }
 
-std::vector<Light> sceneLights() {
-    Light key;
-    key.direction[0] = -0.5f;
-    key.direction[1] = -0.7f;
-    key.direction[2] = -0.5f;
-    key.intensity = 0.9f;
-    Light fill;
-    fill.type = LightType::Point;
-    fill.position[0] = 2.0f;
-    fill.position[1] = 0.5f;
-    fill.position[2] = 2.0f;
-    fill.intensity = 0.5f;
-    fill.attenuationStart = 1.0f;
-    fill.range = 6.0f;
-    Light rim;
-    rim.type = LightType::Point;
-    rim.position[0] = -2.0f;
-    rim.position[1] = 1.5f;
-    rim.position[2] = -1.5f;
-    rim.intensity = 0.4f;
-    rim.attenuationStart = 1.0f;
-    rim.range = 6.0f;
-    return {key, fill, rim};
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
     Options options;
     if (!parse(argc, argv, options))
         return 2;
+    // The scene file through hatch-render's own parser and scene builder.
+    const std::string width = std::to_string(options.width),
+                      height = std::to_string(options.height);
+    const std::string_view args[] = {"--scene", options.scene, "--width",
+                                     width,     "--height",    height};
+    auto parsed = render_cli::parseCommandLine(args);
+    if (auto* failure = std::get_if<render_cli::RenderFailure>(&parsed))
+        return fail(failure->message);
+    render_cli::RenderOptions scene = std::get<render_cli::ParsedCommandLine>(parsed).options;
+    auto tamInput = render_cli::prepareTam(scene);
+    if (std::holds_alternative<render_cli::RenderFailure>(tamInput) && !scene.tamPath.empty()) {
+        std::printf("note: %s; baking the default TAM instead (scripts/bake.sh writes it)\n",
+                    std::get<render_cli::RenderFailure>(tamInput).message.c_str());
+        scene.tamPath.clear();
+        scene.spec = bake::TamSpec{};
+        tamInput = render_cli::prepareTam(scene);
+    }
+    if (auto* failure = std::get_if<render_cli::RenderFailure>(&tamInput))
+        return fail(failure->message);
+    auto content = render_cli::buildScene(scene);
+    if (auto* failure = std::get_if<render_cli::RenderFailure>(&content))
+        return fail(failure->message);
+    const render_cli::SceneContent& sceneContent = std::get<render_cli::SceneContent>(content);
+
     ContextOptions co;
     co.device = options.device;
     auto ctx = HeadlessContext::create(co);
     if (!ctx)
         return fail(ctx.error().message);
     const DeviceHandles& h = ctx->handles();
+    render_cli::TamInput& input = std::get<render_cli::TamInput>(tamInput);
+    if (!input.loaded) {
+        auto baked = render_cli::bakeTam(h, scene.spec, *input.profile);
+        if (auto* failure = std::get_if<render_cli::RenderFailure>(&baked))
+            return fail(failure->message);
+        input.loaded = std::move(std::get<bake::Tam>(baked));
+    }
     auto renderer = Renderer::create(h);
     if (!renderer)
         return fail(renderer.error().message);
-    bake::TamSpec spec; // the default TAM, baked on the CPU so the benchmark starts anywhere
-    spec.toneCount = 8;
-    spec.candidates = spec.candidatesDark = 100;
-    auto tam = bake::bakeCpu(spec, bake::builtinPenProfile());
-    if (!tam)
-        return fail(tam.error().message);
-    if (auto r = renderer->setTam({tam->finestSize, tam->toneCount, tam->mipCount, tam->texels});
-        !r)
+    if (auto r = renderer->setTam(bake::toTamTexture(*input.loaded)); !r)
         return fail(r.error().message);
-    const MeshData knot = makeTrefoilKnot(options.segments, 32);
-    auto mesh = renderer->uploadMesh(knot);
-    if (!mesh)
-        return fail(mesh.error().message);
+    auto uploaded = render_cli::uploadScene(*renderer, sceneContent);
+    if (auto* failure = std::get_if<render_cli::RenderFailure>(&uploaded))
+        return fail(failure->message);
+    const std::vector<DrawItem> items = std::get<std::vector<DrawItem>>(uploaded);
     auto target = Offscreen::create(h, options.width, options.height);
     if (!target)
         return fail(target.error().message);
@@ -132,9 +139,12 @@ int main(int argc, char** argv) {
 
     std::printf("device: %s%s\n", ctx->deviceName().c_str(),
                 ctx->isCpuDevice() ? " (CPU: a lavapipe figure is a CPU figure)" : "");
-    std::printf("scene: trefoil knot, %zu triangles, 3 lights (1 directional, 2 point), %ux%u, "
+    const render_cli::FrameView view = render_cli::frameView(scene, 0);
+    std::printf("scene: %s: %zu objects, %zu triangles, %zu lights, %ux%u, TAM %u tones %u px, "
                 "%u frames per mode (median)\n\n",
-                triangleCount(knot), options.width, options.height, options.frames);
+                options.scene.c_str(), items.size(), sceneContent.triangles, view.lights.size(),
+                options.width, options.height, input.loaded->toneCount, input.loaded->finestSize,
+                options.frames);
     std::printf("%-28s %10s %10s %10s %10s\n", "mode", "gpu ms", "gpu min", "wall ms", "vs phong");
 
     struct Mode {
@@ -157,18 +167,13 @@ int main(int argc, char** argv) {
         {"filtered, depth prepass", false, ToneEvaluation::Filtered, TextureMapping::Auto, 0, true},
     };
     constexpr size_t modeCount = std::size(modes);
-    const std::vector<Light> lights = sceneLights();
-    auto shadingOf = [](const Mode& mode) {
-        Shading s;
+    auto shadingOf = [&](const Mode& mode) {
+        Shading s = scene.shading; // the scene's shading, with the mode's switches
         s.plainPhong = mode.phong;
         s.tone = mode.tone;
         s.mapping = mode.mapping;
         s.outlineWidth = mode.outlineWidth;
         s.depthPrepass = mode.depthPrepass;
-        s.tiling = 6;
-        s.ambientStrength = 0.05f;
-        s.specularStrength = 0.3f;
-        s.lookup = LookupSource::DiffuseAndSpecular;
         return s;
     };
     for (const Mode& mode : modes) // compile every variant before timing
@@ -181,19 +186,15 @@ int main(int argc, char** argv) {
     for (uint32_t f = 0; f < options.frames + 1; ++f) { // frame 0 warms up
         for (size_t m = 0; m < modeCount; ++m) {
             FrameParams frame;
-            const float azimuth = 0.3f + 0.05f * float(f);
-            frame.camera = cameraAt({2.6f * std::sin(azimuth), 0.8f, 2.6f * std::cos(azimuth)},
-                                    float(options.width) / float(options.height));
+            frame.camera = view.camera;
             frame.shading = shadingOf(modes[m]);
-            frame.lights = lights;
+            frame.lights = view.lights;
             frame.frameIndex = f;
-            DrawItem item;
-            item.mesh = *mesh;
             const auto start = std::chrono::steady_clock::now();
             auto pixels = target->render([&](VkCommandBuffer cmd) {
                 fn->vkCmdResetQueryPool(cmd, pool.get(), 0, 2);
                 fn->vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool.get(), 0);
-                if (auto r = renderer->draw(cmd, target->target(), frame, std::span(&item, 1)); !r)
+                if (auto r = renderer->draw(cmd, target->target(), frame, items); !r)
                     std::fprintf(stderr, "hatch-bench-render: %s\n", r.error().message.c_str());
                 fn->vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, pool.get(),
                                          1);

@@ -28,29 +28,10 @@ std::variant<Scene, RenderFailure> makeScene(const DeviceHandles& device, const 
         return runtimeError(renderer.error().message);
     if (auto set = renderer->setTam(bake::toTamTexture(tam)); !set)
         return runtimeError(set.error().message);
-
-    std::vector<TextureId> textures;
-    for (const assets::Texture& texture : content.textures) {
-        auto id = renderer->uploadTexture({texture.width, texture.height, texture.rgba, true});
-        if (!id)
-            return runtimeError(texture.source + ": " + id.error().message);
-        textures.push_back(*id);
-    }
-    Scene scene{std::move(*renderer), {}};
-    for (const SceneDraw& draw : content.draws) {
-        auto mesh = scene.renderer.uploadMesh(draw.mesh);
-        if (!mesh)
-            return runtimeError(mesh.error().message);
-        DrawItem item;
-        item.mesh = *mesh;
-        std::copy(draw.model.begin(), draw.model.end(), item.model);
-        std::copy(draw.color.begin(), draw.color.end(), item.objectColor);
-        if (draw.texture)
-            item.texture = textures[*draw.texture];
-        item.tiling = draw.tiling;
-        scene.items.push_back(item);
-    }
-    return scene;
+    auto items = uploadScene(*renderer, content);
+    if (auto* failure = std::get_if<RenderFailure>(&items))
+        return *failure;
+    return Scene{std::move(*renderer), std::move(std::get<std::vector<DrawItem>>(items))};
 }
 
 bake::Image8 dropAlpha(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height) {
@@ -63,6 +44,32 @@ bake::Image8 dropAlpha(const std::vector<uint8_t>& rgba, uint32_t width, uint32_
 }
 
 } // namespace
+
+std::variant<std::vector<DrawItem>, RenderFailure> uploadScene(Renderer& renderer,
+                                                               const SceneContent& content) {
+    std::vector<TextureId> textures;
+    for (const assets::Texture& texture : content.textures) {
+        auto id = renderer.uploadTexture({texture.width, texture.height, texture.rgba, true});
+        if (!id)
+            return runtimeError(texture.source + ": " + id.error().message);
+        textures.push_back(*id);
+    }
+    std::vector<DrawItem> items;
+    for (const SceneDraw& draw : content.draws) {
+        auto mesh = renderer.uploadMesh(draw.mesh);
+        if (!mesh)
+            return runtimeError(mesh.error().message);
+        DrawItem item;
+        item.mesh = *mesh;
+        std::copy(draw.model.begin(), draw.model.end(), item.model);
+        std::copy(draw.color.begin(), draw.color.end(), item.objectColor);
+        if (draw.texture)
+            item.texture = textures[*draw.texture];
+        item.tiling = draw.tiling;
+        items.push_back(item);
+    }
+    return items;
+}
 
 std::optional<RenderFailure> drawFrames(const DeviceHandles& device, const RenderOptions& options,
                                         const bake::Tam& tam, const SceneContent& content,

@@ -10,6 +10,7 @@
 
 #include "hatch/bake/contact_sheet.hpp"
 #include "hatch/device.hpp"
+#include "hatch/renderer.hpp"
 
 #include <optional>
 #include <string>
@@ -30,6 +31,10 @@ struct RenderedFrames {
 
 std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& options, TamInput tam,
                                                          const SceneContent& content);
+
+/// Uploads the scene's textures and meshes to `renderer`; returns the draw items of a frame.
+std::variant<std::vector<DrawItem>, RenderFailure> uploadScene(Renderer& renderer,
+                                                               const SceneContent& content);
 
 /// Creates the renderer and an offscreen target on `device`, uploads `tam` and the scene's
 /// meshes and textures, and renders every frame of options.animation into `frames`.

@@ -78,16 +78,17 @@ float hatchAt(vec2 uv, float u) {
     if (SHADING_PATH != PATH_FILTERED)
         return plain;
     // Ours: where the tone changes by more than one TAM column per pixel, the blend
-    // box-filtered over the tone range the pixel spans (frame.sampling.w samples), so the
+    // box-filtered over the tone range the pixel spans, so the
     // columns it crosses are blended instead of skipped (the dots of thesis §6.5.1).
     // Elsewhere it is the plain blend. A loop rather than a branch: SIMD implementations
     // (lavapipe) run it only as often as the most demanding pixel of a group needs, and not
     // at all when no pixel does, where both sides of a branch would run. The count comes
     // from a uniform so the compiler cannot unroll it into branches.
+    // Samples at most one column apart (ceil(span) of them), up to frame.sampling.w.
     float span = fwidth(u);
-    int samples = span > 1.0 ? int(frame.sampling.w) : 0;
-    float step = span / frame.sampling.w;
-    float first = u - 0.5 * step * (frame.sampling.w - 1.0);
+    int samples = span > 1.0 ? int(min(ceil(span), frame.sampling.w)) : 0;
+    float step = span / float(max(samples, 1));
+    float first = u - 0.5 * step * float(samples - 1);
     float h = 0.0;
     for (int s = 0; s < samples; ++s)
         h += toneBlend(c, first + step * float(s), true);
