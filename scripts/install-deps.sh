@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libopenimageio-dev libgtest-dev clang-format
-  libassimp-dev nlohmann-json3-dev
+  libassimp-dev nlohmann-json3-dev libglm-dev
 )
 
 missing=()
