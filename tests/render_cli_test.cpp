@@ -22,20 +22,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The binary is built by the hatch-render target of the same build tree.
-const std::string kRenderBinary = HATCH_BINARY_DIR "/samples/hatch-render/hatch-render";
-
 using hatch::test::contains;
 using hatch::test::entriesOf;
 using hatch::test::fileBytes;
 using hatch::test::lines;
+using hatch::test::runHatchRender;
 using hatch::test::RunResult;
 using hatch::test::writeText;
-
-/// Runs hatch-render with `args`, in the test's environment (VK_ICD_FILENAMES from ctest).
-RunResult runHatchRender(const std::vector<std::string>& args) {
-    return hatch::test::runProgram(kRenderBinary, args);
-}
 
 uint32_t bigEndian32(const std::vector<uint8_t>& bytes, size_t at) {
     return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 |
@@ -95,8 +88,9 @@ std::vector<std::string> withTinySpec(std::vector<std::string> args) {
 class RenderCli : public testing::Test {
 protected:
     void SetUp() override {
-        ASSERT_TRUE(fs::exists(kRenderBinary))
-            << kRenderBinary << " does not exist: build the hatch-render target first";
+        ASSERT_TRUE(fs::exists(hatch::test::hatchRenderBinary()))
+            << hatch::test::hatchRenderBinary()
+            << " does not exist: build the hatch-render target first";
     }
 };
 
@@ -230,8 +224,9 @@ void PrintTo(const BadInputCase& c, std::ostream* os) {
 class RenderCliBadInput : public testing::TestWithParam<BadInputCase> {
 protected:
     void SetUp() override {
-        ASSERT_TRUE(fs::exists(kRenderBinary))
-            << kRenderBinary << " does not exist: build the hatch-render target first";
+        ASSERT_TRUE(fs::exists(hatch::test::hatchRenderBinary()))
+            << hatch::test::hatchRenderBinary()
+            << " does not exist: build the hatch-render target first";
     }
 };
 

@@ -19,18 +19,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRenderBinary = HATCH_BINARY_DIR "/samples/hatch-render/hatch-render";
-
 using hatch::test::contains;
 using hatch::test::entriesOf;
 using hatch::test::fileBytes;
 using hatch::test::lines;
+using hatch::test::runHatchRender;
 using hatch::test::RunResult;
 using hatch::test::writeText;
-
-RunResult runHatchRender(const std::vector<std::string>& args) {
-    return hatch::test::runProgram(kRenderBinary, args);
-}
 
 std::string modelsDir() {
     return hatch::test::dataDir() + "/models";
@@ -107,8 +102,9 @@ double meanInk(const std::string& path) {
 class RenderScene : public testing::Test {
 protected:
     void SetUp() override {
-        ASSERT_TRUE(fs::exists(kRenderBinary))
-            << kRenderBinary << " does not exist: build the hatch-render target first";
+        ASSERT_TRUE(fs::exists(hatch::test::hatchRenderBinary()))
+            << hatch::test::hatchRenderBinary()
+            << " does not exist: build the hatch-render target first";
     }
 };
 
@@ -251,7 +247,7 @@ void expectBadScene(const BadScene& c) {
 class RenderSceneBadInput : public testing::TestWithParam<BadScene> {};
 
 TEST_P(RenderSceneBadInput, ExitsTwoNamingThePlaceInTheFile) {
-    ASSERT_TRUE(fs::exists(kRenderBinary));
+    ASSERT_TRUE(fs::exists(hatch::test::hatchRenderBinary()));
     expectBadScene(GetParam());
 }
 

@@ -60,10 +60,11 @@ struct Renderer::Impl {
     std::vector<GpuMesh> meshes;
     std::optional<SurfaceTextures> textures;
 
-    Result<VkPipeline> pipelineFor(const PipelineVariant& variant) {
-        vk::Unique<VkPipeline>& slot = pipelines[variant.index()];
+    /// The pipeline in `slot`, compiled by `create` the first time it is asked for.
+    template <class Create>
+    static Result<VkPipeline> compiledOnce(vk::Unique<VkPipeline>& slot, const Create& create) {
         if (!slot) {
-            auto created = createHatchPipeline(device, shaders, layout.get(), desc, variant);
+            auto created = create();
             if (!created)
                 return created.error();
             slot = std::move(*created);
@@ -71,24 +72,20 @@ struct Renderer::Impl {
         return slot.get();
     }
 
-    Result<VkPipeline> prepass() {
-        if (!prepassPipeline) {
-            auto created = createDepthPrepassPipeline(device, shaders, layout.get(), desc);
-            if (!created)
-                return created.error();
-            prepassPipeline = std::move(*created);
-        }
-        return prepassPipeline.get();
+    Result<VkPipeline> pipelineFor(const PipelineVariant& variant) {
+        return compiledOnce(pipelines[variant.index()], [&] {
+            return createHatchPipeline(device, shaders, layout.get(), desc, variant);
+        });
     }
-
+    Result<VkPipeline> prepass() {
+        return compiledOnce(prepassPipeline, [&] {
+            return createDepthPrepassPipeline(device, shaders, layout.get(), desc);
+        });
+    }
     Result<VkPipeline> outline() {
-        if (!outlinePipeline) {
-            auto created = createOutlinePipeline(device, shaders, layout.get(), desc);
-            if (!created)
-                return created.error();
-            outlinePipeline = std::move(*created);
-        }
-        return outlinePipeline.get();
+        return compiledOnce(outlinePipeline, [&] {
+            return createOutlinePipeline(device, shaders, layout.get(), desc);
+        });
     }
 
     Result<void> submitOnce(const std::function<void(VkCommandBuffer)>& record) {

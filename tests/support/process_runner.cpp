@@ -117,4 +117,12 @@ void writeText(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
 }
 
+std::string hatchRenderBinary() {
+    return HATCH_BINARY_DIR "/samples/hatch-render/hatch-render";
+}
+
+RunResult runHatchRender(const std::vector<std::string>& args) {
+    return runProgram(hatchRenderBinary(), args);
+}
+
 } // namespace hatch::test

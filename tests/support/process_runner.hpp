@@ -21,6 +21,11 @@ struct RunResult {
 /// test failure, and leaves exitCode at -1.
 RunResult runProgram(const std::string& path, const std::vector<std::string>& args);
 
+/// The hatch-render of this build tree.
+std::string hatchRenderBinary();
+/// Runs it with `args` (in the test's environment).
+RunResult runHatchRender(const std::vector<std::string>& args);
+
 /// `text` split at '\n'; a final newline does not add an empty line.
 std::vector<std::string> lines(const std::string& text);
 bool contains(const std::string& text, const std::string& part);
