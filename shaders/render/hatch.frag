@@ -17,21 +17,15 @@ layout(location = 5) in vec3 inObjectNormal;
 
 layout(location = 0) out vec4 outColor;
 
-// Where the TAM is sampled: coordinates and their screen-space gradients, taken in uniform
-// control flow and scaled by 2^lodBias, so sampling stays well defined inside the
-// per-pixel sample loop of the filtered path (hardware trilinear LOD from the gradients).
+// Where the TAM is sampled: coordinates and the weight of the box-filtered mips (§6.2.5).
 struct TamCoord {
     vec2 uv;
-    vec2 dx, dy;
-    float boxWeight; // weight of the box-filtered mips (§6.2.5)
+    float boxWeight;
 };
 
 TamCoord tamCoord(vec2 uv) {
     TamCoord c;
     c.uv = uv;
-    float bias = exp2(frame.sampling.x);
-    c.dx = dFdx(uv) * bias;
-    c.dy = dFdy(uv) * bias;
     c.boxWeight = 0.0;
     if (BOX_BLEND) {
         float lod = textureQueryLod(tam, uv).y + frame.sampling.x;
@@ -40,59 +34,64 @@ TamCoord tamCoord(vec2 uv) {
     return c;
 }
 
-// One tone pair (lighter, darker) with trilinear filtering; from the box-filter level on,
-// the ordinary box-filtered mips take over over one level. `explicitGradients` is for
-// sampling inside the filtered path's per-pixel loop, where implicit derivatives are
-// undefined; elsewhere the implicit form is cheaper (lavapipe then picks the mip level per
-// quad rather than per pixel).
-vec2 tamSample(sampler2DArray map, TamCoord c, float layer, bool explicitGradients) {
-    if (explicitGradients)
-        return textureGrad(map, vec3(c.uv, layer), c.dx, c.dy).rg;
+// One tone pair (lighter, darker) with hardware trilinear filtering and implicit derivatives
+// (always in quad-uniform control flow, see hatchAt); from the box-filter level on, the
+// ordinary box-filtered mips take over over one level.
+vec2 tamSample(sampler2DArray map, TamCoord c, float layer) {
     if (LOD_BIAS) // a bias operand costs lavapipe ~15% of the frame even when it is 0
         return texture(map, vec3(c.uv, layer), frame.sampling.x).rg;
     return texture(map, vec3(c.uv, layer)).rg;
 }
 
-vec2 tonePair(TamCoord c, float layer, bool explicitGradients) {
-    vec2 t = tamSample(tam, c, layer, explicitGradients);
+vec2 tonePair(TamCoord c, float layer) {
+    vec2 t = tamSample(tam, c, layer);
     if (!BOX_BLEND)
         return t;
-    return mix(t, tamSample(boxTam, c, layer, explicitGradients), c.boxWeight);
+    return mix(t, tamSample(boxTam, c, layer), c.boxWeight);
 }
 
 // Appendix B: with T tones the lookup range is split into T + 1 intervals; the brightest is
 // pure white, each other blends two adjacent tones (white counting as the lightest).
 // u = (1 - lookup) (T + 1) - 1: u <= 0 white, (0, 1] white → tone 0, (k, k + 1] tone k-1 → k.
-float toneBlend(TamCoord c, float u, bool explicitGradients) {
+float toneBlend(TamCoord c, float u) {
     float tones = frame.sampling.z;
     u = clamp(u, 0.0, tones);
     float k = max(ceil(u), 1.0) - 1.0; // the darker tone of the blend
-    vec2 pair = tonePair(c, k, explicitGradients);
+    vec2 pair = tonePair(c, k);
     return mix(pair.x, pair.y, u - k);
 }
 
 // The blend at tone coordinate u on TAM coordinates uv, in the variant's tone path.
+// The maximum of `v` over the pixel's 2×2 quad, from fine derivatives (in uniform control
+// flow): a loop bound taken from it is the same for the whole quad, so implicit derivatives
+// stay defined inside the loop. Exact for small integers.
+float quadMax(float v) {
+    float dx = dFdxFine(v); // right − left of the pixel's horizontal pair
+    float alongX = max(v, (int(gl_FragCoord.x) & 1) == 1 ? v - dx : v + dx);
+    float dy = dFdyFine(alongX); // bottom − top of its vertical pair
+    return max(alongX, (int(gl_FragCoord.y) & 1) == 1 ? alongX - dy : alongX + dy);
+}
+
 float hatchAt(vec2 uv, float u) {
     TamCoord c = tamCoord(uv);
-    float plain = toneBlend(c, u, false);
     if (SHADING_PATH != PATH_FILTERED)
-        return plain;
+        return toneBlend(c, u);
     // Ours: where the tone changes by more than one TAM column per pixel, the blend
-    // box-filtered over the tone range the pixel spans, so the
-    // columns it crosses are blended instead of skipped (the dots of thesis §6.5.1).
-    // Elsewhere it is the plain blend. A loop rather than a branch: SIMD implementations
-    // (lavapipe) run it only as often as the most demanding pixel of a group needs, and not
-    // at all when no pixel does, where both sides of a branch would run. The count comes
-    // from a uniform so the compiler cannot unroll it into branches.
-    // Samples at most one column apart (ceil(span) of them), up to frame.sampling.w.
+    // box-filtered over the tone range the pixel spans, with samples at most one column
+    // apart (up to frame.sampling.w), so the columns it crosses are blended instead of
+    // skipped (thesis §6.5.1). Elsewhere it is the plain blend: one sample. A loop rather
+    // than a branch: SIMD implementations (lavapipe) run both sides of a branch, but a loop
+    // only as often as the most demanding pixel of a group needs. Its count comes from a
+    // uniform, so the compiler cannot unroll it into branches.
     float span = fwidth(u);
-    int samples = span > 1.0 ? int(min(ceil(span), frame.sampling.w)) : 0;
-    float step = span / float(max(samples, 1));
+    float needed = span > 1.0 ? min(ceil(span), frame.sampling.w) : 1.0;
+    int samples = int(quadMax(needed));
+    float step = span / float(samples);
     float first = u - 0.5 * step * float(samples - 1);
     float h = 0.0;
     for (int s = 0; s < samples; ++s)
-        h += toneBlend(c, first + step * float(s), true);
-    return samples > 0 ? h / float(samples) : plain;
+        h += toneBlend(c, first + step * float(s));
+    return h / float(samples);
 }
 
 // Object-space triplanar mapping: three planar projections blended by the normal, sharper
