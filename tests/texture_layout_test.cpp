@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -23,22 +24,33 @@ std::vector<uint8_t> labelledTam() {
     return texels;
 }
 
-TEST(TonePairs, EachLayerHoldsTheLighterAndTheDarkerTone) {
+TEST(TonePairs, EachLayerHoldsBothTonesAndTheirToneFilteredVersions) {
     const std::vector<uint8_t> texels = labelledTam();
     const std::vector<uint8_t> pairs = tonePairs(texels, 4, 3, 3);
-    ASSERT_EQ(pairs.size(), texels.size() * 2);
+    ASSERT_EQ(pairs.size(), texels.size() * 4);
     size_t offset = 0;
     for (uint32_t mip = 0; mip < 3; ++mip) {
         const size_t area = (4u >> mip) * (4u >> mip);
-        for (uint32_t k = 0; k < 3; ++k)
-            for (size_t i = 0; i < area; ++i) {
-                const size_t at = offset + area * k + i;
-                const int lighter = k == 0 ? 255 : texels[at - area];
-                EXPECT_EQ(pairs[2 * at], lighter) << mip << " " << k << " " << i;
-                EXPECT_EQ(pairs[2 * at + 1], texels[at]) << mip << " " << k << " " << i;
+        for (size_t i = 0; i < area; ++i) {
+            // The tones at this texel, extended: white below, the darkest repeated above.
+            auto e = [&](int j) {
+                return j < 0 ? 255 : int(texels[offset + area * size_t(std::min(j, 2)) + i]);
+            };
+            auto wide = [&](int j) { return (e(j - 1) + 2 * e(j) + e(j + 1) + 2) / 4; };
+            for (int k = 0; k < 3; ++k) {
+                const uint8_t* p = &pairs[4 * (offset + area * size_t(k) + i)];
+                EXPECT_EQ(p[0], e(k - 1)) << mip << " " << k << " " << i;
+                EXPECT_EQ(p[1], e(k)) << mip << " " << k << " " << i;
+                EXPECT_EQ(p[2], wide(k - 1)) << mip << " " << k << " " << i;
+                EXPECT_EQ(p[3], wide(k)) << mip << " " << k << " " << i;
             }
+        }
         offset += area * 3;
     }
+    // Spot checks by hand: mip 0, texel 0 has tones 0, 20, 40.
+    EXPECT_EQ(pairs[0], 255);                             // white before tone 0
+    EXPECT_EQ(pairs[2], (255 + 510 + 0 + 2) / 4);         // wide(-1): white, white, tone 0
+    EXPECT_EQ(pairs[4 * 32 + 3], (20 + 80 + 40 + 2) / 4); // layer 2 (texel 0), wide(2)
 }
 
 TEST(BoxFilteredMips, EachLevelAveragesTheOneAbove) {

@@ -46,7 +46,6 @@ Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, Vk
     u.sampling[0] = s.lodBias;
     u.sampling[1] = s.boxFilterLevel;
     u.sampling[2] = float(toneCount);
-    u.sampling[3] = 4; // samples of the filtered path where a pixel spans several columns
     u.modes[0] = uint32_t(s.lookup);
     u.modes[1] = uint32_t(s.combine);
     u.modes[2] = uint32_t(s.tone);

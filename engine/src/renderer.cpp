@@ -302,7 +302,7 @@ Result<void> Renderer::setTam(const TamTexture& tam) {
     const std::vector<uint8_t> pairs = tonePairs(tam.texels, tam.size, tam.layers, tam.mipLevels);
     const std::vector<uint8_t> boxPairs =
         tonePairs(boxFilteredMips(tam), tam.size, tam.layers, tam.mipLevels);
-    desc.format = VK_FORMAT_R8G8_UNORM;
+    desc.format = VK_FORMAT_R8G8B8A8_UNORM;
     auto image = vk::Image::create(m.memory, desc);
     auto boxImage = vk::Image::create(m.memory, desc);
     auto stage = vk::makeStagingBuffer(m.memory, pairs);
@@ -312,7 +312,7 @@ Result<void> Renderer::setTam(const TamTexture& tam) {
           stage ? nullptr : &stage.error(), boxStage ? nullptr : &boxStage.error()})
         if (e)
             return *e;
-    const auto regions = vk::packedRegions(desc, 2);
+    const auto regions = vk::packedRegions(desc, 4);
     auto r = m.submitOnce([&](VkCommandBuffer cmd) {
         for (auto [img, buf] : {std::pair{&*image, &*stage}, std::pair{&*boxImage, &*boxStage}})
             vk::recordImageUpload(*m.fn, cmd, buf->get(), *img, regions, VK_IMAGE_LAYOUT_UNDEFINED,

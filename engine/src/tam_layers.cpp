@@ -1,5 +1,7 @@
 #include "tam_layers.hpp"
 
+#include <algorithm>
+
 namespace hatch::detail {
 
 std::vector<uint8_t> boxFilteredMips(const TamTexture& tam) {
@@ -27,17 +29,27 @@ std::vector<uint8_t> boxFilteredMips(const TamTexture& tam) {
 
 std::vector<uint8_t> tonePairs(std::span<const uint8_t> texels, uint32_t size, uint32_t layers,
                                uint32_t mipLevels) {
-    std::vector<uint8_t> out(texels.size() * 2);
+    std::vector<uint8_t> out(texels.size() * 4);
     size_t offset = 0;
     for (uint32_t m = 0; m < mipLevels; ++m) {
         const size_t area = size_t(size >> m) * (size >> m);
+        const uint8_t* tones = texels.data() + offset;
+        // E[j] for j in -2 … layers: white below the lightest tone, the darkest above.
+        auto extended = [&](int j, size_t i) -> int {
+            if (j < 0)
+                return 255;
+            return tones[area * size_t(std::min(j, int(layers) - 1)) + i];
+        };
+        auto wide = [&](int j, size_t i) {
+            return (extended(j - 1, i) + 2 * extended(j, i) + extended(j + 1, i) + 2) / 4;
+        };
         for (uint32_t k = 0; k < layers; ++k) {
-            const uint8_t* darker = texels.data() + offset + area * k;
-            const uint8_t* lighter = k > 0 ? darker - area : nullptr;
-            uint8_t* dst = out.data() + 2 * (offset + area * k);
+            uint8_t* dst = out.data() + 4 * (offset + area * k);
             for (size_t i = 0; i < area; ++i) {
-                dst[2 * i] = lighter ? lighter[i] : 255;
-                dst[2 * i + 1] = darker[i];
+                dst[4 * i + 0] = uint8_t(extended(int(k) - 1, i));
+                dst[4 * i + 1] = uint8_t(extended(int(k), i));
+                dst[4 * i + 2] = uint8_t(wide(int(k) - 1, i));
+                dst[4 * i + 3] = uint8_t(wide(int(k), i));
             }
         }
         offset += area * layers;

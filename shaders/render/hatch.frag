@@ -2,8 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 #include "render_common.glsl"
 
-// TAM levels as tone pairs: layer k holds tone k - 1 (white for k = 0) in r and tone k in g,
-// so one sample fetches both tones of a blend (engine/src/tam_layers.hpp).
+// TAM levels as tone pairs: layer k holds tone k - 1 (white for k = 0) in r, tone k in g, and
+// both filtered across two columns in b and a (engine/src/tam_layers.hpp), so one sample
+// fetches both tones of a blend and their tone-filtered versions.
 layout(set = 0, binding = 1) uniform sampler2DArray tam;
 layout(set = 0, binding = 2) uniform sampler2DArray boxTam; // the same, box-filtered mips
 layout(set = 1, binding = 0) uniform sampler2D surfaceTexture;
@@ -34,17 +35,17 @@ TamCoord tamCoord(vec2 uv) {
     return c;
 }
 
-// One tone pair (lighter, darker) with hardware trilinear filtering and implicit derivatives
-// (always in quad-uniform control flow, see hatchAt); from the box-filter level on, the
-// ordinary box-filtered mips take over over one level.
-vec2 tamSample(sampler2DArray map, TamCoord c, float layer) {
+// One tone pair (lighter, darker; rg sharp, ba filtered across tones) with hardware
+// trilinear filtering; from the box-filter level on, the ordinary box-filtered mips take over
+// over one level.
+vec4 tamSample(sampler2DArray map, TamCoord c, float layer) {
     if (LOD_BIAS) // a bias operand costs lavapipe ~15% of the frame even when it is 0
-        return texture(map, vec3(c.uv, layer), frame.sampling.x).rg;
-    return texture(map, vec3(c.uv, layer)).rg;
+        return texture(map, vec3(c.uv, layer), frame.sampling.x);
+    return texture(map, vec3(c.uv, layer));
 }
 
-vec2 tonePair(TamCoord c, float layer) {
-    vec2 t = tamSample(tam, c, layer);
+vec4 tonePair(TamCoord c, float layer) {
+    vec4 t = tamSample(tam, c, layer);
     if (!BOX_BLEND)
         return t;
     return mix(t, tamSample(boxTam, c, layer), c.boxWeight);
@@ -53,45 +54,27 @@ vec2 tonePair(TamCoord c, float layer) {
 // Appendix B: with T tones the lookup range is split into T + 1 intervals; the brightest is
 // pure white, each other blends two adjacent tones (white counting as the lightest).
 // u = (1 - lookup) (T + 1) - 1: u <= 0 white, (0, 1] white → tone 0, (k, k + 1] tone k-1 → k.
-float toneBlend(TamCoord c, float u) {
-    float tones = frame.sampling.z;
-    u = clamp(u, 0.0, tones);
-    float k = max(ceil(u), 1.0) - 1.0; // the darker tone of the blend
-    vec2 pair = tonePair(c, k);
-    return mix(pair.x, pair.y, u - k);
-}
-
-// The blend at tone coordinate u on TAM coordinates uv, in the variant's tone path.
-// The maximum of `v` over the pixel's 2×2 quad, from fine derivatives (in uniform control
-// flow): a loop bound taken from it is the same for the whole quad, so implicit derivatives
-// stay defined inside the loop. Exact for small integers.
-float quadMax(float v) {
-    float dx = dFdxFine(v); // right − left of the pixel's horizontal pair
-    float alongX = max(v, (int(gl_FragCoord.x) & 1) == 1 ? v - dx : v + dx);
-    float dy = dFdyFine(alongX); // bottom − top of its vertical pair
-    return max(alongX, (int(gl_FragCoord.y) & 1) == 1 ? alongX - dy : alongX + dy);
-}
-
+//
+// The filtered path (ours) also mixes in the blend box-filtered across the tone range the
+// pixel spans (fwidth of u, in columns): where that exceeds one column, per-fragment tone
+// would skip columns and cut strokes into dots (thesis §6.5.1). The ba channels hold the
+// blend filtered over two columns; it is mixed in from a span of 1 (none) to 2 (all), and
+// used as is beyond.
 float hatchAt(vec2 uv, float u) {
     TamCoord c = tamCoord(uv);
+    float tones = frame.sampling.z;
+    float clamped = clamp(u, 0.0, tones);
+    float k = max(ceil(clamped), 1.0) - 1.0; // the darker tone of the blend
+    vec4 pair = tonePair(c, k);
+    float w = clamped - k;
+    float sharp = mix(pair.r, pair.g, w);
     if (SHADING_PATH != PATH_FILTERED)
-        return toneBlend(c, u);
-    // Ours: where the tone changes by more than one TAM column per pixel, the blend
-    // box-filtered over the tone range the pixel spans, with samples at most one column
-    // apart (up to frame.sampling.w), so the columns it crosses are blended instead of
-    // skipped (thesis §6.5.1). Elsewhere it is the plain blend: one sample. A loop rather
-    // than a branch: SIMD implementations (lavapipe) run both sides of a branch, but a loop
-    // only as often as the most demanding pixel of a group needs. Its count comes from a
-    // uniform, so the compiler cannot unroll it into branches.
-    float span = fwidth(u);
-    float needed = span > 1.0 ? min(ceil(span), frame.sampling.w) : 1.0;
-    int samples = int(quadMax(needed));
-    float step = span / float(samples);
-    float first = u - 0.5 * step * float(samples - 1);
-    float h = 0.0;
-    for (int s = 0; s < samples; ++s)
-        h += toneBlend(c, first + step * float(s));
-    return h / float(samples);
+        return sharp;
+    float filtered = mix(pair.b, pair.a, w);
+    // Below the lightest tone the two-column window slides into white paper: all white once
+    // it lies a column below (u = -1).
+    filtered = u < 0.0 ? mix(1.0, filtered, clamp(1.0 + u, 0.0, 1.0)) : filtered;
+    return mix(sharp, filtered, clamp(fwidth(u) - 1.0, 0.0, 1.0));
 }
 
 // Object-space triplanar mapping: three planar projections blended by the normal, sharper
