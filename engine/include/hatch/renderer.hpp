@@ -66,8 +66,9 @@ struct TamTexture {
 enum class ToneEvaluation : uint32_t {
     PerVertex = 0,   ///< lookup value at the vertices, interpolated
     PerFragment = 1, ///< lookup per fragment (sharp, but can skip TAM columns: dots)
-    Filtered = 2,    ///< ours: per fragment, box-filtered over the tone range each pixel
-                     ///< spans, so steep tone gradients blend columns instead of skipping
+    Filtered = 2,    ///< ours: per fragment, and where a pixel spans more than one TAM
+                     ///< column the blend filtered across tones is mixed in, so steep tone
+                     ///< gradients blend columns instead of skipping them; same cost
 };
 
 enum class LookupSource : uint32_t { Diffuse = 0, Specular = 1, DiffuseAndSpecular = 2 };
