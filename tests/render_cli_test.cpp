@@ -250,12 +250,7 @@ void expectBadInput(const BadInputCase& c) {
         args.push_back(arg.starts_with("@") ? dir + arg.substr(1) : arg);
     const RunResult run = runHatchRender(args);
 
-    EXPECT_EQ(run.exitCode, 2);
-    const std::vector<std::string> errLines = lines(run.err);
-    ASSERT_EQ(errLines.size(), 1u) << run.err;
-    EXPECT_TRUE(errLines[0].starts_with("hatch-render: error: ")) << errLines[0];
-    EXPECT_TRUE(contains(errLines[0], c.messagePart)) << errLines[0];
-    EXPECT_EQ(run.out, "");
+    hatch::test::expectBadInput(run, "hatch-render", c.messagePart);
     EXPECT_EQ(entriesOf(dir), before);
     EXPECT_TRUE(entriesOf(dir + "/out").empty());
 }

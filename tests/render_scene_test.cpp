@@ -234,12 +234,7 @@ void expectBadScene(const BadScene& c) {
         args.push_back(replaced(flag, "@", dir));
     const RunResult run = runHatchRender(args);
 
-    EXPECT_EQ(run.exitCode, 2);
-    const std::vector<std::string> errLines = lines(run.err);
-    ASSERT_EQ(errLines.size(), 1u) << run.err;
-    EXPECT_TRUE(errLines[0].starts_with("hatch-render: error: ")) << errLines[0];
-    EXPECT_TRUE(contains(errLines[0], replaced(c.messagePart, "@", dir))) << errLines[0];
-    EXPECT_EQ(run.out, "");
+    hatch::test::expectBadInput(run, "hatch-render", replaced(c.messagePart, "@", dir));
     EXPECT_EQ(entriesOf(dir), before);
     EXPECT_TRUE(entriesOf(dir + "/out").empty());
 }

@@ -50,7 +50,6 @@ Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, Vk
     u.modes[1] = uint32_t(s.combine);
     u.modes[2] = uint32_t(s.tone);
     u.modes[3] = uint32_t(frame.lights.size());
-    u.flags[0] = s.plainPhong ? 1u : 0u;
     u.flags[1] = s.objectColorInLookup ? 1u : 0u;
     u.flags[2] = s.showObjectColor ? 1u : 0u;
     u.flags[3] = s.showLightColors ? 1u : 0u;

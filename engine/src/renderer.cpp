@@ -59,6 +59,13 @@ struct Renderer::Impl {
     uint32_t tamMipLevels = 0;
     std::vector<GpuMesh> meshes;
     std::optional<SurfaceTextures> textures;
+    /// What draw() records per item, checked before recording; kept to reuse its storage.
+    struct PreparedItem {
+        VkPipeline pipeline;
+        VkDescriptorSet textureSet;
+        DrawPush push;
+    };
+    std::vector<PreparedItem> prepared;
 
     /// The pipeline in `slot`, compiled by `create` the first time it is asked for.
     template <class Create>
@@ -370,13 +377,8 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
 
     // Everything that can fail happens before recording starts, so an error never leaves a
     // half-recorded pass in the caller's command buffer.
-    struct Prepared {
-        VkPipeline pipeline;
-        VkDescriptorSet textureSet;
-        DrawPush push;
-    };
-    std::vector<Prepared> prepared;
-    prepared.reserve(items.size());
+    std::vector<Impl::PreparedItem>& prepared = m.prepared;
+    prepared.clear();
     for (const DrawItem& item : items) {
         if (item.mesh >= m.meshes.size())
             return makeError("draw: unknown mesh id " + std::to_string(item.mesh));
@@ -460,7 +462,7 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
     VkPipeline bound = VK_NULL_HANDLE;
     VkDescriptorSet boundTexture = VK_NULL_HANDLE;
     for (size_t i = 0; i < items.size(); ++i) {
-        const Prepared& p = prepared[i];
+        const Impl::PreparedItem& p = prepared[i];
         if (p.pipeline != bound) {
             fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
             bound = p.pipeline;

@@ -35,4 +35,12 @@ std::variant<std::vector<FlagValue>, Failure> splitFlags(std::span<const std::st
     return flags;
 }
 
+MetaCommand metaCommand(std::span<const FlagValue> flags) {
+    if (flags.size() != 1)
+        return MetaCommand::None;
+    if (flags[0].name == "help")
+        return MetaCommand::Help;
+    return flags[0].name == "version" ? MetaCommand::Version : MetaCommand::None;
+}
+
 } // namespace hatch::samples

@@ -116,12 +116,11 @@ parseCommandLine(std::span<const std::string_view> args) {
     const auto& flags = std::get<std::vector<FlagValue>>(split);
 
     ParsedCommandLine parsed;
-    if (flags.size() == 1 && flags[0].name == "help")
-        parsed.command = CliCommand::Help;
-    else if (flags.size() == 1 && flags[0].name == "version")
-        parsed.command = CliCommand::Version;
-    if (parsed.command != CliCommand::Bake)
+    if (const auto meta = samples::metaCommand(flags); meta != samples::MetaCommand::None) {
+        parsed.command =
+            meta == samples::MetaCommand::Help ? CliCommand::Help : CliCommand::Version;
         return parsed;
+    }
 
     const FlagValue* specFile = nullptr;
     for (const FlagValue& flag : flags) {

@@ -86,12 +86,11 @@ parseCommandLine(std::span<const std::string_view> args) {
     const auto& flags = std::get<std::vector<FlagValue>>(split);
 
     ParsedCommandLine parsed;
-    if (flags.size() == 1 && flags[0].name == "help")
-        parsed.command = RenderCommand::Help;
-    else if (flags.size() == 1 && flags[0].name == "version")
-        parsed.command = RenderCommand::Version;
-    if (parsed.command != RenderCommand::Render)
+    if (const auto meta = samples::metaCommand(flags); meta != samples::MetaCommand::None) {
+        parsed.command =
+            meta == samples::MetaCommand::Help ? RenderCommand::Help : RenderCommand::Version;
         return parsed;
+    }
 
     for (const FlagValue& flag : flags)
         if (auto failure = applyFlag(flag, parsed.options))

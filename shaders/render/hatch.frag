@@ -58,9 +58,8 @@ vec4 tonePair(TamCoord c, float layer) {
 // The filtered path (ours) also mixes in the blend box-filtered across the tone range the
 // pixel spans (fwidth of u, in columns): where that exceeds one column, per-fragment tone
 // would skip columns and cut strokes into dots (thesis §6.5.1). The ba channels hold the
-// blend filtered over two columns; it is mixed in from a span of 1 (none) to 2 (all), and
-// used as is beyond.
-float hatchAt(vec2 uv, float u) {
+// blend filtered over two columns; it is mixed in by `filterWeight` (see main).
+float hatchAt(vec2 uv, float u, float filterWeight) {
     TamCoord c = tamCoord(uv);
     float tones = frame.sampling.z;
     float clamped = clamp(u, 0.0, tones);
@@ -74,17 +73,18 @@ float hatchAt(vec2 uv, float u) {
     // Below the lightest tone the two-column window slides into white paper: all white once
     // it lies a column below (u = -1).
     filtered = u < 0.0 ? mix(1.0, filtered, clamp(1.0 + u, 0.0, 1.0)) : filtered;
-    return mix(sharp, filtered, clamp(fwidth(u) - 1.0, 0.0, 1.0));
+    return mix(sharp, filtered, filterWeight);
 }
 
 // Object-space triplanar mapping: three planar projections blended by the normal, sharper
 // than linear weights so most of the surface shows a single projection's strokes.
-float hatchTriplanar(float u) {
+float hatchTriplanar(float u, float filterWeight) {
     vec3 weights = pow(abs(normalize(inObjectNormal)), vec3(4.0));
     weights /= max(weights.x + weights.y + weights.z, 1e-6);
     vec3 p = inObject * draw.normalMatrix[0].w;
-    return weights.x * hatchAt(p.zy, u) + weights.y * hatchAt(p.xz, u) +
-           weights.z * hatchAt(p.xy, u);
+    return weights.x * hatchAt(p.zy, u, filterWeight) +
+           weights.y * hatchAt(p.xz, u, filterWeight) +
+           weights.z * hatchAt(p.xy, u, filterWeight);
 }
 
 void main() {
@@ -119,7 +119,12 @@ void main() {
         lookup *= dot(surface.rgb, vec3(0.2126, 0.7152, 0.0722));
 
     float u = (1.0 - lookup) * (frame.sampling.z + 1.0) - 1.0;
-    float h = TRIPLANAR ? hatchTriplanar(u) : hatchAt(inUv * draw.normalMatrix[0].w, u);
+    // Filtered path: the tone-filtered blend is mixed in as the pixel's tone span goes from
+    // one column (none) to two (all).
+    float filterWeight =
+        SHADING_PATH == PATH_FILTERED ? clamp(fwidth(u) - 1.0, 0.0, 1.0) : 0.0;
+    float h = TRIPLANAR ? hatchTriplanar(u, filterWeight)
+                        : hatchAt(inUv * draw.normalMatrix[0].w, u, filterWeight);
 
     // Colour hatching (thesis §5.2.1): hatch = h·bg + (1 − h)·fg.
     vec3 c = h * frame.hatchBackground.rgb + (1.0 - h) * frame.hatchForeground.rgb;

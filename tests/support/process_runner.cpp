@@ -125,4 +125,14 @@ RunResult runHatchRender(const std::vector<std::string>& args) {
     return runProgram(hatchRenderBinary(), args);
 }
 
+void expectBadInput(const RunResult& run, const std::string& program,
+                    const std::string& messagePart) {
+    EXPECT_EQ(run.exitCode, 2);
+    const std::vector<std::string> errLines = lines(run.err);
+    ASSERT_EQ(errLines.size(), 1u) << run.err;
+    EXPECT_TRUE(errLines[0].starts_with(program + ": error: ")) << errLines[0];
+    EXPECT_TRUE(contains(errLines[0], messagePart)) << errLines[0];
+    EXPECT_EQ(run.out, "");
+}
+
 } // namespace hatch::test

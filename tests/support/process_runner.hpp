@@ -26,6 +26,11 @@ std::string hatchRenderBinary();
 /// Runs it with `args` (in the test's environment).
 RunResult runHatchRender(const std::vector<std::string>& args);
 
+/// Checks a run that must reject its input: exit code 2, nothing on stdout, and exactly one
+/// stderr line, "PROGRAM: error: …", that contains `messagePart`.
+void expectBadInput(const RunResult& run, const std::string& program,
+                    const std::string& messagePart);
+
 /// `text` split at '\n'; a final newline does not add an empty line.
 std::vector<std::string> lines(const std::string& text);
 bool contains(const std::string& text, const std::string& part);

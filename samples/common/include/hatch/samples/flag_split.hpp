@@ -27,4 +27,11 @@ using TakesValue = std::function<std::optional<bool>(std::string_view name)>;
 std::variant<std::vector<FlagValue>, Failure> splitFlags(std::span<const std::string_view> args,
                                                          const TakesValue& takesValue);
 
+/// What the command line asks for besides the program's own job.
+enum class MetaCommand { None, Help, Version };
+
+/// Help or Version when the split flags are exactly --help or --version (splitFlags stops at
+/// them), else None.
+MetaCommand metaCommand(std::span<const FlagValue> flags);
+
 } // namespace hatch::samples
