@@ -255,7 +255,7 @@ TEST_F(RendererFeaturesTest, PreparedVariantsDrawTheSame) {
     shading.mapping = TextureMapping::Triplanar;
     const Light light = frontLight(0.6f);
     const auto before = renderMesh(sphere_, shading, std::span(&light, 1));
-    ASSERT_TRUE(renderer_->prepare(shading).ok());
+    ASSERT_TRUE(renderer_->prepare(shading, std::span(&light, 1)).ok());
     EXPECT_EQ(renderMesh(sphere_, shading, std::span(&light, 1)), before);
 }
 
@@ -266,7 +266,9 @@ TEST_F(RendererFeaturesTest, BadInputIsAnErrorNotACrash) {
     EXPECT_FALSE(renderer_->uploadTexture({20000, 1, four, true}).ok());
     auto fresh = Renderer::create(test::lavapipeContext().handles());
     ASSERT_TRUE(fresh.ok());
-    EXPECT_FALSE(fresh->prepare({}).ok()) << "prepare needs a TAM";
+    EXPECT_FALSE(fresh->prepare({}, {}).ok()) << "prepare needs a TAM";
+    const std::vector<Light> nine(kMaxLights + 1);
+    EXPECT_FALSE(renderer_->prepare({}, nine).ok()) << "more lights than kMaxLights";
 
     auto drawFails = [&](const Shading& shading, const DrawItem& item) {
         FrameParams frame;

@@ -147,12 +147,17 @@ Result<vk::Unique<VkPipeline>>
 createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipelineLayout layout,
                     const RendererDesc& desc, const PipelineVariant& variant) {
     const SpecializationValues values = specializationValues(variant);
-    const std::array<VkSpecializationMapEntry, 5> entries{{
+    const std::array<VkSpecializationMapEntry, 10> entries{{
         {0, uint32_t(offsetof(SpecializationValues, path)), sizeof(uint32_t)},
         {1, uint32_t(offsetof(SpecializationValues, boxBlend)), sizeof(VkBool32)},
         {2, uint32_t(offsetof(SpecializationValues, triplanar)), sizeof(VkBool32)},
         {3, uint32_t(offsetof(SpecializationValues, surface)), sizeof(uint32_t)},
         {4, uint32_t(offsetof(SpecializationValues, lodBias)), sizeof(VkBool32)},
+        {5, uint32_t(offsetof(SpecializationValues, directionalLights)), sizeof(uint32_t)},
+        {6, uint32_t(offsetof(SpecializationValues, pointLights)), sizeof(uint32_t)},
+        {7, uint32_t(offsetof(SpecializationValues, spotLights)), sizeof(uint32_t)},
+        {8, uint32_t(offsetof(SpecializationValues, specular)), sizeof(VkBool32)},
+        {9, uint32_t(offsetof(SpecializationValues, lightColors)), sizeof(VkBool32)},
     }};
     const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
                                               sizeof values, &values};

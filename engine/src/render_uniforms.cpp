@@ -16,6 +16,31 @@ void copy3(float* dst, const float* src, float w) {
     dst[3] = w;
 }
 
+// Each type's terms in the form its shader code uses (lightStrength in render_common.glsl).
+void packLight(const Light& l, LightUniform& out) {
+    const float* d = l.direction;
+    const float length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const float unit[3] = {d[0] / length, d[1] / length, d[2] / length};
+    copy3(out.color, l.color, l.intensity);
+    if (l.type == LightType::Directional) {
+        const float towards[3] = {-unit[0], -unit[1], -unit[2]};
+        copy3(out.position, towards, 0);
+        return;
+    }
+    copy3(out.position, l.position, 1);
+    // Full strength up to attenuationStart, fading to zero at the range.
+    const float span = std::max(l.range - l.attenuationStart, 1e-4f);
+    out.falloff[0] = l.attenuationStart;
+    out.falloff[1] = 1.0f / (span * span);
+    if (l.type == LightType::Spot) {
+        // The cone's smoothstep from the outer edge (0) to the inner one (1), as cos · z + w.
+        copy3(out.direction, unit, 0);
+        const float width = std::max(l.spotInnerCos - l.spotOuterCos, 1e-4f);
+        out.falloff[2] = 1.0f / width;
+        out.falloff[3] = -(l.spotInnerCos - width) / width;
+    }
+}
+
 } // namespace
 
 Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, VkExtent2D extent) {
@@ -49,42 +74,18 @@ Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, Vk
     u.modes[0] = uint32_t(s.lookup);
     u.modes[1] = uint32_t(s.combine);
     u.modes[2] = uint32_t(s.tone);
-    u.modes[3] = uint32_t(frame.lights.size());
     u.flags[1] = s.objectColorInLookup ? 1u : 0u;
     u.flags[2] = s.showObjectColor ? 1u : 0u;
-    u.flags[3] = s.showLightColors ? 1u : 0u;
     copy3(u.outline, s.outlineColor, s.outlineWidth);
     u.viewport[0] = float(extent.width);
     u.viewport[1] = float(extent.height);
-    for (size_t i = 0; i < frame.lights.size(); ++i) {
-        const Light& l = frame.lights[i];
-        LightUniform& out = u.lights[i];
-        // One branch-free form for every type (see lightStrength in render_common.glsl):
-        // a directional light is a light at infinity (w = 0, xyz towards it) that never
-        // attenuates; only a spot light has a cone.
-        const float* d = l.direction;
-        const float length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        const float unit[3] = {d[0] / length, d[1] / length, d[2] / length};
-        if (l.type == LightType::Directional) {
-            const float towards[3] = {-unit[0], -unit[1], -unit[2]};
-            copy3(out.position, towards, 0);
-            out.falloff[0] = 1e18f; // attenuation never begins (squares stay finite)
-            out.falloff[1] = 2e18f;
-        } else {
-            copy3(out.position, l.position, 1);
-            out.falloff[0] = l.attenuationStart;
-            out.falloff[1] = std::max(l.range, l.attenuationStart + 1e-4f);
-        }
-        copy3(out.direction, unit, 0);
-        copy3(out.color, l.color, l.intensity);
-        if (l.type == LightType::Spot) {
-            out.falloff[2] = l.spotInnerCos;
-            out.falloff[3] = std::min(l.spotOuterCos, l.spotInnerCos - 1e-4f);
-        } else { // smoothstep(-3, -2, c) = 1 for every cosine c
-            out.falloff[2] = -2;
-            out.falloff[3] = -3;
-        }
-    }
+    // Sorted by type, as the shaders' light loops expect (render_common.glsl): directional,
+    // point, spot. The order of lights doesn't change the image (max and sum commute).
+    size_t next = 0;
+    for (LightType type : {LightType::Directional, LightType::Point, LightType::Spot})
+        for (const Light& l : frame.lights)
+            if (l.type == type)
+                packLight(l, u.lights[next++]);
     return u;
 }
 

@@ -3,14 +3,29 @@
 namespace hatch::detail {
 
 SpecializationValues specializationValues(const PipelineVariant& variant) {
-    return {uint32_t(variant.path), variant.boxBlend ? VK_TRUE : VK_FALSE,
-            variant.triplanar ? VK_TRUE : VK_FALSE, uint32_t(variant.surface),
-            variant.lodBias ? VK_TRUE : VK_FALSE};
+    return {uint32_t(variant.path),
+            variant.boxBlend ? VK_TRUE : VK_FALSE,
+            variant.triplanar ? VK_TRUE : VK_FALSE,
+            uint32_t(variant.surface),
+            variant.lodBias ? VK_TRUE : VK_FALSE,
+            variant.directionalLights,
+            variant.pointLights,
+            variant.spotLights,
+            variant.specular ? VK_TRUE : VK_FALSE,
+            variant.lightColors ? VK_TRUE : VK_FALSE};
 }
 
-PipelineVariant chooseVariant(const Shading& shading, bool meshHasUvs, bool itemHasTexture,
-                              uint32_t tamMipLevels) {
+PipelineVariant chooseVariant(const Shading& shading, std::span<const Light> lights,
+                              bool meshHasUvs, bool itemHasTexture, uint32_t tamMipLevels) {
     PipelineVariant v;
+    for (const Light& light : lights) {
+        if (light.type == LightType::Directional)
+            ++v.directionalLights;
+        else if (light.type == LightType::Point)
+            ++v.pointLights;
+        else
+            ++v.spotLights;
+    }
     if (shading.plainPhong)
         v.path = ShadingPath::Phong;
     else if (shading.tone == ToneEvaluation::PerVertex)
@@ -27,6 +42,9 @@ PipelineVariant chooseVariant(const Shading& shading, bool meshHasUvs, bool item
                                           (shading.mapping == TextureMapping::Auto && !meshHasUvs));
     v.lodBias = !shading.plainPhong && shading.lodBias != 0.0f;
     v.afterDepthPrepass = shading.depthPrepass;
+    v.specular = shading.specularStrength != 0.0f &&
+                 (shading.plainPhong || shading.lookup != LookupSource::Diffuse);
+    v.lightColors = !shading.plainPhong && shading.showLightColors;
     // A surface texture needs the mesh's UVs.
     v.surface = itemHasTexture && meshHasUvs ? shading.surface : SurfaceTexture::Off;
     if (v.path == ShadingPath::Phong && v.surface == SurfaceTexture::Hatched)

@@ -6,6 +6,7 @@
 #include "hatch/renderer.hpp"
 
 #include <cstdint>
+#include <span>
 
 namespace hatch::detail {
 
@@ -18,14 +19,22 @@ struct PipelineVariant {
     bool lodBias = false;   ///< a non-zero LOD bias (an extra sampler operand on lavapipe)
     SurfaceTexture surface = SurfaceTexture::Off;
     bool afterDepthPrepass = false; ///< depth test EQUAL, no depth writes
+    /// How many lights of each type the frame has (packed in this order, see packFrame), so
+    /// the light loops unroll and run only each type's code.
+    uint32_t directionalLights = 0;
+    uint32_t pointLights = 0;
+    uint32_t spotLights = 0;
+    bool specular = true;     ///< a specular term can reach the image
+    bool lightColors = false; ///< hatching tinted by the lights' colours
 
-    /// A dense index below kVariantCount.
-    uint32_t index() const {
+    /// A key that tells variants apart.
+    uint32_t key() const {
         return uint32_t(path) | (boxBlend ? 4u : 0u) | (triplanar ? 8u : 0u) |
-               (lodBias ? 16u : 0u) | (uint32_t(surface) << 5) | (afterDepthPrepass ? 128u : 0u);
+               (lodBias ? 16u : 0u) | (uint32_t(surface) << 5) | (afterDepthPrepass ? 128u : 0u) |
+               directionalLights << 8 | pointLights << 12 | spotLights << 16 |
+               (specular ? 1u << 20 : 0u) | (lightColors ? 1u << 21 : 0u);
     }
 };
-inline constexpr uint32_t kVariantCount = 256;
 
 /// The specialization-constant values of a variant, in constant_id order.
 struct SpecializationValues {
@@ -34,12 +43,17 @@ struct SpecializationValues {
     VkBool32 triplanar;
     uint32_t surface;
     VkBool32 lodBias;
+    uint32_t directionalLights;
+    uint32_t pointLights;
+    uint32_t spotLights;
+    VkBool32 specular;
+    VkBool32 lightColors;
 };
 SpecializationValues specializationValues(const PipelineVariant& variant);
 
 /// The variant that draws a mesh (with or without UVs) and an item (with or without a
-/// texture) under `shading`, for a TAM of `tamMipLevels` mips.
-PipelineVariant chooseVariant(const Shading& shading, bool meshHasUvs, bool itemHasTexture,
-                              uint32_t tamMipLevels);
+/// texture) under `shading` and `lights`, for a TAM of `tamMipLevels` mips.
+PipelineVariant chooseVariant(const Shading& shading, std::span<const Light> lights,
+                              bool meshHasUvs, bool itemHasTexture, uint32_t tamMipLevels);
 
 } // namespace hatch::detail

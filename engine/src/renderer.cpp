@@ -17,6 +17,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace hatch {
@@ -47,9 +48,10 @@ struct Renderer::Impl {
     vk::Unique<VkDescriptorSetLayout> setLayout;        // set 0: frame uniforms and the TAM
     vk::Unique<VkDescriptorSetLayout> textureSetLayout; // set 1: the item's surface texture
     vk::Unique<VkPipelineLayout> layout;
-    std::array<vk::Unique<VkPipeline>, kVariantCount> pipelines; // compiled on first use
-    vk::Unique<VkPipeline> outlinePipeline;                      // compiled on first use
-    vk::Unique<VkPipeline> prepassPipeline;                      // compiled on first use
+    std::unordered_map<uint32_t, vk::Unique<VkPipeline>> pipelines; // by variant key, compiled
+                                                                    // on first use
+    vk::Unique<VkPipeline> outlinePipeline;                         // compiled on first use
+    vk::Unique<VkPipeline> prepassPipeline;                         // compiled on first use
     vk::Unique<VkSampler> sampler;
     vk::Unique<VkDescriptorPool> pool;
     std::vector<VkDescriptorSet> sets; // one per frame slot
@@ -80,7 +82,7 @@ struct Renderer::Impl {
     }
 
     Result<VkPipeline> pipelineFor(const PipelineVariant& variant) {
-        return compiledOnce(pipelines[variant.index()], [&] {
+        return compiledOnce(pipelines[variant.key()], [&] {
             return createHatchPipeline(device, shaders, layout.get(), desc, variant);
         });
     }
@@ -344,13 +346,17 @@ Result<TextureId> Renderer::uploadTexture(const TextureData& texture) {
     });
 }
 
-Result<void> Renderer::prepare(const Shading& shading) {
+Result<void> Renderer::prepare(const Shading& shading, std::span<const Light> lights) {
     Impl& m = *impl_;
     if (m.toneCount == 0)
         return makeError("prepare: no TAM bound (call setTam first)");
+    if (lights.size() > kMaxLights)
+        return makeError("prepare: " + std::to_string(lights.size()) + " lights given; at most " +
+                         std::to_string(kMaxLights) + " are supported");
     for (bool hasUvs : {true, false})
         for (bool hasTexture : {false, true}) {
-            auto p = m.pipelineFor(chooseVariant(shading, hasUvs, hasTexture, m.tamMipLevels));
+            auto p =
+                m.pipelineFor(chooseVariant(shading, lights, hasUvs, hasTexture, m.tamMipLevels));
             if (!p)
                 return p.error();
         }
@@ -385,8 +391,8 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
         if (item.texture != kNoTexture && !m.textures->contains(item.texture))
             return makeError("draw: unknown texture id " + std::to_string(item.texture));
         const GpuMesh& mesh = m.meshes[item.mesh];
-        const PipelineVariant variant =
-            chooseVariant(frame.shading, mesh.hasUvs, item.texture != kNoTexture, m.tamMipLevels);
+        const PipelineVariant variant = chooseVariant(frame.shading, frame.lights, mesh.hasUvs,
+                                                      item.texture != kNoTexture, m.tamMipLevels);
         auto pipeline = m.pipelineFor(variant);
         if (!pipeline)
             return pipeline.error();

@@ -141,11 +141,10 @@ int main(int argc, char** argv) {
                 ctx->isCpuDevice() ? " (CPU: a lavapipe figure is a CPU figure)" : "");
     const render_cli::FrameView view = render_cli::frameView(scene, 0);
     std::printf("scene: %s: %zu objects, %zu triangles, %zu lights, %ux%u, TAM %u tones %u px, "
-                "%u frames per mode (median)\n\n",
+                "%u frames per mode (median)\n",
                 options.scene.c_str(), items.size(), sceneContent.triangles, view.lights.size(),
                 options.width, options.height, input.loaded->toneCount, input.loaded->finestSize,
                 options.frames);
-    std::printf("%-28s %10s %10s %10s %10s\n", "mode", "gpu ms", "gpu min", "wall ms", "vs phong");
 
     struct Mode {
         const char* name;
@@ -176,9 +175,18 @@ int main(int argc, char** argv) {
         s.depthPrepass = mode.depthPrepass;
         return s;
     };
-    for (const Mode& mode : modes) // compile every variant before timing
-        if (auto r = renderer->prepare(shadingOf(mode)); !r)
+    // Compile every variant before timing; how long that takes is the hitch a draw() with
+    // new options would otherwise have.
+    const auto compileStart = std::chrono::steady_clock::now();
+    for (const Mode& mode : modes)
+        if (auto r = renderer->prepare(shadingOf(mode), view.lights); !r)
             return fail(r.error().message);
+    const double compileMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - compileStart)
+            .count();
+    std::printf("prepare(): %zu modes compiled in %.0f ms (%.0f ms per mode)\n\n", modeCount,
+                compileMs, compileMs / double(modeCount));
+    std::printf("%-28s %10s %10s %10s %10s\n", "mode", "gpu ms", "gpu min", "wall ms", "vs phong");
 
     // Modes are interleaved frame by frame, so a change in the machine's load (CPU devices
     // share the host) affects every mode alike.

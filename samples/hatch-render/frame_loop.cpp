@@ -81,8 +81,9 @@ std::optional<RenderFailure> drawFrames(const DeviceHandles& device, const Rende
     auto offscreen = Offscreen::create(device, options.width, options.height);
     if (!offscreen)
         return runtimeError(offscreen.error().message);
-    // Compile the pipelines before the timed frames.
-    if (auto prepared = scene.renderer.prepare(options.shading); !prepared)
+    // Compile the pipelines before the timed frames (light orbits keep the lights' types).
+    if (auto prepared = scene.renderer.prepare(options.shading, frameView(options, 0).lights);
+        !prepared)
         return runtimeError(prepared.error().message);
 
     const RenderTarget target = offscreen->target();

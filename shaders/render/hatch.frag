@@ -97,10 +97,10 @@ void main() {
     if (SHADING_PATH == PATH_PHONG) { // plain Phong, for comparison
         vec3 albedo = objectColor * surface.rgb;
         vec3 c = frame.ambient.rgb * frame.ambient.a * albedo;
-        vec3 view = viewDirection(inWorld);
-        for (uint i = 0u; i < frame.modes.w; ++i) {
+        Viewer viewer = viewerAt(inWorld, n);
+        for (uint i = 0u; i < LIGHT_COUNT; ++i) {
             float diff, spec;
-            lightTerms(i, inWorld, n, view, diff, spec);
+            lightTerms(i, inWorld, n, viewer, diff, spec);
             c += (diff * albedo + spec) * frame.lights[i].color.rgb;
         }
         outColor = vec4(c, 1.0);
@@ -132,7 +132,7 @@ void main() {
         c *= surface.rgb;
     if (frame.flags.z != 0u)
         c *= objectColor;
-    if (frame.flags.w != 0u)
+    if (LIGHT_COLORS)
         c *= lightColor;
     outColor = vec4(c, 1.0);
 }

@@ -16,13 +16,26 @@ layout(constant_id = 2) const bool TRIPLANAR = false;  // object-space triplanar
 layout(constant_id = 3) const uint SURFACE = SURFACE_OFF;
 layout(constant_id = 4) const bool LOD_BIAS = false;   // a non-zero LOD bias to apply
 
+// The frame's lights, sorted by type: DIRECTIONAL_LIGHTS directional lights first, then
+// POINT_LIGHTS point lights, then SPOT_LIGHTS spot lights (engine/src/render_uniforms.cpp).
+// The counts are specialization constants, so every light loop unrolls with constant indices
+// and each light runs only its own type's code.
+layout(constant_id = 5) const uint DIRECTIONAL_LIGHTS = 0u;
+layout(constant_id = 6) const uint POINT_LIGHTS = 0u;
+layout(constant_id = 7) const uint SPOT_LIGHTS = 0u;
+// Whether any specular term can reach the image (a specular strength and, when hatching, a
+// lookup that uses it), and whether the hatching is tinted by the lights' colours.
+layout(constant_id = 8) const bool SPECULAR = true;
+layout(constant_id = 9) const bool LIGHT_COLORS = false;
+
 struct Light {
-    vec4 position;  // xyz position (point, spot) or the direction towards the light
-                    // (directional); w = 1 for point and spot lights, 0 for directional
+    vec4 position;  // xyz: position (point, spot) or the unit direction towards the light
+                    // (directional)
     vec4 direction; // xyz: unit direction a spot light points in
     vec4 color;     // rgb colour, a = intensity
-    vec4 falloff;   // x: distance where attenuation begins (huge for directional), y: range,
-                    // z/w: cosines of the spot cone's inner/outer edges (below -1: no cone)
+    vec4 falloff;   // point and spot: x distance where attenuation begins, y 1 / (range -
+                    // x)²; spot: z, w scale and offset that map the cosine to the cone's
+                    // edges (0 outer, 1 inner)
 };
 
 layout(std140, set = 0, binding = 0) uniform Frame {
@@ -35,9 +48,9 @@ layout(std140, set = 0, binding = 0) uniform Frame {
     vec4 strengths;         // x diffuse, y specular, z specular index, w unused (tiling is
                             // per item: draw.normalMatrix[0].w)
     vec4 sampling;          // x LOD bias, y box-filter level, z tone count, w unused
-    uvec4 modes;            // x lookup source, y light combine, z tone evaluation, w light count
+    uvec4 modes;            // x lookup source, y light combine, z tone evaluation, w unused
     uvec4 flags;            // x unused, y object colour in lookup, z show object colour,
-                            // w show light colours
+                            // w unused (LIGHT_COLORS)
     vec4 outline;           // rgb colour, a = width in pixels
     vec4 viewport;          // xy size in pixels
     Light lights[MAX_LIGHTS];
@@ -61,38 +74,61 @@ vec3 worldNormal(vec3 n) {
 #define COMBINE_MAX 0u
 #define COMBINE_SUM 1u
 
-// Strength of a light at world position p (intensity × attenuation × spot cone), and the
-// unit direction towards it. One branch-free form for every light type (the packing in
-// engine/src/render_uniforms.cpp makes the terms that do not apply equal 1), so SIMD
-// implementations do not evaluate every type's code for every light.
-float lightStrength(Light light, vec3 p, out vec3 toLight) {
-    vec3 d = light.position.xyz - p * light.position.w;
-    float dist = length(d);
-    toLight = d / max(dist, 1e-6);
-    // Full strength up to falloff.x, fading smoothly to zero at the range falloff.y.
-    float start = light.falloff.x;
-    float span = max(light.falloff.y - start, 1e-6);
-    float beyond = max(dist - start, 0.0);
-    float attenuation = smoothstep(0.0, 1.0, 1.0 - (beyond * beyond) / (span * span));
-    float cone = smoothstep(light.falloff.w, light.falloff.z, dot(-toLight, light.direction.xyz));
-    return light.color.a * attenuation * cone;
+// Full strength up to falloff.x, fading smoothly to zero at the range.
+float attenuation(Light light, float dist) {
+    float beyond = max(dist - light.falloff.x, 0.0);
+    float t = clamp(1.0 - beyond * beyond * light.falloff.y, 0.0, 1.0);
+    return t * t * (3.0 - 2.0 * t);
 }
 
-// Per-light diffuse and specular terms at p with normal n and unit direction to the viewer
-// `view` (thesis §5.1).
-void lightTerms(uint i, vec3 p, vec3 n, vec3 view, out float diff, out float spec) {
+// Strength of light i at world position p (intensity × attenuation × spot cone) and the
+// unit direction towards it; i's type follows from the sorted order.
+float lightStrength(uint i, vec3 p, out vec3 toLight) {
+    Light light = frame.lights[i];
+    if (i < DIRECTIONAL_LIGHTS) {
+        toLight = light.position.xyz;
+        return light.color.a;
+    }
+    vec3 d = light.position.xyz - p;
+    float inverseDistance = inversesqrt(max(dot(d, d), 1e-12));
+    toLight = d * inverseDistance;
+    float strength = light.color.a * attenuation(light, dot(d, d) * inverseDistance);
+    if (i < DIRECTIONAL_LIGHTS + POINT_LIGHTS)
+        return strength;
+    float t = clamp(dot(-toLight, light.direction.xyz) * light.falloff.z + light.falloff.w,
+                    0.0, 1.0);
+    return strength * t * t * (3.0 - 2.0 * t);
+}
+
+// The viewer as the lights' specular terms need it: the unit direction towards the viewer
+// and its cosine with the normal.
+struct Viewer {
+    vec3 direction;
+    float cosine;
+};
+
+Viewer viewerAt(vec3 p, vec3 n) {
+    Viewer v;
+    v.direction = normalize(frame.cameraPosition.xyz - p);
+    v.cosine = dot(n, v.direction);
+    return v;
+}
+
+// Light i's diffuse and specular terms at p with normal n (thesis §5.1).
+void lightTerms(uint i, vec3 p, vec3 n, Viewer viewer, out float diff, out float spec) {
     vec3 toLight;
-    float strength = lightStrength(frame.lights[i], p, toLight);
+    float strength = lightStrength(i, p, toLight);
     float nl = dot(toLight, n);
     diff = max(0.0, nl) * strength * frame.strengths.x;
-    vec3 r = reflect(-toLight, n);
-    spec = nl > 0.0 ? pow(max(0.0, dot(r, view)), frame.strengths.z) * strength * frame.strengths.y
-                    : 0.0;
+    spec = 0.0;
+    // The mirror direction r = reflect(-toLight, n) = 2 (n·l) n - l, so
+    // r·view = 2 (n·l)(n·view) - l·view.
+    float rv = 2.0 * nl * viewer.cosine - dot(toLight, viewer.direction);
+    if (SPECULAR && nl > 0.0)
+        spec = pow(max(0.0, rv), frame.strengths.z) * strength * frame.strengths.y;
 }
 
-vec3 viewDirection(vec3 p) {
-    return normalize(frame.cameraPosition.xyz - p);
-}
+#define LIGHT_COUNT (DIRECTIONAL_LIGHTS + POINT_LIGHTS + SPOT_LIGHTS)
 
 // The hatch lookup value (0 dark … 1 fully lit; may exceed 1 with sums) and the weighted
 // light colour at p.
@@ -100,17 +136,19 @@ float hatchLookup(vec3 p, vec3 n, vec3 objectColor, out vec3 lightColor) {
     float value = 0.0;
     vec3 tint = vec3(0.0);
     float weight = 0.0;
-    vec3 view = viewDirection(p);
-    for (uint i = 0u; i < frame.modes.w; ++i) {
+    Viewer viewer = viewerAt(p, n);
+    for (uint i = 0u; i < LIGHT_COUNT; ++i) {
         float diff, spec;
-        lightTerms(i, p, n, view, diff, spec);
+        lightTerms(i, p, n, viewer, diff, spec);
         float v = frame.modes.x == LOOKUP_DIFFUSE ? diff
                   : (frame.modes.x == LOOKUP_SPECULAR ? spec : diff + spec);
         value = frame.modes.y == COMBINE_MAX ? max(value, v) : value + v;
-        tint += frame.lights[i].color.rgb * v;
-        weight += v;
+        if (LIGHT_COLORS) {
+            tint += frame.lights[i].color.rgb * v;
+            weight += v;
+        }
     }
-    lightColor = weight > 0.0 ? tint / weight : vec3(1.0);
+    lightColor = LIGHT_COLORS && weight > 0.0 ? tint / weight : vec3(1.0);
     if (frame.flags.y != 0u) // object colour in the lookup: darker colours, darker tones
         value *= dot(objectColor, vec3(0.2126, 0.7152, 0.0722));
     return value + frame.ambient.a;

@@ -201,15 +201,18 @@ public:
     /// Uploads a surface texture (mipmapped, trilinear, repeating) and returns its id.
     Result<TextureId> uploadTexture(const TextureData& texture);
 
-    /// Compiles the pipeline variants `shading` needs for meshes with and without UVs, so the
-    /// first draw() with these options does not. draw() compiles missing variants itself.
-    Result<void> prepare(const Shading& shading);
+    /// Compiles the pipeline variants that `shading` with `lights` needs for meshes with and
+    /// without UVs, so the first draw() with these options does not. Only the number of
+    /// lights of each type matters, not their positions, colours or order. draw() compiles
+    /// missing variants itself.
+    Result<void> prepare(const Shading& shading, std::span<const Light> lights);
 
     /// Records the items into `cmd` (see the synchronization contract above).
     ///
     /// Each combination of tone evaluation (or plain Phong), mapping, box-filter blending,
-    /// surface texture use and outlines is a pipeline variant specialised at compile time
-    /// (specialization constants), so unused features cost nothing. A variant is compiled
+    /// surface texture use, outlines and the number of lights of each type is a pipeline
+    /// variant specialised at compile time (specialization constants), so unused features
+    /// cost nothing and the light loops unroll. A variant is compiled
     /// the first time a draw() needs it, which can take milliseconds to tens of milliseconds;
     /// call prepare() ahead of time to avoid that hitch.
     Result<void> draw(VkCommandBuffer cmd, const RenderTarget& target, const FrameParams& frame,
