@@ -22,5 +22,5 @@ if [ "${HATCH_SKIP_ASAN:-0}" != "1" ]; then
   # suppression, tests/lsan.supp, names one leak inside OpenImageIO's PNG reader; full
   # unwinding so that suppressions see the library frames).
   ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0 LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp" ctest --preset asan -j "$jobs" \
-    -R '^(SpecText|Ktx2|AtomicFile|Metrics|ContactSheet|Report(Json|Table)|StrokeProfileLoad|Uniformity)\.'
+    -R '^(SpecText|Ktx2|AtomicFile|Metrics|ContactSheet|Report(Json|Table)|StrokeProfileLoad|Uniformity|Assets|AssetsSkin|AssetsSkinConvert|SkinValidation|PipelineVariants|LightPacking)\.'
 fi

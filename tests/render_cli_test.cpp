@@ -141,6 +141,8 @@ TEST_F(RenderCli, HelpListsEveryFlag) {
                              "--zoom A,B",
                              "--light-orbit DEG",
                              "--fps N",
+                             "--animation CLIP",
+                             "--animation-time S",
                              "--style",
                              "--tone-count N",
                              "--seed N",

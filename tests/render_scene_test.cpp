@@ -202,6 +202,70 @@ TEST_F(RenderScene, ObjectsOfDifferentTilingsShareTheDepthBuffer) {
     EXPECT_EQ(fileBytes(dir + "/front_first.png"), fileBytes(dir + "/back_first.png"));
 }
 
+// --- skinned models: a clip played over the frames ---
+
+/// bend.gltf (tests/models/make_models.py: a bar whose child joint turns 0..90 degrees about
+/// +Z in its 1 s clip "bend") alone in a small scene, facing the camera and lit at a slant
+/// (mid tones); `clip` adds keys to the object.
+std::string bendScene(const std::string& clip) {
+    return R"({"width": 64, "height": 48, "tam": )" + kTinyTam +
+           R"(, "camera": {"distance": 3, "elevation": 0},
+              "objects": [{"model": ")" +
+           modelsDir() + R"(/bend.gltf")" + clip + R"(}],
+              "lights": [{"type": "directional", "direction": [-1, 0.2, -0.4]}]})";
+}
+
+// Frames advance the clip by 1 / fps seconds: with 2 fps, frames 0, 1, 2 are at 0, 0.5 and
+// 1 s, which wraps to 0. The clip's start (t = 0) is the bind pose: the same image as the
+// model without "animation"; --animation-time 0.5 gives frame 1's.
+TEST_F(RenderScene, SkinnedModelPlaysItsClipOverTheFrames) {
+    const std::string dir = hatch::test::scratchDir("render_scene_skinned");
+    writeText(dir + "/clip.json", bendScene(R"(, "animation": "bend")"));
+    writeText(dir + "/rest.json", bendScene(""));
+    writeText(dir + "/index.json", bendScene(R"(, "animation": 0, "animation-time": 0.2)"));
+
+    RunResult run = runHatchRender({"--scene", dir + "/clip.json", "--frames", "3", "--fps", "2",
+                                    "--out", dir + "/clip/f.png", "--validation"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_EQ(run.err, "");
+    EXPECT_EQ(entriesOf(dir + "/clip"),
+              (std::set<std::string>{"f_0000.png", "f_0001.png", "f_0002.png", "f.gif"}));
+    run = runHatchRender({"--scene", dir + "/rest.json", "--out", dir + "/rest.png"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    run = runHatchRender(
+        {"--scene", dir + "/index.json", "--animation-time", "0.5", "--out", dir + "/half.png"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+
+    const auto start = fileBytes(dir + "/clip/f_0000.png");
+    const auto half = fileBytes(dir + "/clip/f_0001.png");
+    EXPECT_GT(meanInk(dir + "/clip/f_0001.png"), 0.005) << "the model is drawn";
+    EXPECT_NE(start, half) << "the child joint has turned by 45 degrees";
+    EXPECT_EQ(fileBytes(dir + "/clip/f_0002.png"), start) << "1 s wraps to the start";
+    EXPECT_EQ(fileBytes(dir + "/rest.png"), start) << "the clip starts in the bind pose";
+    EXPECT_EQ(fileBytes(dir + "/half.png"), half) << "--animation-time replaces the scene's";
+}
+
+// The single-model path: --model with --animation (by name) and --animation-time.
+TEST_F(RenderScene, ModelFlagPlaysAClip) {
+    const std::string dir = hatch::test::scratchDir("render_scene_model_clip");
+    auto render = [&](const std::vector<std::string>& clip, const std::string& out) {
+        std::vector<std::string> args = {
+            "--model",      modelsDir() + "/bend.gltf", "--width", "48", "--height", "48", "--out",
+            dir + "/" + out};
+        args.insert(args.end(), clip.begin(), clip.end());
+        args.insert(args.end(), kTinySpecFlags.begin(), kTinySpecFlags.end());
+        const RunResult run = runHatchRender(args);
+        EXPECT_EQ(run.exitCode, 0) << run.err;
+        return fileBytes(dir + "/" + out);
+    };
+    const auto rest = render({}, "rest.png");
+    const auto turned = render({"--animation", "bend", "--animation-time", "0.75"}, "turned.png");
+    const auto start = render({"--animation", "0"}, "start.png");
+    EXPECT_FALSE(rest.empty());
+    EXPECT_NE(turned, rest);
+    EXPECT_EQ(start, rest);
+}
+
 // --- bad input: exit 2, one error line naming the place in the file, nothing written ---
 
 struct BadScene {
@@ -363,6 +427,59 @@ INSTANTIATE_TEST_SUITE_P(
                  "{" + kSphere + "}",
                  "--outline-color '1,1'",
                  {"--outline-color", "1,1"}},
+        BadScene{"animation_on_mesh", R"({"objects": [{"mesh": "sphere", "animation": 0}]})",
+                 "objects[0].animation: only for a model"},
+        BadScene{"animation_time_on_mesh",
+                 R"({"objects": [{"mesh": "torus", "animation-time": 1}]})",
+                 "objects[0].animation-time: only for a model"},
+        BadScene{"animation_time_without_clip",
+                 R"({"objects": [{"model": ")" + modelsDir() +
+                     R"(/bend.gltf", "animation-time": 1}]})",
+                 "objects[0].animation-time: only with \"animation\""},
+        BadScene{"animation_unknown_name",
+                 R"({"objects": [{"mesh": "plane"}, {"model": ")" + modelsDir() +
+                     R"(/bend.gltf", "animation": "wave"}]})",
+                 "objects[1].animation: " + modelsDir() +
+                     "/bend.gltf has no animation named 'wave'; it has 'bend'"},
+        BadScene{"animation_index_out_of_range",
+                 R"({"objects": [{"model": ")" + modelsDir() + R"(/bend.gltf", "animation": 1}]})",
+                 "objects[0].animation: " + modelsDir() +
+                     "/bend.gltf has no animation 1; it has 1 (0..0): 'bend'"},
+        BadScene{"animation_negative_index",
+                 R"({"objects": [{"model": ")" + modelsDir() + R"(/bend.gltf", "animation": -1}]})",
+                 "objects[0].animation: expected a clip index (an integer >= 0) or a clip name"},
+        BadScene{"animation_wrong_type",
+                 R"({"objects": [{"model": ")" + modelsDir() +
+                     R"(/bend.gltf", "animation": [0]}]})",
+                 "objects[0].animation: expected a clip index (an integer >= 0) or a clip name"},
+        BadScene{"animation_time_negative",
+                 R"({"objects": [{"model": ")" + modelsDir() +
+                     R"(/bend.gltf", "animation": 0, "animation-time": -0.5}]})",
+                 "objects[0].animation-time: expected a number >= 0"},
+        BadScene{"animation_time_not_finite",
+                 R"({"objects": [{"model": ")" + modelsDir() +
+                     R"(/bend.gltf", "animation": 0, "animation-time": 1e39}]})",
+                 "objects[0].animation-time: expected a number >= 0"},
+        BadScene{"animation_of_model_without_clips",
+                 R"({"objects": [{"model": ")" + modelsDir() + R"(/quad.gltf", "animation": 0}]})",
+                 "objects[0].animation: " + modelsDir() + "/quad.gltf has no animations"},
+        BadScene{"animation_flag_unknown_name",
+                 R"({"objects": [{"model": ")" + modelsDir() + R"(/bend.gltf"}]})",
+                 "--animation 'wave': objects[0]: " + modelsDir() +
+                     "/bend.gltf has no animation named 'wave'",
+                 {"--animation", "wave"}},
+        BadScene{"animation_flag_without_model",
+                 "{" + kSphere + "}",
+                 "--animation '0': only for a model",
+                 {"--animation", "0"}},
+        BadScene{"animation_time_flag_not_finite",
+                 "{" + kSphere + "}",
+                 "--animation-time 'nan': expected a number >= 0",
+                 {"--animation-time", "nan"}},
+        BadScene{"animation_time_flag_without_clip",
+                 "{" + kSphere + "}",
+                 "--animation-time: no model plays an animation",
+                 {"--animation-time", "1"}},
         BadScene{"missing_scene_file",
                  "{}",
                  "--scene '@/none.json': no such file",

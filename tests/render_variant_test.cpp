@@ -21,7 +21,7 @@ Light lightOf(LightType type) {
 }
 
 PipelineVariant variantFor(const Shading& shading, const std::vector<Light>& lights) {
-    return chooseVariant(shading, lights, true, false, 8);
+    return chooseVariant(shading, lights, {}, 8);
 }
 
 TEST(PipelineVariants, CountTheLightsOfEachType) {

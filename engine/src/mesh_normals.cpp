@@ -1,5 +1,6 @@
 // computeNormals, computeTangents, triangleCount and validateMesh.
 #include "hatch/mesh.hpp"
+#include "mesh_skin.hpp"
 #include "mesh_vec3.hpp"
 
 #include <cmath>
@@ -168,7 +169,7 @@ std::string validateMesh(const MeshData& mesh) {
         if (std::abs(len - 1.0) > 1e-3)
             return problem(v, "a normal of length " + std::to_string(len) + " (not unit)");
     }
-    return {};
+    return detail::validateSkin(mesh);
 }
 
 } // namespace hatch

@@ -1,13 +1,17 @@
 #include "render_pipeline.hpp"
 
+#include <hatch_spv/depth_skinned_vert.h>
 #include <hatch_spv/depth_vert.h>
 #include <hatch_spv/hatch_frag.h>
+#include <hatch_spv/hatch_skinned_vert.h>
 #include <hatch_spv/hatch_vert.h>
 #include <hatch_spv/outline_frag.h>
+#include <hatch_spv/outline_skinned_vert.h>
 #include <hatch_spv/outline_vert.h>
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 namespace hatch::detail {
 
@@ -31,6 +35,7 @@ struct PipelineShape {
     const VkSpecializationInfo* specialization = nullptr;
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
     uint32_t attributeCount = 3; ///< position, normal[, uv]
+    bool skinned = false;        ///< joints and weights from binding 1
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
     bool depthWrite = true;
     bool colorWrite = true;
@@ -51,19 +56,30 @@ Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipeline
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = shape.frag;
 
-    const VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    const std::array<VkVertexInputBindingDescription, 2> bindings{{
+        {0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
+        {1, sizeof(VertexSkin), VK_VERTEX_INPUT_RATE_VERTEX},
+    }};
     // The tangent stays in the vertex layout for normal-mapped surfaces; no shader reads it
     // yet, so it is not bound as an attribute.
-    const std::array<VkVertexInputAttributeDescription, 3> attributes{{
+    const std::array<VkVertexInputAttributeDescription, 3> vertexAttributes{{
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
         {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
     }};
+    std::vector<VkVertexInputAttributeDescription> attributes(
+        vertexAttributes.begin(), vertexAttributes.begin() + shape.attributeCount);
+    if (shape.skinned) {
+        attributes.push_back(
+            {3, 1, VK_FORMAT_R16G16B16A16_UINT, uint32_t(offsetof(VertexSkin, joints))});
+        attributes.push_back(
+            {4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(VertexSkin, weights))});
+    }
     VkPipelineVertexInputStateCreateInfo vertexInput{
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertexInput.vertexBindingDescriptionCount = 1;
-    vertexInput.pVertexBindingDescriptions = &binding;
-    vertexInput.vertexAttributeDescriptionCount = shape.attributeCount;
+    vertexInput.vertexBindingDescriptionCount = shape.skinned ? 2u : 1u;
+    vertexInput.pVertexBindingDescriptions = bindings.data();
+    vertexInput.vertexAttributeDescriptionCount = uint32_t(attributes.size());
     vertexInput.pVertexAttributeDescriptions = attributes.data();
     VkPipelineInputAssemblyStateCreateInfo assembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
@@ -128,19 +144,32 @@ Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipeline
 } // namespace
 
 Result<RenderShaders> RenderShaders::create(const vk::DeviceRef& d) {
-    auto hatchVert = module(d, hatch_spv_hatch_vert, "vkCreateShaderModule hatch.vert");
-    auto hatchFrag = module(d, hatch_spv_hatch_frag, "vkCreateShaderModule hatch.frag");
-    auto outlineVert = module(d, hatch_spv_outline_vert, "vkCreateShaderModule outline.vert");
-    auto outlineFrag = module(d, hatch_spv_outline_frag, "vkCreateShaderModule outline.frag");
-    auto depthVert = module(d, hatch_spv_depth_vert, "vkCreateShaderModule depth.vert");
-    for (const Error* e :
-         {depthVert ? nullptr : &depthVert.error(), hatchVert ? nullptr : &hatchVert.error(),
-          hatchFrag ? nullptr : &hatchFrag.error(), outlineVert ? nullptr : &outlineVert.error(),
-          outlineFrag ? nullptr : &outlineFrag.error()})
-        if (e)
-            return *e;
-    return RenderShaders{std::move(*hatchVert), std::move(*hatchFrag), std::move(*outlineVert),
-                         std::move(*outlineFrag), std::move(*depthVert)};
+    struct Source {
+        std::span<const uint32_t> code;
+        const char* name;
+        vk::Unique<VkShaderModule> RenderShaders::*slot;
+    };
+    const std::array<Source, 8> sources{{
+        {hatch_spv_hatch_vert, "vkCreateShaderModule hatch.vert", &RenderShaders::hatchVert},
+        {hatch_spv_hatch_skinned_vert, "vkCreateShaderModule hatch_skinned.vert",
+         &RenderShaders::hatchSkinnedVert},
+        {hatch_spv_hatch_frag, "vkCreateShaderModule hatch.frag", &RenderShaders::hatchFrag},
+        {hatch_spv_outline_vert, "vkCreateShaderModule outline.vert", &RenderShaders::outlineVert},
+        {hatch_spv_outline_skinned_vert, "vkCreateShaderModule outline_skinned.vert",
+         &RenderShaders::outlineSkinnedVert},
+        {hatch_spv_outline_frag, "vkCreateShaderModule outline.frag", &RenderShaders::outlineFrag},
+        {hatch_spv_depth_vert, "vkCreateShaderModule depth.vert", &RenderShaders::depthVert},
+        {hatch_spv_depth_skinned_vert, "vkCreateShaderModule depth_skinned.vert",
+         &RenderShaders::depthSkinnedVert},
+    }};
+    RenderShaders shaders;
+    for (const Source& source : sources) {
+        auto created = module(d, source.code, source.name);
+        if (!created)
+            return created.error();
+        shaders.*source.slot = std::move(*created);
+    }
+    return shaders;
 }
 
 Result<vk::Unique<VkPipeline>>
@@ -162,8 +191,9 @@ createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipe
     const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
                                               sizeof values, &values};
     PipelineShape shape;
-    shape.vert = shaders.hatchVert.get();
+    shape.vert = variant.skinned ? shaders.hatchSkinnedVert.get() : shaders.hatchVert.get();
     shape.frag = shaders.hatchFrag.get();
+    shape.skinned = variant.skinned;
     shape.specialization = &specialization;
     if (variant.afterDepthPrepass) { // the prepass wrote the nearest depth: shade only that
         shape.depthCompare = VK_COMPARE_OP_EQUAL;
@@ -176,9 +206,10 @@ createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipe
 Result<vk::Unique<VkPipeline>> createDepthPrepassPipeline(const vk::DeviceRef& d,
                                                           const RenderShaders& shaders,
                                                           VkPipelineLayout layout,
-                                                          const RendererDesc& desc) {
+                                                          const RendererDesc& desc, bool skinned) {
     PipelineShape shape;
-    shape.vert = shaders.depthVert.get();
+    shape.vert = skinned ? shaders.depthSkinnedVert.get() : shaders.depthVert.get();
+    shape.skinned = skinned;
     shape.attributeCount = 1;
     shape.colorWrite = false;
     shape.name = "vkCreateGraphicsPipelines (depth prepass)";
@@ -188,9 +219,10 @@ Result<vk::Unique<VkPipeline>> createDepthPrepassPipeline(const vk::DeviceRef& d
 Result<vk::Unique<VkPipeline>> createOutlinePipeline(const vk::DeviceRef& d,
                                                      const RenderShaders& shaders,
                                                      VkPipelineLayout layout,
-                                                     const RendererDesc& desc) {
+                                                     const RendererDesc& desc, bool skinned) {
     PipelineShape shape;
-    shape.vert = shaders.outlineVert.get();
+    shape.vert = skinned ? shaders.outlineSkinnedVert.get() : shaders.outlineVert.get();
+    shape.skinned = skinned;
     shape.frag = shaders.outlineFrag.get();
     shape.cull = VK_CULL_MODE_FRONT_BIT;
     shape.attributeCount = 2;

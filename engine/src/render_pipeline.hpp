@@ -8,9 +8,12 @@
 
 namespace hatch::detail {
 
-/// The shader modules, created once per renderer.
+/// The shader modules, created once per renderer; each vertex shader also in its skinned
+/// form (shaders/render/skinning.glsl).
 struct RenderShaders {
-    vk::Unique<VkShaderModule> hatchVert, hatchFrag, outlineVert, outlineFrag, depthVert;
+    vk::Unique<VkShaderModule> hatchVert, hatchSkinnedVert, hatchFrag;
+    vk::Unique<VkShaderModule> outlineVert, outlineSkinnedVert, outlineFrag;
+    vk::Unique<VkShaderModule> depthVert, depthSkinnedVert;
 
     static Result<RenderShaders> create(const vk::DeviceRef& device);
 };
@@ -22,16 +25,18 @@ Result<vk::Unique<VkPipeline>> createHatchPipeline(const vk::DeviceRef& device,
                                                    const RendererDesc& desc,
                                                    const PipelineVariant& variant);
 
-/// The depth prepass: positions only, no fragment shader, no colour writes.
+/// The depth prepass: positions only, no fragment shader, no colour writes; for rigid or
+/// skinned meshes.
 Result<vk::Unique<VkPipeline>> createDepthPrepassPipeline(const vk::DeviceRef& device,
                                                           const RenderShaders& shaders,
                                                           VkPipelineLayout layout,
-                                                          const RendererDesc& desc);
+                                                          const RendererDesc& desc, bool skinned);
 
-/// The outline pipeline: front faces culled, the hull pushed out by the outline width.
+/// The outline pipeline: front faces culled, the hull pushed out by the outline width; for
+/// rigid or skinned meshes.
 Result<vk::Unique<VkPipeline>> createOutlinePipeline(const vk::DeviceRef& device,
                                                      const RenderShaders& shaders,
                                                      VkPipelineLayout layout,
-                                                     const RendererDesc& desc);
+                                                     const RendererDesc& desc, bool skinned);
 
 } // namespace hatch::detail

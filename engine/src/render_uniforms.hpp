@@ -35,7 +35,8 @@ struct DrawPush {
     float model[16];
     float objectColor[4];
     /// Three vec4 columns of inverse-transpose(upper 3×3 of model); the first column's w
-    /// holds the item's TAM tiling.
+    /// holds the item's TAM tiling, the second's the first joint of a skinned item's palette
+    /// in the frame's palette slot (set by draw(), an integer exact in float).
     float normalMatrix[12];
 };
 static_assert(sizeof(DrawPush) == 128, "128 bytes: the guaranteed push-constant size");

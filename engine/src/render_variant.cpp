@@ -16,7 +16,8 @@ SpecializationValues specializationValues(const PipelineVariant& variant) {
 }
 
 PipelineVariant chooseVariant(const Shading& shading, std::span<const Light> lights,
-                              bool meshHasUvs, bool itemHasTexture, uint32_t tamMipLevels) {
+                              const ItemTraits& traits, uint32_t tamMipLevels) {
+    const bool meshHasUvs = traits.meshHasUvs, itemHasTexture = traits.itemHasTexture;
     PipelineVariant v;
     for (const Light& light : lights) {
         if (light.type == LightType::Directional)
@@ -45,6 +46,7 @@ PipelineVariant chooseVariant(const Shading& shading, std::span<const Light> lig
     v.specular = shading.specularStrength != 0.0f &&
                  (shading.plainPhong || shading.lookup != LookupSource::Diffuse);
     v.lightColors = !shading.plainPhong && shading.showLightColors;
+    v.skinned = traits.meshIsSkinned;
     // A surface texture needs the mesh's UVs.
     v.surface = itemHasTexture && meshHasUvs ? shading.surface : SurfaceTexture::Off;
     if (v.path == ShadingPath::Phong && v.surface == SurfaceTexture::Hatched)

@@ -26,13 +26,15 @@ struct PipelineVariant {
     uint32_t spotLights = 0;
     bool specular = true;     ///< a specular term can reach the image
     bool lightColors = false; ///< hatching tinted by the lights' colours
+    bool skinned = false;     ///< the mesh is skinned (joints and weights, a joint palette)
 
     /// A key that tells variants apart.
     uint32_t key() const {
         return uint32_t(path) | (boxBlend ? 4u : 0u) | (triplanar ? 8u : 0u) |
                (lodBias ? 16u : 0u) | (uint32_t(surface) << 5) | (afterDepthPrepass ? 128u : 0u) |
                directionalLights << 8 | pointLights << 12 | spotLights << 16 |
-               (specular ? 1u << 20 : 0u) | (lightColors ? 1u << 21 : 0u);
+               (specular ? 1u << 20 : 0u) | (lightColors ? 1u << 21 : 0u) |
+               (skinned ? 1u << 22 : 0u);
     }
 };
 
@@ -51,9 +53,16 @@ struct SpecializationValues {
 };
 SpecializationValues specializationValues(const PipelineVariant& variant);
 
-/// The variant that draws a mesh (with or without UVs) and an item (with or without a
-/// texture) under `shading` and `lights`, for a TAM of `tamMipLevels` mips.
+/// What a variant depends on beyond the frame's shading and lights.
+struct ItemTraits {
+    bool meshHasUvs = true;
+    bool meshIsSkinned = false;
+    bool itemHasTexture = false;
+};
+
+/// The variant that draws an item with `traits` under `shading` and `lights`, for a TAM of
+/// `tamMipLevels` mips.
 PipelineVariant chooseVariant(const Shading& shading, std::span<const Light> lights,
-                              bool meshHasUvs, bool itemHasTexture, uint32_t tamMipLevels);
+                              const ItemTraits& traits, uint32_t tamMipLevels);
 
 } // namespace hatch::detail

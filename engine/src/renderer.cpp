@@ -6,13 +6,16 @@
 #include "hatch/vk/layouts.hpp"
 #include "hatch/vk/one_shot.hpp"
 #include "hatch/vk/transfer.hpp"
+#include "joint_palettes.hpp"
 #include "render_pipeline.hpp"
 #include "render_uniforms.hpp"
 #include "render_variant.hpp"
 #include "surface_textures.hpp"
 #include "tam_layers.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <optional>
@@ -31,7 +34,37 @@ struct GpuMesh {
     vk::Buffer indices;
     uint32_t indexCount = 0;
     bool hasUvs = true;
+    vk::Buffer skin;         ///< VertexSkin per vertex (binding 1) when skinned
+    uint32_t jointCount = 0; ///< 0: rigid
 };
+
+/// The most joints RendererDesc::maxJointsPerFrame may ask for (64 MiB per frame slot, within
+/// every device's guaranteed storage-buffer range).
+constexpr uint32_t kMaxJointsPerFrameLimit = 1u << 20;
+
+/// Checks an item's joint palette against its mesh (jointCount 0: rigid) and what is left of
+/// the frame's `capacity` after `used` joints.
+Result<void> checkPalette(const DrawItem& item, uint32_t jointCount, uint32_t used,
+                          uint32_t capacity) {
+    const std::string mesh = "mesh id " + std::to_string(item.mesh);
+    if (jointCount == 0) {
+        if (!item.joints.empty())
+            return makeError("draw: joint matrices given for the rigid " + mesh);
+        return {};
+    }
+    if (item.joints.size() != size_t(jointCount) * 16)
+        return makeError("draw: skinned " + mesh + " needs " + std::to_string(jointCount) +
+                         " joint matrices (" + std::to_string(jointCount * 16) + " floats), got " +
+                         std::to_string(item.joints.size()) + " floats");
+    if (!std::all_of(item.joints.begin(), item.joints.end(),
+                     [](float x) { return std::isfinite(x); }))
+        return makeError("draw: the joint matrices of " + mesh + " are not all finite");
+    if (uint64_t(used) + jointCount > capacity)
+        return makeError("draw: the frame's skinned items need more than " +
+                         std::to_string(capacity) +
+                         " joint matrices (RendererDesc::maxJointsPerFrame)");
+    return {};
+}
 
 } // namespace
 
@@ -50,12 +83,13 @@ struct Renderer::Impl {
     vk::Unique<VkPipelineLayout> layout;
     std::unordered_map<uint32_t, vk::Unique<VkPipeline>> pipelines; // by variant key, compiled
                                                                     // on first use
-    vk::Unique<VkPipeline> outlinePipeline;                         // compiled on first use
-    vk::Unique<VkPipeline> prepassPipeline;                         // compiled on first use
+    std::array<vk::Unique<VkPipeline>, 2> outlinePipelines; // [skinned], compiled on first use
+    std::array<vk::Unique<VkPipeline>, 2> prepassPipelines; // [skinned], compiled on first use
     vk::Unique<VkSampler> sampler;
     vk::Unique<VkDescriptorPool> pool;
     std::vector<VkDescriptorSet> sets; // one per frame slot
     vk::Buffer uniforms;               // framesInFlight slots
+    JointPalettes joints;              // framesInFlight slots
     vk::Image tam, boxTam;
     uint32_t toneCount = 0;
     uint32_t tamMipLevels = 0;
@@ -64,6 +98,8 @@ struct Renderer::Impl {
     /// What draw() records per item, checked before recording; kept to reuse its storage.
     struct PreparedItem {
         VkPipeline pipeline;
+        VkPipeline outline; ///< VK_NULL_HANDLE without outlines
+        VkPipeline prepass; ///< VK_NULL_HANDLE without a depth prepass
         VkDescriptorSet textureSet;
         DrawPush push;
     };
@@ -86,15 +122,19 @@ struct Renderer::Impl {
             return createHatchPipeline(device, shaders, layout.get(), desc, variant);
         });
     }
-    Result<VkPipeline> prepass() {
-        return compiledOnce(prepassPipeline, [&] {
-            return createDepthPrepassPipeline(device, shaders, layout.get(), desc);
+    Result<VkPipeline> prepass(bool skinned) {
+        return compiledOnce(prepassPipelines[skinned], [&] {
+            return createDepthPrepassPipeline(device, shaders, layout.get(), desc, skinned);
         });
     }
-    Result<VkPipeline> outline() {
-        return compiledOnce(outlinePipeline, [&] {
-            return createOutlinePipeline(device, shaders, layout.get(), desc);
+    Result<VkPipeline> outline(bool skinned) {
+        return compiledOnce(outlinePipelines[skinned], [&] {
+            return createOutlinePipeline(device, shaders, layout.get(), desc, skinned);
         });
+    }
+    bool anySkinnedMesh() const {
+        return std::any_of(meshes.begin(), meshes.end(),
+                           [](const GpuMesh& mesh) { return mesh.jointCount > 0; });
     }
 
     Result<void> submitOnce(const std::function<void(VkCommandBuffer)>& record) {
@@ -114,18 +154,23 @@ struct Renderer::Impl {
             VkDescriptorImageInfo images[2] = {
                 {sampler.get(), tam.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
                 {sampler.get(), boxTam.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
-            std::array<VkWriteDescriptorSet, 3> writes{};
-            for (uint32_t b = 0; b < 3; ++b) {
+            const VkDescriptorBufferInfo palette = joints.slotRange(i);
+            std::array<VkWriteDescriptorSet, 4> writes{};
+            for (uint32_t b = 0; b < 4; ++b) {
                 writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
                 writes[b].dstSet = sets[i];
                 writes[b].dstBinding = b;
                 writes[b].descriptorCount = 1;
-                writes[b].descriptorType = b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                  : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-                if (b == 0)
+                writes[b].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+                if (b == 0) {
+                    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
                     writes[b].pBufferInfo = &ubo;
-                else
+                } else if (b == 3) {
+                    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+                    writes[b].pBufferInfo = &palette;
+                } else {
                     writes[b].pImageInfo = &images[b - 1];
+                }
             }
             fn->vkUpdateDescriptorSets(device.device, uint32_t(writes.size()), writes.data(), 0,
                                        nullptr);
@@ -141,6 +186,9 @@ Renderer::~Renderer() = default;
 Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDesc& desc) {
     if (desc.framesInFlight < 1 || desc.framesInFlight > 16)
         return makeError("framesInFlight must be 1..16");
+    if (desc.maxJointsPerFrame > kMaxJointsPerFrameLimit)
+        return makeError("maxJointsPerFrame must be at most " +
+                         std::to_string(kMaxJointsPerFrameLimit));
     auto dispatch = vk::loadDispatch(handles);
     if (!dispatch)
         return dispatch.error();
@@ -159,13 +207,14 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
         std::max<VkDeviceSize>(props.limits.minUniformBufferOffsetAlignment, 16);
     impl->uniformStride = (sizeof(FrameUniforms) + align - 1) / align * align;
 
-    std::array<VkDescriptorSetLayoutBinding, 3> bindings{};
+    std::array<VkDescriptorSetLayoutBinding, 4> bindings{};
     bindings[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
                    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     bindings[1] = {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
                    nullptr};
     bindings[2] = {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
                    nullptr};
+    bindings[3] = {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr};
     auto setLayout = vk::createSetLayout(d, bindings);
     if (!setLayout)
         return setLayout.error();
@@ -208,10 +257,16 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
     if (!uniforms)
         return uniforms.error();
     impl->uniforms = std::move(*uniforms);
+    auto joints = JointPalettes::create(impl->memory, desc.framesInFlight, desc.maxJointsPerFrame,
+                                        props.limits.minStorageBufferOffsetAlignment);
+    if (!joints)
+        return joints.error();
+    impl->joints = std::move(*joints);
 
-    const std::array<VkDescriptorPoolSize, 2> sizes{{
+    const std::array<VkDescriptorPoolSize, 3> sizes{{
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, desc.framesInFlight},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * desc.framesInFlight},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, desc.framesInFlight},
     }};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = desc.framesInFlight;
@@ -268,10 +323,31 @@ Result<MeshId> Renderer::uploadMesh(const MeshData& mesh) {
           vertices ? nullptr : &vertices.error(), indices ? nullptr : &indices.error()})
         if (e)
             return *e;
+    const auto skinBytes = std::span<const uint8_t>(
+        reinterpret_cast<const uint8_t*>(mesh.skin.data()), mesh.skin.size() * sizeof(VertexSkin));
+    vk::Buffer skinStage;
+    if (!mesh.skin.empty()) {
+        auto stage = vk::makeStagingBuffer(m.memory, skinBytes);
+        if (!stage)
+            return stage.error();
+        auto skin =
+            vk::Buffer::create(m.memory, skinBytes.size(),
+                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               vk::MemoryUse::Device);
+        if (!skin)
+            return skin.error();
+        skinStage = std::move(*stage);
+        gpu.skin = std::move(*skin);
+        gpu.jointCount = mesh.jointCount;
+    }
     auto r = m.submitOnce([&](VkCommandBuffer cmd) {
         VkBufferCopy v{0, 0, vertexBytes.size()}, i{0, 0, indexBytes.size()};
         m.fn->vkCmdCopyBuffer(cmd, vStage->get(), vertices->get(), 1, &v);
         m.fn->vkCmdCopyBuffer(cmd, iStage->get(), indices->get(), 1, &i);
+        if (gpu.jointCount > 0) {
+            VkBufferCopy k{0, 0, skinBytes.size()};
+            m.fn->vkCmdCopyBuffer(cmd, skinStage.get(), gpu.skin.get(), 1, &k);
+        }
         VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
         barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
         barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
@@ -353,19 +429,25 @@ Result<void> Renderer::prepare(const Shading& shading, std::span<const Light> li
     if (lights.size() > kMaxLights)
         return makeError("prepare: " + std::to_string(lights.size()) + " lights given; at most " +
                          std::to_string(kMaxLights) + " are supported");
-    for (bool hasUvs : {true, false})
-        for (bool hasTexture : {false, true}) {
-            auto p =
-                m.pipelineFor(chooseVariant(shading, lights, hasUvs, hasTexture, m.tamMipLevels));
-            if (!p)
+    // Skinned variants only once a skinned mesh exists.
+    const bool skinnedToo = m.anySkinnedMesh();
+    for (bool skinned : {false, true}) {
+        if (skinned && !skinnedToo)
+            break;
+        for (bool hasUvs : {true, false})
+            for (bool hasTexture : {false, true}) {
+                const ItemTraits traits{hasUvs, skinned, hasTexture};
+                if (auto p = m.pipelineFor(chooseVariant(shading, lights, traits, m.tamMipLevels));
+                    !p)
+                    return p.error();
+            }
+        if (shading.outlineWidth > 0)
+            if (auto p = m.outline(skinned); !p)
                 return p.error();
-        }
-    if (shading.outlineWidth > 0)
-        if (auto p = m.outline(); !p)
-            return p.error();
-    if (shading.depthPrepass)
-        if (auto p = m.prepass(); !p)
-            return p.error();
+        if (shading.depthPrepass)
+            if (auto p = m.prepass(skinned); !p)
+                return p.error();
+    }
     return {};
 }
 
@@ -385,43 +467,57 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
     // half-recorded pass in the caller's command buffer.
     std::vector<Impl::PreparedItem>& prepared = m.prepared;
     prepared.clear();
+    uint32_t jointsUsed = 0; // this frame's palettes, packed one after the other
     for (const DrawItem& item : items) {
         if (item.mesh >= m.meshes.size())
             return makeError("draw: unknown mesh id " + std::to_string(item.mesh));
         if (item.texture != kNoTexture && !m.textures->contains(item.texture))
             return makeError("draw: unknown texture id " + std::to_string(item.texture));
         const GpuMesh& mesh = m.meshes[item.mesh];
-        const PipelineVariant variant = chooseVariant(frame.shading, frame.lights, mesh.hasUvs,
-                                                      item.texture != kNoTexture, m.tamMipLevels);
+        const bool skinned = mesh.jointCount > 0;
+        if (auto palette = checkPalette(item, mesh.jointCount, jointsUsed, m.joints.capacity());
+            !palette)
+            return palette.error();
+        const ItemTraits traits{mesh.hasUvs, skinned, item.texture != kNoTexture};
+        const PipelineVariant variant =
+            chooseVariant(frame.shading, frame.lights, traits, m.tamMipLevels);
         auto pipeline = m.pipelineFor(variant);
         if (!pipeline)
             return pipeline.error();
         auto push = packDraw(item, frame.shading.tiling);
         if (!push)
             return push.error();
+        push->normalMatrix[7] = float(jointsUsed); // the palette's first joint (exact in float)
+        jointsUsed += mesh.jointCount;
+        Impl::PreparedItem p{*pipeline, VK_NULL_HANDLE, VK_NULL_HANDLE, VK_NULL_HANDLE, *push};
+        if (frame.shading.outlineWidth > 0) {
+            auto outline = m.outline(skinned);
+            if (!outline)
+                return outline.error();
+            p.outline = *outline;
+        }
+        if (frame.shading.depthPrepass) {
+            auto prepass = m.prepass(skinned);
+            if (!prepass)
+                return prepass.error();
+            p.prepass = *prepass;
+        }
         const TextureId texture =
             variant.surface == SurfaceTexture::Off ? kNoTexture : item.texture;
-        prepared.push_back({*pipeline, m.textures->set(texture), *push});
-    }
-    VkPipeline outline = VK_NULL_HANDLE;
-    if (frame.shading.outlineWidth > 0 && !items.empty()) {
-        auto p = m.outline();
-        if (!p)
-            return p.error();
-        outline = *p;
-    }
-    VkPipeline prepass = VK_NULL_HANDLE;
-    if (frame.shading.depthPrepass && !items.empty()) {
-        auto p = m.prepass();
-        if (!p)
-            return p.error();
-        prepass = *p;
+        p.textureSet = m.textures->set(texture);
+        prepared.push_back(p);
     }
 
     const uint32_t slot = frame.frameIndex % m.desc.framesInFlight;
     std::memcpy(static_cast<uint8_t*>(m.uniforms.mapped()) + m.uniformStride * slot, &*uniforms,
                 sizeof(FrameUniforms));
     m.uniforms.flush();
+    if (jointsUsed > 0) {
+        for (size_t i = 0; i < items.size(); ++i)
+            if (!items[i].joints.empty())
+                m.joints.write(slot, uint32_t(prepared[i].push.normalMatrix[7]), items[i].joints);
+        m.joints.flush();
+    }
 
     const vk::Dispatch& fn = *m.fn;
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -454,25 +550,28 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
     auto drawMesh = [&](const DrawItem& item, const DrawPush& push) {
         fn.vkCmdPushConstants(cmd, m.layout.get(), pushStages, 0, sizeof push, &push);
         const GpuMesh& mesh = m.meshes[item.mesh];
-        const VkBuffer vb = mesh.vertices.get();
-        const VkDeviceSize offset = 0;
-        fn.vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+        const std::array<VkBuffer, 2> vertexBuffers{mesh.vertices.get(), mesh.skin.get()};
+        const std::array<VkDeviceSize, 2> offsets{0, 0};
+        fn.vkCmdBindVertexBuffers(cmd, 0, mesh.jointCount > 0 ? 2u : 1u, vertexBuffers.data(),
+                                  offsets.data());
         fn.vkCmdBindIndexBuffer(cmd, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
         fn.vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
     };
-    if (prepass != VK_NULL_HANDLE) {
-        fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, prepass);
-        for (size_t i = 0; i < items.size(); ++i)
-            drawMesh(items[i], prepared[i].push);
-    }
     VkPipeline bound = VK_NULL_HANDLE;
+    auto bind = [&](VkPipeline pipeline) {
+        if (pipeline != bound)
+            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        bound = pipeline;
+    };
+    if (frame.shading.depthPrepass)
+        for (size_t i = 0; i < items.size(); ++i) {
+            bind(prepared[i].prepass);
+            drawMesh(items[i], prepared[i].push);
+        }
     VkDescriptorSet boundTexture = VK_NULL_HANDLE;
     for (size_t i = 0; i < items.size(); ++i) {
         const Impl::PreparedItem& p = prepared[i];
-        if (p.pipeline != bound) {
-            fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
-            bound = p.pipeline;
-        }
+        bind(p.pipeline);
         if (p.textureSet != boundTexture) {
             fn.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.layout.get(), 1, 1,
                                        &p.textureSet, 0, nullptr);
@@ -482,11 +581,11 @@ Result<void> Renderer::draw(VkCommandBuffer cmd, const RenderTarget& target,
     }
     // Outlines after the surfaces: the hulls' back faces only pass the depth test around
     // the silhouettes.
-    if (outline != VK_NULL_HANDLE) {
-        fn.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, outline);
-        for (size_t i = 0; i < items.size(); ++i)
+    if (frame.shading.outlineWidth > 0)
+        for (size_t i = 0; i < items.size(); ++i) {
+            bind(prepared[i].outline);
             drawMesh(items[i], prepared[i].push);
-    }
+        }
     fn.vkCmdEndRendering(cmd);
     return {};
 }

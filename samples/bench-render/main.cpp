@@ -1,6 +1,6 @@
 // hatch-bench-render: frame time of the sample scene (scenes/sample.json: a 65,536-triangle
 // trefoil knot over a ground plane, 3 lights) at 1280×720, in each tone-evaluation mode and in
-// plain Phong, plus outlines, triplanar mapping and the depth prepass, in the same run, on the
+// plain Phong, plus outlines, triplanar mapping, the depth prepass and skinning, in one run, on the
 // device it runs on: GPU time from timestamps around draw(), and wall time per frame (record +
 // submit + wait + readback). The scene is loaded by hatch-render's own code, so this is the
 // scene `hatch-render --scene scenes/sample.json` draws. A benchmark, not a test.
@@ -11,6 +11,7 @@
 #include "render_session.hpp"
 #include "scene.hpp"
 #include "scene_objects.hpp"
+#include "skinned_copy.hpp"
 #include "tam_source.hpp"
 
 #include "hatch/bake/baker.hpp"
@@ -110,7 +111,7 @@ int main(int argc, char** argv) {
             return fail(failure->message);
         input.loaded = std::move(std::get<bake::Tam>(baked));
     }
-    auto renderer = Renderer::create(h);
+    auto renderer = Renderer::create(h, render_cli::rendererDescFor(sceneContent));
     if (!renderer)
         return fail(renderer.error().message);
     if (auto r = renderer->setTam(bake::toTamTexture(*input.loaded)); !r)
@@ -119,6 +120,18 @@ int main(int argc, char** argv) {
     if (auto* failure = std::get_if<render_cli::RenderFailure>(&uploaded))
         return fail(failure->message);
     const std::vector<DrawItem> items = std::get<std::vector<DrawItem>>(uploaded);
+    // The skinned mode draws the same meshes bound to a bending chain of joints.
+    constexpr uint32_t kChainJoints = 8;
+    const std::vector<float> chain = bench::chainPalette(kChainJoints, 4.0f);
+    std::vector<DrawItem> skinnedItems = items;
+    for (size_t i = 0; i < items.size(); ++i) {
+        auto id =
+            renderer->uploadMesh(bench::withJointChain(sceneContent.draws[i].mesh, kChainJoints));
+        if (!id)
+            return fail(id.error().message);
+        skinnedItems[i].mesh = *id;
+        skinnedItems[i].joints = chain;
+    }
     auto target = Offscreen::create(h, options.width, options.height);
     if (!target)
         return fail(target.error().message);
@@ -153,6 +166,7 @@ int main(int argc, char** argv) {
         TextureMapping mapping = TextureMapping::Auto;
         float outlineWidth = 0;
         bool depthPrepass = false;
+        bool skinned = false;
     };
     const Mode modes[] = {
         {"plain Phong", true, ToneEvaluation::PerFragment},
@@ -164,6 +178,8 @@ int main(int argc, char** argv) {
         {"per-fragment, depth prepass", false, ToneEvaluation::PerFragment, TextureMapping::Auto, 0,
          true},
         {"filtered, depth prepass", false, ToneEvaluation::Filtered, TextureMapping::Auto, 0, true},
+        {"filtered, skinned (8 joints)", false, ToneEvaluation::Filtered, TextureMapping::Auto, 0,
+         false, true},
     };
     constexpr size_t modeCount = std::size(modes);
     auto shadingOf = [&](const Mode& mode) {
@@ -202,7 +218,8 @@ int main(int argc, char** argv) {
             auto pixels = target->render([&](VkCommandBuffer cmd) {
                 fn->vkCmdResetQueryPool(cmd, pool.get(), 0, 2);
                 fn->vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool.get(), 0);
-                if (auto r = renderer->draw(cmd, target->target(), frame, items); !r)
+                const auto& drawn = modes[m].skinned ? skinnedItems : items;
+                if (auto r = renderer->draw(cmd, target->target(), frame, drawn); !r)
                     std::fprintf(stderr, "hatch-bench-render: %s\n", r.error().message.c_str());
                 fn->vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, pool.get(),
                                          1);

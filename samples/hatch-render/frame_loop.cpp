@@ -1,5 +1,6 @@
 // drawFrames: the renderer on an offscreen target, one draw() call and one submission per
-// frame (each object carries its own tiling in its DrawItem).
+// frame (each object carries its own tiling in its DrawItem, and each skinned mesh the joint
+// palette of the frame's time in its clip).
 #include "render_session.hpp"
 #include "scene.hpp"
 #include "scene_objects.hpp"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 namespace hatch::render_cli {
 
@@ -18,12 +20,13 @@ namespace {
 /// The uploaded scene.
 struct Scene {
     Renderer renderer;
-    std::vector<DrawItem> items;
+    std::vector<DrawItem> items;            ///< one per SceneContent::draws
+    std::vector<std::vector<float>> joints; ///< the current frame's palettes, per draw
 };
 
 std::variant<Scene, RenderFailure> makeScene(const DeviceHandles& device, const bake::Tam& tam,
                                              const SceneContent& content) {
-    auto renderer = Renderer::create(device);
+    auto renderer = Renderer::create(device, rendererDescFor(content));
     if (!renderer)
         return runtimeError(renderer.error().message);
     if (auto set = renderer->setTam(bake::toTamTexture(tam)); !set)
@@ -31,7 +34,18 @@ std::variant<Scene, RenderFailure> makeScene(const DeviceHandles& device, const 
     auto items = uploadScene(*renderer, content);
     if (auto* failure = std::get_if<RenderFailure>(&items))
         return *failure;
-    return Scene{std::move(*renderer), std::move(std::get<std::vector<DrawItem>>(items))};
+    return Scene{std::move(*renderer), std::move(std::get<std::vector<DrawItem>>(items)),
+                 std::vector<std::vector<float>>(content.draws.size())};
+}
+
+/// Points each skinned item at its palette `seconds` after frame 0.
+void poseScene(Scene& scene, const SceneContent& content, double seconds) {
+    for (size_t i = 0; i < content.draws.size(); ++i) {
+        if (!content.draws[i].pose)
+            continue;
+        scene.joints[i] = posedJoints(*content.draws[i].pose, seconds);
+        scene.items[i].joints = scene.joints[i];
+    }
 }
 
 bake::Image8 dropAlpha(const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height) {
@@ -44,6 +58,14 @@ bake::Image8 dropAlpha(const std::vector<uint8_t>& rgba, uint32_t width, uint32_
 }
 
 } // namespace
+
+RendererDesc rendererDescFor(const SceneContent& content) {
+    RendererDesc desc;
+    desc.maxJointsPerFrame = static_cast<uint32_t>(
+        std::max<size_t>(desc.maxJointsPerFrame,
+                         std::min<size_t>(content.joints, std::numeric_limits<uint32_t>::max())));
+    return desc;
+}
 
 std::variant<std::vector<DrawItem>, RenderFailure> uploadScene(Renderer& renderer,
                                                                const SceneContent& content) {
@@ -66,6 +88,7 @@ std::variant<std::vector<DrawItem>, RenderFailure> uploadScene(Renderer& rendere
         if (draw.texture)
             item.texture = textures[*draw.texture];
         item.tiling = draw.tiling;
+        item.joints = draw.joints;
         items.push_back(item);
     }
     return items;
@@ -89,6 +112,7 @@ std::optional<RenderFailure> drawFrames(const DeviceHandles& device, const Rende
     const RenderTarget target = offscreen->target();
     for (uint32_t i = 0; i < options.animation.frames; ++i) {
         const FrameView view = frameView(options, i);
+        poseScene(scene, content, double(i) / options.animation.framesPerSecond);
         Result<void> drawn;
         const auto start = std::chrono::steady_clock::now();
         auto pixels = offscreen->render([&](VkCommandBuffer cmd) {

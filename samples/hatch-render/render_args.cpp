@@ -51,6 +51,20 @@ std::optional<RenderFailure> applyFlag(const FlagValue& flag, RenderOptions& opt
     return std::nullopt;
 }
 
+/// --animation needs a model to play, --animation-time a clip.
+std::optional<RenderFailure> checkModelClip(const RenderOptions& options) {
+    bool anyModel = false, anyClip = false;
+    for (const SceneObject& object : options.objects) {
+        anyModel = anyModel || object.mesh == MeshKind::Model;
+        anyClip = anyClip || object.animation.has_value();
+    }
+    if (options.modelClip && !anyModel)
+        return badInput(options.modelClip->origin + ": only for a model (--model, or a scene's)");
+    if (options.modelClipTime && !options.modelClip && !anyClip)
+        return badInput("--animation-time: no model plays an animation (see --animation)");
+    return std::nullopt;
+}
+
 /// The checks that involve more than one flag.
 std::optional<RenderFailure> checkCombination(RenderOptions& options) {
     if (!options.tamPath.empty() && options.specFlagsGiven)
@@ -73,7 +87,7 @@ std::optional<RenderFailure> checkCombination(RenderOptions& options) {
         knot.origin = "--mesh";
         options.objects.push_back(knot);
     }
-    return std::nullopt;
+    return checkModelClip(options);
 }
 
 } // namespace

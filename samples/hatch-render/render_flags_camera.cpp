@@ -2,6 +2,8 @@
 #include "render_flags.hpp"
 #include "value_parse.hpp"
 
+#include <limits>
+
 namespace hatch::render_cli {
 
 namespace {
@@ -50,6 +52,30 @@ Result<void> setZoom(std::string_view value, RenderOptions& options) {
     return {};
 }
 
+/// An index when the value is all digits, else a name.
+Result<void> setModelClip(std::string_view value, RenderOptions& options) {
+    if (value.empty())
+        return makeError("expected a clip index or name");
+    const std::string origin = "--animation " + quoted(value);
+    if (value.find_first_not_of("0123456789") == std::string_view::npos) {
+        auto index = parseCount(value, 0, std::numeric_limits<uint32_t>::max());
+        if (!index)
+            return index.error();
+        options.modelClip = ClipChoice{*index, origin};
+    } else {
+        options.modelClip = ClipChoice{std::string(value), origin};
+    }
+    return {};
+}
+
+Result<void> setModelClipTime(std::string_view value, RenderOptions& options) {
+    auto seconds = parseNumber(value, NumberRange{0.0f, kUnbounded});
+    if (!seconds)
+        return seconds.error();
+    options.modelClipTime = *seconds;
+    return {};
+}
+
 Result<void> setFramesPerSecond(std::string_view value, RenderOptions& options) {
     auto fps = parseCount(value, 1, kMaxFramesPerSecond);
     if (!fps)
@@ -89,8 +115,16 @@ std::vector<RenderFlag> cameraFlags() {
          "rotate every light about +Y by DEG over the frames: frame i by DEG*i/N (default: 0)",
          animationAngle(&Animation::lightOrbitDegrees)},
         {"fps", "N",
-         "frame rate of the GIF (1.." + std::to_string(kMaxFramesPerSecond) + ", default: 10)",
+         "frame rate of the GIF, and of model animations (1.." +
+             std::to_string(kMaxFramesPerSecond) + ", default: 10)",
          setFramesPerSecond},
+        {"animation", "CLIP",
+         "play animation clip CLIP (an index from 0, or a name) of every model, advancing 1/fps "
+         "seconds a frame (replaces the scene's; default: none, the rest pose)",
+         setModelClip},
+        {"animation-time", "S",
+         "seconds into the clip at the first frame (>= 0, replaces the scene's; default: 0)",
+         setModelClipTime},
     };
 }
 

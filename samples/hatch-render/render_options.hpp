@@ -35,6 +35,12 @@ enum class ObjectTexture {
     File, ///< SceneObject::texturePath, on the mesh's UVs
 };
 
+/// An animation clip of a model file, by index (in the file's order) or by name.
+struct ClipChoice {
+    std::variant<uint32_t, std::string> clip;
+    std::string origin; ///< for messages: "objects[0].animation", "--animation 'walk'"
+};
+
 /// One thing in the scene: a procedural mesh or a model file.
 struct SceneObject {
     MeshKind mesh = MeshKind::Knot;
@@ -47,7 +53,11 @@ struct SceneObject {
     ObjectTexture texture = ObjectTexture::Auto;
     std::string texturePath;     ///< ObjectTexture::File
     std::optional<float> tiling; ///< else Shading::tiling from --tiling, else defaultTiling
-    std::string origin;          ///< for messages: "objects[2]", "--model", ...
+    /// Model: the clip its skinned parts play (frame i at animationTime + i / fps seconds);
+    /// none: the rest pose.
+    std::optional<ClipChoice> animation;
+    float animationTime = 0; ///< seconds into the clip at frame 0, >= 0
+    std::string origin;      ///< for messages: "objects[2]", "--model", ...
 };
 
 /// The camera orbits the origin, looking at it with +Y up.
@@ -64,7 +74,7 @@ struct Animation {
     float orbitDegrees = 0.0f;      ///< camera azimuth sweep over all frames
     float lightOrbitDegrees = 0.0f; ///< rotation of every light about +Y over all frames
     std::optional<std::array<float, 2>> zoom; ///< camera distance, first frame to last
-    uint32_t framesPerSecond = 10;            ///< of the GIF
+    uint32_t framesPerSecond = 10;            ///< of the GIF; model clips advance 1 / fps s a frame
 };
 
 /// The spec of a TAM baked on the fly: small enough to start quickly.
@@ -99,6 +109,10 @@ struct RenderOptions {
     bool tilingGiven = false; ///< --tiling: shading.tiling for every object
     /// --object-color: the colour of every object, replacing the scene's.
     std::optional<std::array<float, 4>> objectColor;
+    /// --animation, --animation-time: the clip and start time of every model object,
+    /// replacing the scene's.
+    std::optional<ClipChoice> modelClip;
+    std::optional<float> modelClipTime;
     Animation animation;
     std::string device = "auto"; ///< ContextOptions::device
     bool validation = false;     ///< any validation message fails the run

@@ -32,7 +32,12 @@ struct RenderedFrames {
 std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& options, TamInput tam,
                                                          const SceneContent& content);
 
-/// Uploads the scene's textures and meshes to `renderer`; returns the draw items of a frame.
+/// The renderer's description for `content`: room for the joints of all its skinned draws
+/// in every frame.
+RendererDesc rendererDescFor(const SceneContent& content);
+
+/// Uploads the scene's textures and meshes to `renderer`; returns the draw items of frame 0
+/// (skinned items point at SceneDraw::joints).
 std::variant<std::vector<DrawItem>, RenderFailure> uploadScene(Renderer& renderer,
                                                                const SceneContent& content);
 

@@ -1,6 +1,8 @@
 // readObjects: the "objects" array of a scene file.
 #include "scene_json_parts.hpp"
 
+#include <limits>
+
 namespace fs = std::filesystem;
 
 namespace hatch::render_cli {
@@ -139,11 +141,40 @@ Result<void> readTexture(const Json& value, const std::string& path, const fs::p
     return {};
 }
 
+/// "animation" (a clip index or name) and "animation-time", models only.
+Result<void> readClip(const Json& value, const std::string& path, SceneObject& object) {
+    for (const char* key : {"animation", "animation-time"})
+        if (value.contains(key) && object.mesh != MeshKind::Model)
+            return errorAt(childPath(path, key), "only for a model");
+    const std::string clipPath = childPath(path, "animation");
+    const std::string timePath = childPath(path, "animation-time");
+    if (!value.contains("animation")) {
+        if (value.contains("animation-time"))
+            return errorAt(timePath, "only with \"animation\"");
+        return {};
+    }
+    const Json& clip = value["animation"];
+    if (clip.is_string() && !clip.get<std::string>().empty())
+        object.animation = ClipChoice{clip.get<std::string>(), clipPath};
+    else if (clip.is_number_unsigned() &&
+             clip.get<uint64_t>() <= std::numeric_limits<uint32_t>::max())
+        object.animation = ClipChoice{static_cast<uint32_t>(clip.get<uint64_t>()), clipPath};
+    else
+        return errorAt(clipPath, "expected a clip index (an integer >= 0) or a clip name");
+    if (value.contains("animation-time")) {
+        auto time = numberAt(value["animation-time"], timePath, NumberRange{0.0f, kUnbounded});
+        if (!time)
+            return time.error();
+        object.animationTime = *time;
+    }
+    return {};
+}
+
 Result<SceneObject> readObject(const Json& value, const std::string& path, const fs::path& folder) {
-    if (auto checked =
-            checkObject(value, path,
-                        {"name", "mesh", "model", "segments", "tube-segments", "normalize",
-                         "transform", "color", "texture", "texture-file", "tiling"});
+    if (auto checked = checkObject(value, path,
+                                   {"name", "mesh", "model", "segments", "tube-segments",
+                                    "normalize", "transform", "color", "texture", "texture-file",
+                                    "tiling", "animation", "animation-time"});
         !checked)
         return checked.error();
     SceneObject object;
@@ -156,6 +187,8 @@ Result<SceneObject> readObject(const Json& value, const std::string& path, const
     }
     if (auto shape = readShape(value, path, folder, object); !shape)
         return shape.error();
+    if (auto clip = readClip(value, path, object); !clip)
+        return clip.error();
     if (value.contains("transform")) {
         auto transform = readTransform(value["transform"], childPath(path, "transform"));
         if (!transform)

@@ -2,10 +2,12 @@
 // model the centring and scaling of its bounding box), colours, textures and tiling.
 #include "scene_objects.hpp"
 
+#include "model_clip.hpp"
 #include "scene.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 namespace hatch::render_cli {
@@ -108,17 +110,29 @@ public:
         auto loaded = assets::loadModel(object.modelPath);
         if (!loaded)
             return badInput(object.origin + ": " + loaded.error().message);
+        auto clip = clipOf(object, loaded->skeleton);
+        if (auto* failure = std::get_if<RenderFailure>(&clip))
+            return *failure;
         const Mat4 placed =
             object.normalize ? multiply(model, normalization(loaded->bounds)) : model;
         const size_t firstTexture = content_.textures.size();
         for (assets::Texture& texture : loaded->textures)
             content_.textures.push_back(std::move(texture));
+        // Every part of the model, rigid or skinned, is placed by the same matrix: skinned
+        // parts' palettes lead into the model space of its rigid parts.
+        auto skeleton = std::make_shared<const assets::Skeleton>(std::move(loaded->skeleton));
         for (assets::Part& part : loaded->parts) {
             std::optional<size_t> texture = fileTexture;
             if (object.texture == ObjectTexture::Auto && part.texture)
                 texture = firstTexture + *part.texture;
             SceneDraw draw{std::move(part.mesh), texture, placed, times(color, part.baseColor),
                            tiling};
+            if (!part.joints.empty()) {
+                const float start = options_.modelClipTime.value_or(object.animationTime);
+                draw.pose = DrawPose{skeleton, std::move(part.joints),
+                                     std::get<std::optional<size_t>>(clip), start};
+                draw.joints = posedJoints(*draw.pose, 0.0);
+            }
             if (auto failure = push(std::move(draw), object))
                 return failure;
         }
@@ -128,7 +142,21 @@ public:
     std::variant<SceneContent, RenderFailure> finish() { return std::move(content_); }
 
 private:
+    /// The clip the model object plays: --animation, else its own; none: the rest pose.
+    std::variant<std::optional<size_t>, RenderFailure> clipOf(const SceneObject& object,
+                                                              const assets::Skeleton& skeleton) {
+        const std::optional<ClipChoice>& choice =
+            options_.modelClip ? options_.modelClip : object.animation;
+        if (!choice)
+            return std::optional<size_t>();
+        auto index = resolveClip(*choice, skeleton, object);
+        if (auto* failure = std::get_if<RenderFailure>(&index))
+            return *failure;
+        return std::optional<size_t>(std::get<size_t>(index));
+    }
+
     std::optional<RenderFailure> push(SceneDraw draw, const SceneObject& object) {
+        content_.joints += draw.mesh.jointCount;
         content_.triangles += triangleCount(draw.mesh);
         if (content_.triangles > kMaxSceneTriangles)
             return badInput(object.origin + ": the scene has more than " +

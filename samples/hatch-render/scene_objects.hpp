@@ -2,6 +2,7 @@
 // (procedural meshes made, model and texture files loaded) before any device work.
 #pragma once
 
+#include "draw_pose.hpp"
 #include "render_failure.hpp"
 #include "render_options.hpp"
 
@@ -22,16 +23,24 @@ struct SceneDraw {
     std::array<float, 16> model{}; ///< column-major
     std::array<float, 4> color{};  ///< the object's colour times the part's base colour
     float tiling = 1;              ///< DrawItem::tiling for this mesh
+    /// Skinned meshes: how they are posed each frame (posedJoints), and the palette of
+    /// frame 0 (DrawItem::joints). Empty for rigid meshes.
+    std::optional<DrawPose> pose;
+    std::vector<float> joints;
 };
 
 struct SceneContent {
     std::vector<SceneDraw> draws;
     std::vector<assets::Texture> textures;
     size_t triangles = 0;
+    size_t joints = 0; ///< joint matrices over every skinned draw: a frame's palette size
 };
 
-/// The objects of `options` (at least one). A model or texture file that cannot be loaded
-/// or more than 16M triangles are bad input, named by the object's origin.
+/// The objects of `options` (at least one). A model or texture file that cannot be loaded,
+/// more than 16M triangles, or an animation clip the model does not have (resolveClip) are
+/// bad input, named by the object's origin. A model object's skinned parts play its clip
+/// (SceneObject::animation, or options.modelClip) from its start time (animationTime, or
+/// options.modelClipTime); without one they stand in the rest pose.
 std::variant<SceneContent, RenderFailure> buildScene(const RenderOptions& options);
 
 } // namespace hatch::render_cli

@@ -60,7 +60,8 @@ layout(push_constant) uniform Draw {
     mat4 model;
     vec4 objectColor;
     vec4 normalMatrix[3]; // columns of the inverse transpose of the model's upper 3×3;
-                          // normalMatrix[0].w: the item's TAM tiling
+                          // normalMatrix[0].w: the item's TAM tiling; normalMatrix[1].w: the
+                          // first joint of a skinned item's palette (skinning.glsl)
 } draw;
 
 vec3 worldNormal(vec3 n) {

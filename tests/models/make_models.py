@@ -7,6 +7,13 @@ this script are written by hand). Run it from anywhere; it writes next to itself
   quad_embedded.gltf  the same with the image as a data URI too
   quad.glb            the same as binary glTF, the image in a buffer view
   hierarchy.gltf      the quad under nested and mirroring node transforms, no texture, no UVs
+  bend.gltf           a skinned bar along +X (two joints, weights blending across the middle)
+                      with a 1 s clip "bend" turning the child joint 0..90 degrees about +Z
+                      (also drawn by tests/render_scene_test.cpp)
+  bend_unweighted.gltf
+                      the same with one vertex, (0.25, 0.25, 0), of no weight
+  bend_zero_rotation.gltf
+                      the same with a rotation key (0, 0, 0, 0), which is no rotation
 """
 import base64, json, os, struct, zlib
 
@@ -125,6 +132,86 @@ def main():
         {"name": "childB", "translation": [0, 0, 1], "rotation": [0, s, 0, s], "mesh": 0},
         {"name": "mirrored", "translation": [0, 5, 0], "scale": [-1, 1, 1], "mesh": 0}]
     write_json("hierarchy.gltf", doc)
+
+    write_json("bend.gltf", bend_document())
+    write_json("bend_unweighted.gltf", bend_document(unweighted=True))
+    write_json("bend_zero_rotation.gltf", bend_document(zero_rotation=True))
+
+
+# bend.gltf: a strip in the XY plane facing +Z, from x = 0 to x = 2, y = -0.25..0.25, in
+# BEND_SEGMENTS segments. Joint 0 ("root") sits at the origin, joint 1 ("child") at x = 1;
+# the child's weight rises linearly from 0 at x = 0.5 to 1 at x = 1.5.
+BEND_SEGMENTS = 8
+
+
+def bend_document(unweighted=False, zero_rotation=False):
+    columns = BEND_SEGMENTS + 1
+    positions, uvs, joints, weights = [], [], [], []
+    for i in range(columns):
+        x = 2.0 * i / BEND_SEGMENTS
+        child = min(1.0, max(0.0, x - 0.5))
+        for y in (-0.25, 0.25):
+            positions.append((x, y, 0))
+            uvs.append((x / 2, 0.5 - y))
+            joints.append((0, 1, 0, 0))
+            weights.append((1 - child, child, 0, 0))
+    if unweighted:
+        weights[3] = (0, 0, 0, 0)
+    indices = []
+    for i in range(BEND_SEGMENTS):
+        a, b, c, d = 2 * i, 2 * i + 2, 2 * i + 3, 2 * i + 1
+        indices += [a, b, c, a, c, d]
+    count = len(positions)
+    s = 0.5 ** 0.5
+    inverse_binds = [(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1),   # root at the origin
+                     (1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1)]  # child at x = 1
+    parts = [  # (data, accessor) in buffer order; every part is a multiple of 4 bytes
+        (b"".join(struct.pack("<3f", *p) for p in positions),
+         {"componentType": 5126, "count": count, "type": "VEC3", "min": [0, -0.25, 0],
+          "max": [2, 0.25, 0]}),
+        (b"".join(struct.pack("<3f", 0, 0, 1) for _ in positions),
+         {"componentType": 5126, "count": count, "type": "VEC3"}),
+        (b"".join(struct.pack("<2f", *t) for t in uvs),
+         {"componentType": 5126, "count": count, "type": "VEC2"}),
+        (b"".join(struct.pack("<4B", *j) for j in joints),
+         {"componentType": 5121, "count": count, "type": "VEC4"}),
+        (b"".join(struct.pack("<4f", *w) for w in weights),
+         {"componentType": 5126, "count": count, "type": "VEC4"}),
+        (struct.pack("<%dH" % len(indices), *indices) + b"\0" * (len(indices) % 2 * 2),
+         {"componentType": 5123, "count": len(indices), "type": "SCALAR"}),
+        (b"".join(struct.pack("<16f", *m) for m in inverse_binds),
+         {"componentType": 5126, "count": 2, "type": "MAT4"}),
+        (struct.pack("<2f", 0, 1),
+         {"componentType": 5126, "count": 2, "type": "SCALAR", "min": [0], "max": [1]}),
+        (struct.pack("<8f", 0, 0, 0, 0 if zero_rotation else 1, 0, 0, s, s),
+         {"componentType": 5126, "count": 2, "type": "VEC4"}),
+    ]
+    blob, views, accessors = b"", [], []
+    for data, accessor in parts:
+        views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data)})
+        accessor["bufferView"] = len(views) - 1
+        accessors.append(accessor)
+        blob += data
+    doc = {"asset": {"version": "2.0"},
+           "scene": 0, "scenes": [{"nodes": [0, 1]}],
+           "nodes": [{"name": "bar", "mesh": 0, "skin": 0},
+                     {"name": "root", "children": [2]},
+                     {"name": "child", "translation": [1, 0, 0]}],
+           "meshes": [{"name": "bar", "primitives": [{
+               "attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2, "JOINTS_0": 3,
+                              "WEIGHTS_0": 4},
+               "indices": 5, "material": 0}]}],
+           "skins": [{"inverseBindMatrices": 6, "joints": [1, 2], "skeleton": 1}],
+           "animations": [{"name": "bend",
+                           "samplers": [{"input": 7, "output": 8, "interpolation": "LINEAR"}],
+                           "channels": [{"sampler": 0,
+                                         "target": {"node": 2, "path": "rotation"}}]}],
+           "materials": [{"name": "grey",
+                          "pbrMetallicRoughness": {"baseColorFactor": [0.9, 0.9, 0.9, 1.0]}}],
+           "buffers": [{"byteLength": len(blob),
+                        "uri": data_uri("application/octet-stream", blob)}],
+           "bufferViews": views, "accessors": accessors}
+    return doc
 
 
 main()

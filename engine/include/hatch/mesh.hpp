@@ -31,6 +31,20 @@ struct Vertex {
 static_assert(sizeof(Vertex) == 48, "Vertex must stay 48 bytes (it is the GPU layout)");
 static_assert(std::is_standard_layout_v<Vertex>, "Vertex must be standard layout");
 
+/// The skinning influences of one vertex (linear blend skinning): up to four joints of the
+/// mesh's skeleton and their weights. 24 bytes, tightly packed (the GPU layout: joints at
+/// offset 0 as four uint16, weights at 8). Weights are not negative and sum to 1; unused
+/// slots have weight 0 (their joint index must still be in range).
+struct VertexSkin {
+    uint16_t joints[4] = {0, 0, 0, 0};
+    float weights[4] = {1, 0, 0, 0};
+};
+static_assert(sizeof(VertexSkin) == 24, "VertexSkin must stay 24 bytes (it is the GPU layout)");
+static_assert(std::is_standard_layout_v<VertexSkin>, "VertexSkin must be standard layout");
+
+/// The most joints one skinned mesh may have.
+inline constexpr uint32_t kMaxJointsPerMesh = 1024;
+
 /// An indexed triangle list.
 struct MeshData {
     std::vector<Vertex> vertices;
@@ -39,6 +53,14 @@ struct MeshData {
     /// False when the uv attribute carries no parameterisation; the renderer then falls back
     /// to object-space triplanar mapping and computeTangents() picks arbitrary tangents.
     bool hasUvs = true;
+    /// Empty for a rigid mesh. For a skinned mesh, one entry per vertex, and the vertices are
+    /// the bind pose: each draw then passes a palette of `jointCount` joint matrices
+    /// (DrawItem::joints). Strokes stay on the surface as it deforms: UVs move with it, and
+    /// triplanar mapping projects the bind pose.
+    std::vector<VertexSkin> skin;
+    /// Joints of the skeleton (1 … kMaxJointsPerMesh) when skinned; every joint index is
+    /// below it. 0 for a rigid mesh.
+    uint32_t jointCount = 0;
 };
 
 /// A UV sphere of the given radius.
@@ -110,7 +132,10 @@ size_t triangleCount(const MeshData& mesh);
 /// Checks the mesh; returns an empty string when it is valid, otherwise a one-line
 /// description of the first problem found: no vertices or no indices, an index count that is
 /// not a multiple of 3, an index out of range, a non-finite position, normal or (when
-/// hasUvs) uv, or a normal whose length differs from 1 by more than 1e-3.
+/// hasUvs) uv, or a normal whose length differs from 1 by more than 1e-3; for skinning, a
+/// skin array whose size is neither 0 nor the vertex count, a jointCount of 0 or above
+/// kMaxJointsPerMesh with skin (or not 0 without), a joint index not below jointCount, or
+/// weights that are negative, not finite or do not sum to 1 within 1e-3.
 std::string validateMesh(const MeshData& mesh);
 
 } // namespace hatch

@@ -20,9 +20,10 @@
 //    use of the attachments.
 //  - The renderer samples only its own images (TAM, surface textures), which are ready
 //    once setTam() / uploadTexture() return.
-//  - Per-frame data goes to uniform slot `frameIndex % framesInFlight`. The caller must not
-//    reuse a slot while the GPU may still be reading it: wait for the fence of the frame that
-//    last used it, as engines do for their own per-frame buffers.
+//  - Per-frame data (uniforms, and the joint palettes of skinned items) goes to slot
+//    `frameIndex % framesInFlight`. The caller must not reuse a slot while the GPU may still
+//    be reading it: wait for the fence of the frame that last used it, as engines do for
+//    their own per-frame buffers.
 //  - uploadMesh(), uploadTexture() and setTam() copy through a staging buffer and submit to
 //    the queue given in DeviceHandles, then wait. Call them outside frame recording; they
 //    must not run concurrently with other submissions to that queue. setTam() replaces
@@ -50,6 +51,9 @@ struct RendererDesc {
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_UNORM;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t framesInFlight = 2;
+    /// Joint matrices one frame may pass over all its skinned draw items (each frame slot
+    /// holds this many, 64 bytes each).
+    uint32_t maxJointsPerFrame = 4096;
 };
 
 /// A Tonal Art Map ready to sample: R8 intensities (255 = white paper), `layers` tones from
@@ -179,6 +183,12 @@ struct DrawItem {
     /// TAM repetitions per UV unit (per object-space unit with triplanar mapping) for this
     /// item; 0 uses Shading::tiling.
     float tiling = 0.0f;
+    /// Skinned meshes only: the joint palette, the mesh's jointCount column-major 4×4
+    /// matrices (16 floats each). Joint j's matrix takes a bind-pose vertex into the mesh's
+    /// object space for this frame (the joint's current transform times its inverse bind
+    /// matrix); the model matrix applies after. Normals use the same matrices, so joints
+    /// should be rigid or uniformly scaled. The span is read during draw() only.
+    std::span<const float> joints;
 };
 
 class Renderer {

@@ -1,11 +1,15 @@
-// loadModel: import, flatten the nodes, convert each mesh instance, attach its material's
-// colour and texture, and check the result.
+// loadModel: import, walk the nodes, convert each mesh instance (flattened, or skinned in
+// its bind pose), attach its material's colour and texture, read the animation clips, and
+// check the result.
 #include "hatch/assets/model.hpp"
 
+#include "animation_read.hpp"
 #include "material_read.hpp"
 #include "mesh_convert.hpp"
 #include "node_walk.hpp"
+#include "pose_math.hpp"
 #include "scene_import.hpp"
+#include "skin_convert.hpp"
 #include "texture_set.hpp"
 
 #include <algorithm>
@@ -34,32 +38,68 @@ Result<void> checkTotals(const aiScene& scene, const std::vector<MeshInstance>& 
     return {};
 }
 
-Bounds boundsOf(const std::vector<Part>& parts) {
+/// Rigid parts' positions as they are, skinned parts' in the rest pose.
+Bounds boundsOf(const Model& model) {
     constexpr float kHuge = std::numeric_limits<float>::max();
     Bounds bounds{{kHuge, kHuge, kHuge}, {-kHuge, -kHuge, -kHuge}};
-    for (const Part& part : parts)
-        for (const Vertex& v : part.mesh.vertices)
+    const std::vector<std::vector<float>> palettes = posePalettes(model, std::nullopt, 0);
+    for (size_t p = 0; p < model.parts.size(); ++p) {
+        const MeshData& mesh = model.parts[p].mesh;
+        for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+            const Vertex& v = mesh.vertices[i];
+            const std::array<float, 3> position =
+                mesh.skin.empty()
+                    ? std::array<float, 3>{v.position[0], v.position[1], v.position[2]}
+                    : skinnedPosition(v, mesh.skin[i], palettes[p]);
             for (size_t c = 0; c < 3; ++c) {
-                bounds.min[c] = std::min(bounds.min[c], v.position[c]);
-                bounds.max[c] = std::max(bounds.max[c], v.position[c]);
+                bounds.min[c] = std::min(bounds.min[c], position[c]);
+                bounds.max[c] = std::max(bounds.max[c], position[c]);
             }
+        }
+    }
     return bounds;
 }
 
+/// The instance's mesh: flattened into model space, or for a mesh with bones in its bind
+/// pose with its skin and joints.
+Result<Part> convertPart(const aiMesh& source, const MeshInstance& instance,
+                         const std::vector<Node>& nodes, const NodeNames& names) {
+    Part part;
+    part.name = instance.name;
+    part.node = instance.node;
+    if (source.mNumBones == 0) {
+        part.mesh = convertMesh(source, instance.world);
+        return part;
+    }
+    part.mesh = convertMesh(source, aiMatrix4x4());
+    auto skin = convertSkin(source, nodes, names, instance.node);
+    if (!skin)
+        return skin.error();
+    part.mesh.skin = std::move(skin->skin);
+    part.mesh.jointCount = static_cast<uint32_t>(skin->joints.size());
+    part.joints = std::move(skin->joints);
+    return part;
+}
+
 Result<Model> buildModel(const fs::path& path, const aiScene& scene, const LoadLimits& limits) {
-    auto instances = meshInstances(scene);
-    if (!instances)
-        return modelError(path, instances.error().message);
-    if (auto totals = checkTotals(scene, *instances, limits); !totals)
+    auto walk = walkNodes(scene);
+    if (!walk)
+        return modelError(path, walk.error().message);
+    if (auto totals = checkTotals(scene, walk->instances, limits); !totals)
         return modelError(path, totals.error().message);
+    const NodeNames names = nodeNames(walk->nodes);
 
     Model model;
     TextureSet textures(scene, path, limits);
-    for (const MeshInstance& instance : *instances) {
+    for (const MeshInstance& instance : walk->instances) {
         const aiMesh& source = *scene.mMeshes[instance.mesh];
-        Part part;
-        part.name = instance.name;
-        part.mesh = convertMesh(source, instance.world);
+        auto converted = convertPart(source, instance, walk->nodes, names);
+        if (!converted)
+            return modelError(path, std::string("mesh '")
+                                        .append(instance.name)
+                                        .append("': ")
+                                        .append(converted.error().message));
+        Part part = std::move(*converted);
         if (part.mesh.indices.empty())
             continue; // points or lines only
         if (const std::string problem = validateMesh(part.mesh); !problem.empty())
@@ -79,8 +119,13 @@ Result<Model> buildModel(const fs::path& path, const aiScene& scene, const LoadL
     }
     if (model.parts.empty())
         return modelError(path, "the model has no triangles");
+    auto animations = readAnimations(scene, walk->nodes, names);
+    if (!animations)
+        return modelError(path, animations.error().message);
     model.textures = textures.take();
-    model.bounds = boundsOf(model.parts);
+    model.skeleton.nodes = std::move(walk->nodes);
+    model.skeleton.animations = std::move(*animations);
+    model.bounds = boundsOf(model);
     return model;
 }
 

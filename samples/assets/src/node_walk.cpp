@@ -1,5 +1,9 @@
-// meshInstances: an explicit stack, so a deep (or malicious) hierarchy cannot overflow ours.
+// walkNodes: an explicit stack, so a deep (or malicious) hierarchy cannot overflow ours.
 #include "node_walk.hpp"
+
+#include "ai_matrix.hpp"
+
+#include <optional>
 
 namespace hatch::assets {
 
@@ -13,25 +17,27 @@ struct Pending {
     const aiNode* node;
     aiMatrix4x4 parentWorld;
     size_t depth;
+    std::optional<uint32_t> parent; ///< index into NodeWalk::nodes
 };
 
 } // namespace
 
-Result<std::vector<MeshInstance>> meshInstances(const aiScene& scene) {
-    std::vector<MeshInstance> instances;
+Result<NodeWalk> walkNodes(const aiScene& scene) {
+    NodeWalk walk;
     if (!scene.mRootNode)
-        return instances;
-    std::vector<Pending> stack = {{scene.mRootNode, aiMatrix4x4(), 0}};
-    size_t visits = 0;
+        return walk;
+    std::vector<Pending> stack = {{scene.mRootNode, aiMatrix4x4(), 0, std::nullopt}};
     while (!stack.empty()) {
         const Pending pending = stack.back();
         stack.pop_back();
-        if (++visits > kMaxVisits)
+        if (walk.nodes.size() >= kMaxVisits)
             return makeError("the node hierarchy has more than " + std::to_string(kMaxVisits) +
                              " node instances");
         if (pending.depth > kMaxDepth)
             return makeError("the node hierarchy is deeper than " + std::to_string(kMaxDepth));
         const aiNode& node = *pending.node;
+        const auto index = static_cast<uint32_t>(walk.nodes.size());
+        walk.nodes.push_back({node.mName.C_Str(), pending.parent, toMatrix4(node.mTransformation)});
         const aiMatrix4x4 world = pending.parentWorld * node.mTransformation;
         for (unsigned i = 0; i < node.mNumMeshes; ++i) {
             const unsigned mesh = node.mMeshes[i];
@@ -42,14 +48,21 @@ Result<std::vector<MeshInstance>> meshInstances(const aiScene& scene) {
             std::string name = node.mName.C_Str();
             if (name.empty())
                 name = scene.mMeshes[mesh]->mName.C_Str();
-            instances.push_back({mesh, world, std::move(name)});
+            walk.instances.push_back({mesh, index, world, std::move(name)});
         }
         // Pushed in reverse so that children come out in file order.
         for (unsigned i = node.mNumChildren; i-- > 0;)
             if (node.mChildren[i])
-                stack.push_back({node.mChildren[i], world, pending.depth + 1});
+                stack.push_back({node.mChildren[i], world, pending.depth + 1, index});
     }
-    return instances;
+    return walk;
+}
+
+NodeNames nodeNames(const std::vector<Node>& nodes) {
+    NodeNames names;
+    for (size_t i = 0; i < nodes.size(); ++i)
+        names.emplace(nodes[i].name, static_cast<uint32_t>(i)); // keeps the first
+    return names;
 }
 
 } // namespace hatch::assets

@@ -1,7 +1,9 @@
 // Model files as renderable parts: loadModel reads a glTF 2.0 (.gltf with external or
 // data-URI buffers, .glb), OBJ (+MTL), Collada (.dae), DirectX (.x) or any other format
 // assimp knows, flattens its node hierarchy into world-space triangle meshes and decodes the
-// base-colour textures the parts use.
+// base-colour textures the parts use. Skinned meshes (meshes with bones) are not flattened:
+// they keep their bind pose and their joints, and the model keeps its node hierarchy and
+// animation clips (hatch/assets/skeleton.hpp) so that posePalettes can pose them at any time.
 //
 // This lives outside the library proper (hatch::hatch knows nothing of assimp or image
 // files): it is the sample programs' and tests' model loader.
@@ -11,6 +13,7 @@
 // texture image, as Vulkan samples it; a texture's first row is its top row.
 #pragma once
 
+#include "hatch/assets/skeleton.hpp"
 #include "hatch/mesh.hpp"
 #include "hatch/result.hpp"
 
@@ -31,12 +34,27 @@ struct Texture {
     std::string source;        ///< the file it came from, or "embedded #N" / "MODEL (embedded)"
 };
 
-/// One mesh instance of the model, in model space (its node transforms applied).
+/// One mesh instance of the model.
+///
+/// A rigid part (no joints) is in model space: its node transforms are applied to its
+/// positions and normals.
+///
+/// A skinned part (an assimp mesh with bones) keeps its vertices as the file has them, in
+/// mesh space and the bind pose, and its joints are the mesh's bones in aiMesh::mBones order
+/// (each bone is the first node of its name, depth first). mesh.skin holds each vertex's four
+/// largest influences, normalised to sum to 1 (smaller ones are dropped); mesh.jointCount is
+/// joints.size(). A vertex that no bone influences follows one joint with full weight: the
+/// joint whose node is the nearest ancestor of the part's node (or the node itself), else
+/// the joint nearest the root of the hierarchy (fewest ancestors; the lowest index among
+/// those), which is the skeleton's root joint in a usual rig. Its palette (posePalettes,
+/// jointPalette) maps the bind pose into model space.
 struct Part {
     std::string name;                           ///< the node's name, or the mesh's
     MeshData mesh;                              ///< valid: validateMesh(mesh) is empty
     std::array<float, 4> baseColor{1, 1, 1, 1}; ///< linear RGBA: baseColorFactor / diffuse
     std::optional<uint32_t> texture;            ///< index into Model::textures
+    uint32_t node = 0;                          ///< the node instancing it, in Skeleton::nodes
+    std::vector<Joint> joints;                  ///< empty for a rigid part
 };
 
 /// An axis-aligned box.
@@ -52,7 +70,10 @@ struct Bounds {
 struct Model {
     std::vector<Part> parts; ///< at least one
     std::vector<Texture> textures;
-    Bounds bounds; ///< of every part's positions
+    /// Of every part's positions in model space; skinned parts in the rest pose (the
+    /// palette posePalettes gives without an animation).
+    Bounds bounds;
+    Skeleton skeleton; ///< every node of the file, and its animation clips
 };
 
 /// Limits on what a file may ask for; files beyond them are refused, not loaded partly.
@@ -67,9 +88,22 @@ struct LoadLimits {
 /// Loads the model at `path`. Every failure is an Error whose message starts with the path:
 /// a missing or unreadable file, bytes no importer understands, a truncated or malformed
 /// file, a model without triangles, a texture that is missing or cannot be decoded (the
-/// message names the texture), or sizes beyond `limits`. Never throws, never aborts, prints
-/// nothing.
+/// message names the texture), or sizes beyond `limits`; for skinning and animation, a mesh
+/// with more than kMaxJointsPerMesh bones, a bone without a node of its name, a weight that
+/// is negative or not finite or on a vertex out of range, an offset matrix, key or duration
+/// that is not finite, or a rotation key of no length. Animation channels of nodes that do
+/// not exist are dropped. Never throws, never aborts, prints nothing.
 Result<Model> loadModel(const std::filesystem::path& path, const LoadLimits& limits = {});
+
+/// The joint palette of every part (DrawItem::joints; empty for a rigid part) at `seconds`
+/// into clip `animation` of model.skeleton.animations, or in the rest pose without one; see
+/// nodeLocals for the sampling. Joint j of part p: global(node, t) × offset, which maps the
+/// part's bind-pose vertices into model space, like its rigid parts (skeleton.hpp). Where
+/// the file's rest pose is its bind pose (as in most files), the rest palette puts every
+/// vertex where the bind pose has it in model space: for glTF, where it is. Draw every part
+/// with the same DrawItem::model.
+std::vector<std::vector<float>> posePalettes(const Model& model, std::optional<size_t> animation,
+                                             double seconds);
 
 /// Loads an image file (PNG, JPEG, TGA, ... anything OpenImageIO reads) as a texture, within
 /// the texture limits of `limits`. Errors name the file.
