@@ -127,4 +127,14 @@ TEST(LightPacking, LightsAreSortedByTypeAndPackedForTheirTypesCode) {
     EXPECT_NEAR(0.9f * third.falloff[2] + third.falloff[3], 1.0f, 1e-5f);
 }
 
+TEST(LightPacking, AnUnknownLightTypeIsAnError) {
+    Light odd;
+    odd.type = static_cast<LightType>(7);
+    FrameParams frame;
+    frame.lights = std::span(&odd, 1);
+    auto packed = packFrame(frame, 8, {64, 64});
+    ASSERT_FALSE(packed.ok());
+    EXPECT_NE(packed.error().message.find("unknown type"), std::string::npos);
+}
+
 } // namespace

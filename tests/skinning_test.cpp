@@ -268,6 +268,18 @@ TEST_F(SkinningTest, BadPalettesAreErrorsNotCrashes) {
     RendererDesc huge;
     huge.maxJointsPerFrame = 1u << 21;
     EXPECT_FALSE(Renderer::create(context().handles(), huge).ok());
+
+    // A mesh with more joints than a frame may use could never be drawn: refused at upload.
+    for (uint32_t limit : {0u, 1u}) {
+        RendererDesc tight;
+        tight.maxJointsPerFrame = limit;
+        auto limited = Renderer::create(context().handles(), tight);
+        ASSERT_TRUE(limited.ok()) << limited.error().message;
+        auto refused = limited->uploadMesh(skinnedSphere());
+        ASSERT_FALSE(refused.ok()) << "limit " << limit;
+        EXPECT_NE(refused.error().message.find("maxJointsPerFrame"), std::string::npos);
+        EXPECT_TRUE(limited->uploadMesh(makeSphere(8, 4)).ok()) << "rigid meshes still upload";
+    }
 }
 
 class SkinningSyncTest : public VulkanTest {};

@@ -14,9 +14,10 @@ Result<JointPalettes> JointPalettes::create(const vk::MemoryContext& memory,
                                             VkDeviceSize alignment) {
     JointPalettes p;
     // A slot holds at least one matrix, so the buffer and its ranges are never empty.
-    p.capacity_ = std::max(maxJointsPerFrame, 1u);
+    p.capacity_ = maxJointsPerFrame;
+    p.slotJoints_ = std::max(maxJointsPerFrame, 1u);
     const VkDeviceSize align = std::max<VkDeviceSize>(alignment, 16);
-    p.slotStride_ = (p.capacity_ * kMatrixBytes + align - 1) / align * align;
+    p.slotStride_ = (p.slotJoints_ * kMatrixBytes + align - 1) / align * align;
     auto buffer = vk::Buffer::create(memory, p.slotStride_ * framesInFlight,
                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload);
     if (!buffer)
@@ -26,7 +27,7 @@ Result<JointPalettes> JointPalettes::create(const vk::MemoryContext& memory,
 }
 
 VkDescriptorBufferInfo JointPalettes::slotRange(uint32_t slot) const {
-    return {buffer_.get(), slotStride_ * slot, capacity_ * kMatrixBytes};
+    return {buffer_.get(), slotStride_ * slot, slotJoints_ * kMatrixBytes};
 }
 
 void JointPalettes::write(uint32_t slot, uint32_t first, std::span<const float> joints) const {

@@ -19,7 +19,8 @@ public:
     /// The range frame slot `slot` binds.
     VkDescriptorBufferInfo slotRange(uint32_t slot) const;
 
-    /// Joint matrices one frame slot holds.
+    /// Joint matrices one frame may use (RendererDesc::maxJointsPerFrame; the slots hold at
+    /// least one, so the buffer is never empty).
     uint32_t capacity() const { return capacity_; }
 
     /// Copies `joints` (16 floats per matrix) to slot `slot` at joint `first`; the caller
@@ -31,7 +32,8 @@ public:
 private:
     vk::Buffer buffer_;
     VkDeviceSize slotStride_ = 0;
-    uint32_t capacity_ = 0; ///< joints per slot
+    uint32_t capacity_ = 0;   ///< joints a frame may use
+    uint32_t slotJoints_ = 0; ///< joints a slot holds: max(capacity_, 1)
 };
 
 } // namespace hatch::detail

@@ -51,6 +51,8 @@ Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, Vk
     if (!(s.specularIndex > 0) || !std::isfinite(s.tiling) || !std::isfinite(s.lodBias))
         return makeError("shading parameters must be finite and the specular index positive");
     for (const Light& l : frame.lights) {
+        if (!knownLightType(l))
+            return makeError("a light has an unknown type " + std::to_string(uint32_t(l.type)));
         const float* d = l.direction;
         const float lengthSquared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
         if (l.type != LightType::Point && !(lengthSquared > 1e-12f && std::isfinite(lengthSquared)))

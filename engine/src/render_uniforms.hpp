@@ -41,6 +41,12 @@ struct DrawPush {
 };
 static_assert(sizeof(DrawPush) == 128, "128 bytes: the guaranteed push-constant size");
 
+/// Whether `light.type` is one of the LightType values.
+inline bool knownLightType(const Light& light) {
+    return light.type == LightType::Directional || light.type == LightType::Point ||
+           light.type == LightType::Spot;
+}
+
 /// Packs `frame` for a TAM of `toneCount` tones and a target of `extent`. Lights beyond
 /// kMaxLights are an error.
 Result<FrameUniforms> packFrame(const FrameParams& frame, uint32_t toneCount, VkExtent2D extent);

@@ -302,6 +302,10 @@ Result<MeshId> Renderer::uploadMesh(const MeshData& mesh) {
     if (std::string problem = validateMesh(mesh); !problem.empty())
         return makeError("mesh: " + problem);
     Impl& m = *impl_;
+    if (mesh.jointCount > m.joints.capacity())
+        return makeError("mesh: " + std::to_string(mesh.jointCount) +
+                         " joints, more than RendererDesc::maxJointsPerFrame (" +
+                         std::to_string(m.joints.capacity()) + ") lets a frame draw");
     GpuMesh gpu;
     const auto vertexBytes =
         std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(mesh.vertices.data()),
@@ -429,6 +433,8 @@ Result<void> Renderer::prepare(const Shading& shading, std::span<const Light> li
     if (lights.size() > kMaxLights)
         return makeError("prepare: " + std::to_string(lights.size()) + " lights given; at most " +
                          std::to_string(kMaxLights) + " are supported");
+    if (!std::all_of(lights.begin(), lights.end(), knownLightType))
+        return makeError("prepare: a light has an unknown type");
     // Skinned variants only once a skinned mesh exists.
     const bool skinnedToo = m.anySkinnedMesh();
     for (bool skinned : {false, true}) {

@@ -128,7 +128,7 @@ public:
             SceneDraw draw{std::move(part.mesh), texture, placed, times(color, part.baseColor),
                            tiling};
             if (!part.joints.empty()) {
-                const float start = options_.modelClipTime.value_or(object.animationTime);
+                const double start = options_.modelClipTime.value_or(object.animationTime);
                 draw.pose = DrawPose{skeleton, std::move(part.joints),
                                      std::get<std::optional<size_t>>(clip), start};
                 draw.joints = posedJoints(*draw.pose, 0.0);

@@ -23,7 +23,8 @@
 //  - Per-frame data (uniforms, and the joint palettes of skinned items) goes to slot
 //    `frameIndex % framesInFlight`. The caller must not reuse a slot while the GPU may still
 //    be reading it: wait for the fence of the frame that last used it, as engines do for
-//    their own per-frame buffers.
+//    their own per-frame buffers. So call draw() once per frameIndex: a second draw() with
+//    the same slot before the first has executed overwrites its uniforms and palettes.
 //  - uploadMesh(), uploadTexture() and setTam() copy through a staging buffer and submit to
 //    the queue given in DeviceHandles, then wait. Call them outside frame recording; they
 //    must not run concurrently with other submissions to that queue. setTam() replaces
@@ -31,7 +32,7 @@
 //    their fences) before calling it again.
 //
 // Threads: a Renderer is not internally synchronised. Call its functions from one thread at
-// a time (draw() may compile pipeline variants and update its uniform slot).
+// a time (draw() may compile pipeline variants and writes its frame slot).
 #pragma once
 
 #include "hatch/device.hpp"
@@ -52,7 +53,8 @@ struct RendererDesc {
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     uint32_t framesInFlight = 2;
     /// Joint matrices one frame may pass over all its skinned draw items (each frame slot
-    /// holds this many, 64 bytes each).
+    /// holds this many, 64 bytes each); 0 allows no skinned meshes. create() refuses more
+    /// than 2^20.
     uint32_t maxJointsPerFrame = 4096;
 };
 
@@ -187,7 +189,9 @@ struct DrawItem {
     /// matrices (16 floats each). Joint j's matrix takes a bind-pose vertex into the mesh's
     /// object space for this frame (the joint's current transform times its inverse bind
     /// matrix); the model matrix applies after. Normals use the same matrices, so joints
-    /// should be rigid or uniformly scaled. The span is read during draw() only.
+    /// should be rigid or uniformly scaled. The span is read during draw() only. draw()
+    /// fails on a palette of the wrong size, non-finite matrices, a palette for a rigid mesh,
+    /// or a frame whose palettes together exceed RendererDesc::maxJointsPerFrame.
     std::span<const float> joints;
 };
 
@@ -201,7 +205,8 @@ public:
     Renderer& operator=(Renderer&&) noexcept;
     ~Renderer();
 
-    /// Uploads a mesh (validated: see validateMesh) and returns its id.
+    /// Uploads a mesh (validated: see validateMesh) and returns its id. A skinned mesh with
+    /// more joints than RendererDesc::maxJointsPerFrame is refused (it could never be drawn).
     Result<MeshId> uploadMesh(const MeshData& mesh);
 
     /// Uploads a TAM (replacing the previous one). Also builds the box-filtered mips that
@@ -213,16 +218,17 @@ public:
 
     /// Compiles the pipeline variants that `shading` with `lights` needs for meshes with and
     /// without UVs, so the first draw() with these options does not. Only the number of
-    /// lights of each type matters, not their positions, colours or order. draw() compiles
-    /// missing variants itself.
+    /// lights of each type matters, not their positions, colours or order. The skinned
+    /// variants are compiled too once a skinned mesh has been uploaded, so upload meshes
+    /// first. draw() compiles missing variants itself.
     Result<void> prepare(const Shading& shading, std::span<const Light> lights);
 
     /// Records the items into `cmd` (see the synchronization contract above).
     ///
     /// Each combination of tone evaluation (or plain Phong), mapping, box-filter blending,
-    /// surface texture use, outlines and the number of lights of each type is a pipeline
-    /// variant specialised at compile time (specialization constants), so unused features
-    /// cost nothing and the light loops unroll. A variant is compiled
+    /// surface texture use, outlines, skinning and the number of lights of each type is a
+    /// pipeline variant specialised at compile time (specialization constants), so unused
+    /// features cost nothing and the light loops unroll. A variant is compiled
     /// the first time a draw() needs it, which can take milliseconds to tens of milliseconds;
     /// call prepare() ahead of time to avoid that hitch.
     Result<void> draw(VkCommandBuffer cmd, const RenderTarget& target, const FrameParams& frame,

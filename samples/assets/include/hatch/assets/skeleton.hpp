@@ -15,8 +15,12 @@
 // mesh-space bind-pose vertex into the joint's local space. The palette therefore maps
 // bind-pose vertices straight into model space, the space of the model's rigid parts: draw
 // every part of one model, rigid or skinned, with the same DrawItem::model matrix and they
-// line up. The transform of the node that holds a skinned mesh does not move it (as glTF
-// specifies, and as assimp's offset matrices assume).
+// line up in the rest pose. The transform of the node that holds a skinned mesh does not
+// move it (as glTF specifies, and as assimp's offset matrices assume).
+//
+// Limitation: rigid parts are flattened in the rest pose, so a rigid part under an animated
+// node (a prop in a hand) does not follow the clip, and node animation without skins moves
+// nothing.
 #pragma once
 
 #include <array>
