@@ -1,6 +1,7 @@
 // The hatching renderer: resources on the caller's device, draw() records only.
 #include "hatch/renderer.hpp"
 
+#include "gpu_mesh.hpp"
 #include "hatch/vk/buffer.hpp"
 #include "hatch/vk/image.hpp"
 #include "hatch/vk/layouts.hpp"
@@ -28,15 +29,6 @@ namespace hatch {
 using namespace detail;
 
 namespace {
-
-struct GpuMesh {
-    vk::Buffer vertices;
-    vk::Buffer indices;
-    uint32_t indexCount = 0;
-    bool hasUvs = true;
-    vk::Buffer skin;         ///< VertexSkin per vertex (binding 1) when skinned
-    uint32_t jointCount = 0; ///< 0: rigid
-};
 
 /// The most joints RendererDesc::maxJointsPerFrame may ask for (64 MiB per frame slot, within
 /// every device's guaranteed storage-buffer range).
@@ -306,69 +298,11 @@ Result<MeshId> Renderer::uploadMesh(const MeshData& mesh) {
         return makeError("mesh: " + std::to_string(mesh.jointCount) +
                          " joints, more than RendererDesc::maxJointsPerFrame (" +
                          std::to_string(m.joints.capacity()) + ") lets a frame draw");
-    GpuMesh gpu;
-    const auto vertexBytes =
-        std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(mesh.vertices.data()),
-                                 mesh.vertices.size() * sizeof(Vertex));
-    const auto indexBytes =
-        std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(mesh.indices.data()),
-                                 mesh.indices.size() * sizeof(uint32_t));
-    auto vStage = vk::makeStagingBuffer(m.memory, vertexBytes);
-    auto iStage = vk::makeStagingBuffer(m.memory, indexBytes);
-    auto vertices =
-        vk::Buffer::create(m.memory, vertexBytes.size(),
-                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                           vk::MemoryUse::Device);
-    auto indices = vk::Buffer::create(
-        m.memory, indexBytes.size(),
-        VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Device);
-    for (const Error* e :
-         {vStage ? nullptr : &vStage.error(), iStage ? nullptr : &iStage.error(),
-          vertices ? nullptr : &vertices.error(), indices ? nullptr : &indices.error()})
-        if (e)
-            return *e;
-    const auto skinBytes = std::span<const uint8_t>(
-        reinterpret_cast<const uint8_t*>(mesh.skin.data()), mesh.skin.size() * sizeof(VertexSkin));
-    vk::Buffer skinStage;
-    if (!mesh.skin.empty()) {
-        auto stage = vk::makeStagingBuffer(m.memory, skinBytes);
-        if (!stage)
-            return stage.error();
-        auto skin =
-            vk::Buffer::create(m.memory, skinBytes.size(),
-                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                               vk::MemoryUse::Device);
-        if (!skin)
-            return skin.error();
-        skinStage = std::move(*stage);
-        gpu.skin = std::move(*skin);
-        gpu.jointCount = mesh.jointCount;
-    }
-    auto r = m.submitOnce([&](VkCommandBuffer cmd) {
-        VkBufferCopy v{0, 0, vertexBytes.size()}, i{0, 0, indexBytes.size()};
-        m.fn->vkCmdCopyBuffer(cmd, vStage->get(), vertices->get(), 1, &v);
-        m.fn->vkCmdCopyBuffer(cmd, iStage->get(), indices->get(), 1, &i);
-        if (gpu.jointCount > 0) {
-            VkBufferCopy k{0, 0, skinBytes.size()};
-            m.fn->vkCmdCopyBuffer(cmd, skinStage.get(), gpu.skin.get(), 1, &k);
-        }
-        VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-        barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        barrier.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT;
-        barrier.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
-        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dep.memoryBarrierCount = 1;
-        dep.pMemoryBarriers = &barrier;
-        m.fn->vkCmdPipelineBarrier2(cmd, &dep);
-    });
-    if (!r)
-        return r.error();
-    gpu.vertices = std::move(*vertices);
-    gpu.indices = std::move(*indices);
-    gpu.indexCount = uint32_t(mesh.indices.size());
-    gpu.hasUvs = mesh.hasUvs;
-    m.meshes.push_back(std::move(gpu));
+    auto gpu = uploadGpuMesh(m.memory, *m.fn, mesh,
+                             [&m](const auto& record) { return m.submitOnce(record); });
+    if (!gpu)
+        return gpu.error();
+    m.meshes.push_back(std::move(*gpu));
     return MeshId(m.meshes.size() - 1);
 }
 

@@ -5,6 +5,7 @@
 #include "hatch/renderer.hpp"
 #include "hatch/vk/image.hpp"
 #include "hatch/vk/unique.hpp"
+#include "submit_once.hpp"
 
 #include <functional>
 #include <vector>
@@ -13,8 +14,6 @@ namespace hatch::detail {
 
 class SurfaceTextures {
 public:
-    using SubmitOnce = std::function<Result<void>(const std::function<void(VkCommandBuffer)>&)>;
-
     /// `setLayout` has one combined image sampler at binding 0.
     static Result<SurfaceTextures> create(const vk::MemoryContext& memory,
                                           VkDescriptorSetLayout setLayout,
