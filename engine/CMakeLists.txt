@@ -1,9 +1,16 @@
-file(GLOB HATCH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# One folder per part: vk/ (dispatch table, RAII handles, buffers, images, transfers), mesh/
+# (procedural meshes, normals, skins), resources/ (the renderer's GPU meshes, textures, TAMs and
+# per-frame buffers), render/ (pipelines, variants, uniforms, the Renderer itself).
+file(GLOB_RECURSE HATCH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(hatch STATIC ${HATCH_ENGINE_SOURCES})
 add_library(hatch::hatch ALIAS hatch)
 target_include_directories(hatch PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# hatch::vk (internal/hatch/vk): the Vulkan helpers the libraries share. Not API: not installed,
+# visible only inside this build tree (the baker, the context helper, tests and samples here).
+target_include_directories(hatch PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>)
 # The library never links the Vulkan loader: every entry point comes from the caller's
 # vkGetInstanceProcAddr. VK_NO_PROTOTYPES is private, so a stray direct call fails to compile
 # here while callers keep the loader's prototypes if they want them.

@@ -68,7 +68,8 @@ Result<std::vector<T>> parseList(std::string_view text, Parse parse) {
         const size_t comma = text.find(',');
         auto item = parse(trimmed(text.substr(0, comma)));
         if (!item)
-            return Error{"item " + std::to_string(values.size() + 1) + ": " + item.error().message};
+            return makeError("item " + std::to_string(values.size() + 1) + ": " +
+                             item.error().message);
         values.push_back(*item);
         if (comma == std::string_view::npos)
             return values;

@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
     auto renderer = Renderer::create(h, render_cli::rendererDescFor(sceneContent));
     if (!renderer)
         return fail(renderer.error().message);
-    if (auto r = renderer->setTam(bake::toTamTexture(*input.loaded)); !r)
+    if (auto r = renderer->createTam(bake::toTamTexture(*input.loaded)); !r)
         return fail(r.error().message);
     auto uploaded = render_cli::uploadScene(*renderer, sceneContent);
     if (auto* failure = std::get_if<render_cli::RenderFailure>(&uploaded))
@@ -169,8 +169,9 @@ int main(int argc, char** argv) {
         bool skinned = false;
     };
     const Mode modes[] = {
-        {"plain Phong", true, ToneEvaluation::PerFragment},
-        {"hatch per-vertex", false, ToneEvaluation::PerVertex},
+        {"no hatching", true, ToneEvaluation::PerFragment},
+        {"hatch per-vertex (Praun)", false, ToneEvaluation::PerVertex},
+        {"hatch interpolated lookup", false, ToneEvaluation::InterpolatedLookup},
         {"hatch per-fragment", false, ToneEvaluation::PerFragment},
         {"hatch filtered (ours)", false, ToneEvaluation::Filtered},
         {"filtered + 2 px outline", false, ToneEvaluation::Filtered, TextureMapping::Auto, 2},
@@ -182,27 +183,28 @@ int main(int argc, char** argv) {
          false, true},
     };
     constexpr size_t modeCount = std::size(modes);
-    auto shadingOf = [&](const Mode& mode) {
-        Shading s = scene.shading; // the scene's shading, with the mode's switches
-        s.plainPhong = mode.phong;
-        s.tone = mode.tone;
-        s.mapping = mode.mapping;
-        s.outlineWidth = mode.outlineWidth;
-        s.depthPrepass = mode.depthPrepass;
-        return s;
-    };
+    std::vector<Material> materials(modeCount, scene.shading.material);
+    for (size_t m = 0; m < modeCount; ++m) { // the scene's material, with the mode's switches
+        materials[m].hatching = !modes[m].phong;
+        materials[m].tone = modes[m].tone;
+        materials[m].mapping = modes[m].mapping;
+        materials[m].outlineWidth = modes[m].outlineWidth;
+    }
     // Compile every variant before timing; how long that takes is the hitch a draw() with
     // new options would otherwise have.
     const auto compileStart = std::chrono::steady_clock::now();
-    for (const Mode& mode : modes)
-        if (auto r = renderer->prepare(shadingOf(mode), view.lights); !r)
+    for (size_t m = 0; m < modeCount; ++m)
+        if (auto r =
+                renderer->prepare(std::span(&materials[m], 1), view.lights, modes[m].depthPrepass);
+            !r)
             return fail(r.error().message);
     const double compileMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - compileStart)
             .count();
     std::printf("prepare(): %zu modes compiled in %.0f ms (%.0f ms per mode)\n\n", modeCount,
                 compileMs, compileMs / double(modeCount));
-    std::printf("%-28s %10s %10s %10s %10s\n", "mode", "gpu ms", "gpu min", "wall ms", "vs phong");
+    std::printf("%-28s %10s %10s %10s %10s\n", "mode", "gpu ms", "gpu min", "wall ms",
+                "vs no hatch");
 
     // Modes are interleaved frame by frame, so a change in the machine's load (CPU devices
     // share the host) affects every mode alike.
@@ -211,9 +213,13 @@ int main(int argc, char** argv) {
         for (size_t m = 0; m < modeCount; ++m) {
             FrameParams frame;
             frame.camera = view.camera;
-            frame.shading = shadingOf(modes[m]);
+            frame.materials = std::span(&materials[m], 1);
+            frame.depthPrepass = modes[m].depthPrepass;
+            std::copy(std::begin(scene.shading.ambientColor), std::end(scene.shading.ambientColor),
+                      frame.ambientColor);
+            frame.ambientStrength = scene.shading.ambientStrength;
             frame.lights = view.lights;
-            frame.frameIndex = f;
+            frame.frameIndex = uint64_t(f) * modeCount + m; // one view per frame
             const auto start = std::chrono::steady_clock::now();
             auto pixels = target->render([&](VkCommandBuffer cmd) {
                 fn->vkCmdResetQueryPool(cmd, pool.get(), 0, 2);

@@ -28,12 +28,11 @@ Gradient backgroundGradient() {
     return {{0.14f, 0.30f, 0.66f, 1.0f}, {0.25f, 0.62f, 0.32f, 1.0f}};
 }
 
-hatch::Shading shading(MeshChoice mesh) {
-    hatch::Shading result;
-    result.ambientStrength = 0.08f;
+hatch::Material material(MeshChoice mesh) {
+    hatch::Material result;
     result.tone = hatch::ToneEvaluation::Filtered;
-    // u runs once around the torus; the knot's u already counts tube circumferences.
-    result.tiling = mesh == MeshChoice::Torus ? 4.0f : 1.0f;
+    // u runs twice around the torus; the knot's u already counts tube circumferences.
+    result.tiling = mesh == MeshChoice::Torus ? 2.0f : 1.0f;
     return result;
 }
 
@@ -68,8 +67,11 @@ RunSummary runEngine(const Options& options, ValidationLog& validation) {
     desc.depthFormat = kDepthFormat;
     desc.framesInFlight = kFramesInFlight;
     hatch::Renderer renderer = unwrap(hatch::Renderer::create(handles, desc), "hatch::Renderer");
-    unwrap(renderer.setTam({tam.finestSize, tam.toneCount, tam.mipCount, tam.texels}),
-           "hatch::Renderer::setTam");
+    const hatch::TamId tamId =
+        unwrap(renderer.createTam({tam.finestSize, tam.toneCount, tam.mipCount, tam.texels}),
+               "hatch::Renderer::createTam");
+    hatch::Material hatchMaterial = material(options.mesh);
+    hatchMaterial.tam = tamId;
     const hatch::MeshId mesh = unwrap(renderer.uploadMesh(options.mesh == MeshChoice::Torus
                                                               ? hatch::makeTorus(64, 32)
                                                               : hatch::makeTrefoilKnot(192, 16)),
@@ -90,7 +92,8 @@ RunSummary runEngine(const Options& options, ValidationLog& validation) {
         FrameContent content;
         content.background = backgroundGradient();
         content.hatchFrame.camera = scene.camera;
-        content.hatchFrame.shading = shading(options.mesh);
+        content.hatchFrame.materials = std::span(&hatchMaterial, 1);
+        content.hatchFrame.ambientStrength = 0.08f;
         content.hatchFrame.lights = scene.lights;
         content.hatchFrame.frameIndex = i;
         content.items = std::span(&scene.item, 1);

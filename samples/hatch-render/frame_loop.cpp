@@ -29,8 +29,8 @@ std::variant<Scene, RenderFailure> makeScene(const DeviceHandles& device, const 
     auto renderer = Renderer::create(device, rendererDescFor(content));
     if (!renderer)
         return runtimeError(renderer.error().message);
-    if (auto set = renderer->setTam(bake::toTamTexture(tam)); !set)
-        return runtimeError(set.error().message);
+    if (auto created = renderer->createTam(bake::toTamTexture(tam)); !created)
+        return runtimeError(created.error().message);
     auto items = uploadScene(*renderer, content);
     if (auto* failure = std::get_if<RenderFailure>(&items))
         return *failure;
@@ -105,8 +105,8 @@ std::optional<RenderFailure> drawFrames(const DeviceHandles& device, const Rende
     if (!offscreen)
         return runtimeError(offscreen.error().message);
     // Compile the pipelines before the timed frames (light orbits keep the lights' types).
-    if (auto prepared = scene.renderer.prepare(options.shading, frameView(options, 0).lights);
-        !prepared)
+    const std::span<const Material> materials(&options.shading.material, 1);
+    if (auto prepared = scene.renderer.prepare(materials, frameView(options, 0).lights); !prepared)
         return runtimeError(prepared.error().message);
 
     const RenderTarget target = offscreen->target();
@@ -118,12 +118,15 @@ std::optional<RenderFailure> drawFrames(const DeviceHandles& device, const Rende
         auto pixels = offscreen->render([&](VkCommandBuffer cmd) {
             FrameParams params;
             params.camera = view.camera;
-            params.shading = options.shading;
+            params.materials = materials;
             params.lights = view.lights;
+            std::copy(std::begin(options.shading.ambientColor),
+                      std::end(options.shading.ambientColor), params.ambientColor);
+            params.ambientStrength = options.shading.ambientStrength;
             params.frameIndex = i;
             RenderTarget frameTarget = target;
             for (int c = 0; c < 3; ++c)
-                frameTarget.clearColor[c] = options.shading.hatchBackground[c];
+                frameTarget.clearColor[c] = options.shading.material.hatchBackground[c];
             drawn = scene.renderer.draw(cmd, frameTarget, params, scene.items);
         });
         frames.frameSeconds.push_back(

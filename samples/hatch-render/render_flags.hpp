@@ -34,11 +34,12 @@ const std::vector<FlagSection>& flagSections();
 /// The flag called `name`, or nullptr.
 const RenderFlag* findFlag(std::string_view name);
 
-/// The shading flags that are switches, with the field each enables (a scene file can also
-/// turn them off).
+/// The shading flags that are switches, with the material field each sets (a scene file can
+/// also turn them off): to true, or to false when `inverted` ("phong" clears `hatching`).
 struct ShadingSwitch {
     std::string name;
-    bool Shading::*field;
+    bool Material::*field;
+    bool inverted = false;
 };
 const std::vector<ShadingSwitch>& shadingSwitches();
 

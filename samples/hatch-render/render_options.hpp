@@ -52,7 +52,7 @@ struct SceneObject {
     std::array<float, 4> color = {1, 1, 1, 1}; ///< multiplies a model's own base colours
     ObjectTexture texture = ObjectTexture::Auto;
     std::string texturePath;     ///< ObjectTexture::File
-    std::optional<float> tiling; ///< else Shading::tiling from --tiling, else defaultTiling
+    std::optional<float> tiling; ///< else Material::tiling from --tiling, else defaultTiling
     /// Model: the clip its skinned parts play (frame i at animationTime + i / fps seconds);
     /// none: the rest pose.
     std::optional<ClipChoice> animation;
@@ -75,6 +75,13 @@ struct Animation {
     float lightOrbitDegrees = 0.0f; ///< rotation of every light about +Y over all frames
     std::optional<std::array<float, 2>> zoom; ///< camera distance, first frame to last
     uint32_t framesPerSecond = 10;            ///< of the GIF; model clips advance 1 / fps s a frame
+};
+
+/// The shading of hatch-render: one material for every object, and the frame's ambient light.
+struct ShadingOptions {
+    Material material;
+    float ambientColor[3] = {1, 1, 1};
+    float ambientStrength = 0.0f;
 };
 
 /// The spec of a TAM baked on the fly: small enough to start quickly.
@@ -105,7 +112,7 @@ struct RenderOptions {
     uint32_t height = 480;
     OrbitCamera camera;
     std::vector<Light> lights; ///< at most kMaxLights; empty: defaultLight()
-    Shading shading;
+    ShadingOptions shading;
     bool tilingGiven = false; ///< --tiling: shading.tiling for every object
     /// --object-color: the colour of every object, replacing the scene's.
     std::optional<std::array<float, 4>> objectColor;

@@ -62,7 +62,8 @@ constexpr FlagKey kShadingFlags[] = {
     {"paper", JsonType::Numbers3, "paper"},
     {"tiling", JsonType::Number, "tiling"},
     {"lod-bias", JsonType::Number, "lod-bias"},
-    {"box-level", JsonType::Number, "box-level"},
+    {"box-cell", JsonType::Number, "box-cell"},
+    {"box-switch", JsonType::Text, "box-switch"},
     {"surface", JsonType::Text, "surface"},
     {"mapping", JsonType::Text, "mapping"},
     {"outline-width", JsonType::Number, "outline-width"},
@@ -176,7 +177,7 @@ private:
             auto on = boolAt(shading[shadingSwitch.name], childPath("shading", shadingSwitch.name));
             if (!on)
                 return on.error();
-            options_.shading.*shadingSwitch.field = *on;
+            options_.shading.material.*shadingSwitch.field = shadingSwitch.inverted ? !*on : *on;
         }
         if (auto applied = applyFlags(shading, "shading", kShadingFlags, false); !applied)
             return applied;
@@ -184,7 +185,7 @@ private:
             // The scene's tiling is the default of its objects, which may have their own.
             for (SceneObject& object : options_.objects)
                 if (!object.tiling)
-                    object.tiling = options_.shading.tiling;
+                    object.tiling = options_.shading.material.tiling;
             options_.tilingGiven = options_.objects.empty();
         }
         return {};

@@ -90,7 +90,7 @@ public:
         const std::array<float, 4> color =
             options_.objectColor ? *options_.objectColor : object.color;
         const float tiling = options_.tilingGiven
-                                 ? options_.shading.tiling
+                                 ? options_.shading.material.tiling
                                  : object.tiling.value_or(defaultTiling(object.mesh));
 
         std::optional<size_t> fileTexture;

@@ -1,4 +1,5 @@
-// The hatching vertex shader (hatch.vert, and hatch_skinned.vert with SKINNED defined).
+// The hatching vertex shader (hatch.vert; hatch_skinned.vert defines SKINNED; the
+// hatch_weights*.vert forms define TONE_WEIGHTS for per-vertex tone blend weights).
 #include "render_common.glsl"
 
 layout(location = 0) in vec3 inPosition;
@@ -10,9 +11,13 @@ layout(location = 2) in vec2 inUv;
 layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
-layout(location = 3) out vec4 outVertexLookup; // per-vertex path: lookup value, light colour
+layout(location = 3) out vec4 outVertexLookup; // per-vertex paths: lookup value, light colour
 layout(location = 4) out vec3 outObject;       // triplanar: the bind-pose position …
 layout(location = 5) out vec3 outObjectNormal; // … and normal, so strokes stay on a skin
+#ifdef TONE_WEIGHTS
+#include "tone_weights.glsl"
+layout(location = 6) out vec4 outToneWeights[TONE_WEIGHT_VECS];
+#endif
 
 void main() {
     // `precise` (no contraction or reassociation) keeps it bit-identical to depth.vert's
@@ -26,9 +31,26 @@ void main() {
     outObject = inPosition;
     outObjectNormal = inNormal;
     outVertexLookup = vec4(0.0);
-    if (SHADING_PATH == PATH_PER_VERTEX) {
+    if (SHADING_PATH == PATH_PER_VERTEX || SHADING_PATH == PATH_INTERPOLATED_LOOKUP) {
+        MaterialRecord m = itemMaterial();
         vec3 lightColor;
-        float v = hatchLookup(outWorld, outNormal, draw.objectColor.rgb, lightColor);
+        float v = hatchLookup(m, outWorld, outNormal, draw.objectColor.rgb, lightColor);
         outVertexLookup = vec4(v, lightColor);
+#ifdef TONE_WEIGHTS
+        // The Appendix B blend of this vertex as weights: (1 - w) on the lighter tone (white
+        // for the first interval), w on the darker.
+        float tones = m.sampling.z;
+        float clamped = clamp(toneCoordinate(v, tones), 0.0, tones);
+        float k = max(ceil(clamped), 1.0) - 1.0; // layer of the blend: tones k - 1 and k
+        float w = clamped - k;
+        float weights[TONE_WEIGHT_VECS * 4];
+        for (int j = 0; j < TONE_WEIGHT_VECS * 4; ++j)
+            weights[j] = 0.0;
+        weights[int(k)] = 1.0 - w;
+        weights[int(k) + 1] = w;
+        for (int i = 0; i < TONE_WEIGHT_VECS; ++i)
+            outToneWeights[i] = vec4(weights[4 * i], weights[4 * i + 1], weights[4 * i + 2],
+                                     weights[4 * i + 3]);
+#endif
     }
 }

@@ -5,5 +5,5 @@
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    outColor = vec4(frame.outline.rgb, 1.0);
+    outColor = vec4(itemMaterial().outline.rgb, 1.0);
 }

@@ -17,6 +17,6 @@ void main() {
     vec2 screen = clipNormal.xy * frame.viewport.xy;
     float len = length(screen);
     vec2 direction = len > 1e-8 ? screen / len : vec2(0.0);
-    clip.xy += direction * frame.outline.a * 2.0 / frame.viewport.xy * clip.w;
+    clip.xy += direction * itemMaterial().outline.a * 2.0 / frame.viewport.xy * clip.w;
     gl_Position = clip;
 }

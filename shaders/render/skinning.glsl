@@ -4,7 +4,7 @@
 // the item's palette starts at joint draw.normalMatrix[1].w. Without SKINNED, posed() and
 // posedNormal() return the vertex as it is.
 #ifdef SKINNED
-layout(std430, set = 0, binding = 3) readonly buffer Joints {
+layout(std430, set = 0, binding = 2) readonly buffer Joints {
     mat4 joints[];
 } palette;
 

@@ -70,9 +70,10 @@ int run(const std::string& outPath) {
     auto renderer = Renderer::create(context->handles());
     if (!renderer)
         return fail(renderer.error().message);
-    if (auto set = renderer->setTam({tam->finestSize, tam->toneCount, tam->mipCount, tam->texels});
-        !set)
-        return fail(set.error().message);
+    if (auto created =
+            renderer->createTam({tam->finestSize, tam->toneCount, tam->mipCount, tam->texels});
+        !created)
+        return fail(created.error().message);
     auto mesh = renderer->uploadMesh(figures::makeRidgedPlane());
     if (!mesh)
         return fail(mesh.error().message);
@@ -86,7 +87,9 @@ int run(const std::string& outPath) {
     constexpr uint32_t kZoom = kPanel / kCrop;
     Canvas canvas(3 * kPanel + 4 * kGutter, 2 * kPanel + 3 * kGutter);
     for (uint32_t column = 0; column < 3; ++column) {
-        const FrameParams frame = figures::columnSkippingFrame(modes[column], lights);
+        const Material material = figures::columnSkippingMaterial(modes[column]);
+        FrameParams frame = figures::columnSkippingFrame(std::span(&material, 1), lights);
+        frame.frameIndex = column;
         DrawItem item;
         item.mesh = *mesh;
         Result<void> drawn;

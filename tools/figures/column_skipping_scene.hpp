@@ -58,9 +58,19 @@ inline std::vector<Light> columnSkippingLights() {
     return {light};
 }
 
-/// The camera straight above the sheet (−z up on screen), default shading with `mode`, TAM
-/// tiled twice across the sheet (about one finest texel per pixel at 256 × 256).
-inline FrameParams columnSkippingFrame(ToneEvaluation mode, std::span<const Light> lights) {
+/// The default material with `mode`, TAM tiled twice across the sheet (about one finest texel
+/// per pixel at 256 × 256).
+inline Material columnSkippingMaterial(ToneEvaluation mode) {
+    Material material;
+    material.tone = mode;
+    material.tiling = 2.0f;
+    return material;
+}
+
+/// The camera straight above the sheet (−z up on screen), with `lights` and `materials`
+/// (columnSkippingMaterial).
+inline FrameParams columnSkippingFrame(std::span<const Material> materials,
+                                       std::span<const Light> lights) {
     FrameParams frame;
     const std::array<float, 3> eye{0, 2.4f, 0};
     const Mat4 view = lookAt(eye, {0, 0, 0}, {0, 0, -1});
@@ -68,8 +78,7 @@ inline FrameParams columnSkippingFrame(ToneEvaluation mode, std::span<const Ligh
     std::memcpy(frame.camera.view, view.data(), sizeof frame.camera.view);
     std::memcpy(frame.camera.projection, projection.data(), sizeof frame.camera.projection);
     std::memcpy(frame.camera.position, eye.data(), sizeof frame.camera.position);
-    frame.shading.tone = mode;
-    frame.shading.tiling = 2.0f;
+    frame.materials = materials;
     frame.lights = lights;
     return frame;
 }

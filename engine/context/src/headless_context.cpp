@@ -20,6 +20,7 @@ struct HeadlessContext::State {
     DeviceHandles handles;
     std::string deviceName;
     bool cpuDevice = false;
+    bool anisotropy = false; ///< samplerAnisotropy enabled
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
     PFN_vkDestroyDebugUtilsMessengerEXT destroyMessenger = nullptr;
     PFN_vkDestroyInstance destroyInstance = nullptr;
@@ -96,6 +97,10 @@ const DeviceHandles& HeadlessContext::handles() const {
 std::string HeadlessContext::deviceName() const {
     return state_->deviceName;
 }
+bool HeadlessContext::hasAnisotropy() const {
+    return state_->anisotropy;
+}
+
 bool HeadlessContext::isCpuDevice() const {
     return state_->cpuDevice;
 }
@@ -263,6 +268,9 @@ Result<HeadlessContext> HeadlessContext::create(const ContextOptions& options) {
     VkPhysicalDeviceFeatures2 enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     enable.pNext = &enable13;
     enable.features.shaderInt64 = required.shaderInt64;
+    // Optional: anisotropic filtering (RendererDesc::maxAnisotropy) where the device has it.
+    enable.features.samplerAnisotropy = supported.features.samplerAnisotropy;
+    state->anisotropy = supported.features.samplerAnisotropy == VK_TRUE;
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

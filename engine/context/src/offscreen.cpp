@@ -1,5 +1,7 @@
 #include "hatch/offscreen.hpp"
 
+#include "hatch/vk/buffer.hpp"
+#include "hatch/vk/image.hpp"
 #include "hatch/vk/one_shot.hpp"
 #include "hatch/vk/transfer.hpp"
 
@@ -8,66 +10,107 @@
 
 namespace hatch {
 
+struct Offscreen::Impl {
+    DeviceHandles handles;
+    std::shared_ptr<vk::Dispatch> fn;
+    vk::MemoryContext memory;
+    vk::Image color, depth, resolve; ///< resolve: with MSAA only
+    vk::Buffer readback;
+    OffscreenDesc desc;
+};
+
+Offscreen::Offscreen(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Offscreen::Offscreen(Offscreen&&) noexcept = default;
+Offscreen& Offscreen::operator=(Offscreen&&) noexcept = default;
+Offscreen::~Offscreen() = default;
+uint32_t Offscreen::width() const {
+    return impl_->desc.width;
+}
+uint32_t Offscreen::height() const {
+    return impl_->desc.height;
+}
+
 Result<Offscreen> Offscreen::create(const DeviceHandles& handles, uint32_t width, uint32_t height) {
+    return create(handles, OffscreenDesc{width, height});
+}
+
+Result<Offscreen> Offscreen::create(const DeviceHandles& handles, const OffscreenDesc& desc) {
     auto fn = vk::loadDispatch(handles);
     if (!fn)
         return fn.error();
-    Offscreen o;
-    o.handles_ = handles;
-    o.fn_ = std::make_shared<vk::Dispatch>(*fn);
-    o.memory_.device = {handles.device, o.fn_.get(), nullptr};
-    o.fn_->vkGetPhysicalDeviceMemoryProperties(handles.physicalDevice, &o.memory_.memory);
-    o.width_ = width;
-    o.height_ = height;
+    auto o = std::make_unique<Impl>();
+    o->handles = handles;
+    o->fn = std::make_shared<vk::Dispatch>(*fn);
+    o->memory.device = {handles.device, o->fn.get(), nullptr};
+    o->fn->vkGetPhysicalDeviceMemoryProperties(handles.physicalDevice, &o->memory.memory);
+    o->desc = desc;
+    const bool msaa = desc.samples != VK_SAMPLE_COUNT_1_BIT;
     vk::ImageDesc color;
     color.format = VK_FORMAT_R8G8B8A8_UNORM;
-    color.width = width;
-    color.height = height;
-    color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    color.width = desc.width;
+    color.height = desc.height;
+    color.samples = desc.samples;
+    color.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    if (!msaa)
+        color.usage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     color.viewType = VK_IMAGE_VIEW_TYPE_2D;
     vk::ImageDesc depth = color;
     depth.format = VK_FORMAT_D32_SFLOAT;
     depth.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
     depth.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
-    auto c = vk::Image::create(o.memory_, color);
+    auto c = vk::Image::create(o->memory, color);
     if (!c)
         return c.error();
-    auto d = vk::Image::create(o.memory_, depth);
+    auto d = vk::Image::create(o->memory, depth);
     if (!d)
         return d.error();
-    auto rb = vk::Buffer::create(o.memory_, VkDeviceSize(width) * height * 4,
+    if (msaa) {
+        vk::ImageDesc resolve = color;
+        resolve.samples = VK_SAMPLE_COUNT_1_BIT;
+        resolve.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        auto r = vk::Image::create(o->memory, resolve);
+        if (!r)
+            return r.error();
+        o->resolve = std::move(*r);
+    }
+    auto rb = vk::Buffer::create(o->memory, VkDeviceSize(desc.width) * desc.height * 4,
                                  VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
     if (!rb)
         return rb.error();
-    o.color_ = std::move(*c);
-    o.depth_ = std::move(*d);
-    o.readback_ = std::move(*rb);
-    return o;
+    o->color = std::move(*c);
+    o->depth = std::move(*d);
+    o->readback = std::move(*rb);
+    return Offscreen(std::move(o));
 }
 
 RenderTarget Offscreen::target() const {
     RenderTarget t;
-    t.color = color_.view();
-    t.depth = depth_.view();
-    t.extent = {width_, height_};
+    t.color = impl_->color.view();
+    t.depth = impl_->depth.view();
+    t.resolveColor = impl_->resolve.view();
+    t.extent = {impl_->desc.width, impl_->desc.height};
     return t;
 }
 
 Result<std::vector<uint8_t>>
 Offscreen::render(const std::function<void(VkCommandBuffer)>& drawInto) {
-    const vk::Dispatch& fn = *fn_;
-    auto oneShot = vk::OneShot::create(memory_.device, handles_.queue, handles_.queueFamily);
+    Impl& o = *impl_;
+    const vk::Dispatch& fn = *o.fn;
+    auto oneShot = vk::OneShot::create(o.memory.device, o.handles.queue, o.handles.queueFamily);
     if (!oneShot)
         return oneShot.error();
     auto cmd = oneShot->begin();
     if (!cmd)
         return cmd.error();
-    vk::transitionImage(fn, *cmd, color_, VK_IMAGE_LAYOUT_UNDEFINED,
-                        VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
-                        VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    const bool msaa = o.desc.samples != VK_SAMPLE_COUNT_1_BIT;
+    for (const vk::Image* image : {&o.color, msaa ? &o.resolve : nullptr})
+        if (image)
+            vk::transitionImage(fn, *cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED,
+                                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+                                VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     vk::transitionImage(
-        fn, *cmd, depth_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+        fn, *cmd, o.depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
         VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
@@ -75,16 +118,16 @@ Offscreen::render(const std::function<void(VkCommandBuffer)>& drawInto) {
     drawInto(*cmd);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {width_, height_, 1};
-    vk::recordImageReadback(fn, *cmd, color_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                            VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, readback_.get(),
-                            std::span<const VkBufferImageCopy>(&region, 1));
+    region.imageExtent = {o.desc.width, o.desc.height, 1};
+    vk::recordImageReadback(
+        fn, *cmd, msaa ? o.resolve : o.color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+        o.readback.get(), std::span<const VkBufferImageCopy>(&region, 1));
     if (auto r = oneShot->submitAndWait(); !r)
         return r.error();
-    readback_.invalidate();
-    std::vector<uint8_t> pixels(size_t(width_) * height_ * 4);
-    std::memcpy(pixels.data(), readback_.mapped(), pixels.size());
+    o.readback.invalidate();
+    std::vector<uint8_t> pixels(size_t(o.desc.width) * o.desc.height * 4);
+    std::memcpy(pixels.data(), o.readback.mapped(), pixels.size());
     return pixels;
 }
 

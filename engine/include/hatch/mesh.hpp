@@ -65,9 +65,10 @@ struct MeshData {
 
 /// A UV sphere of the given radius.
 ///
-/// u in [0, 1] runs once around the Y axis (u = 0 and u = 1 lie on the +X half of the XY
+/// u in [0, 2] runs once around the Y axis (u = 0 and u = 2 lie on the +X half of the XY
 /// plane; u grows towards -Z, i.e. counter-clockwise seen from below); v in [0, 1] runs from
-/// the south pole (v = 0, -Y) to the north pole (v = 1). The u seam is duplicated. Each pole
+/// the south pole (v = 0, -Y) to the north pole (v = 1). The equator is twice as long as a
+/// meridian, so texels are square there. The u seam is duplicated. Each pole
 /// is a ring of `longitudeSegments` coincident vertices, one per pole triangle, with the exact
 /// pole normal, u at the middle of its triangle and a tangent along that meridian's +u
 /// direction, so there are no degenerate triangles and no NaNs.
@@ -81,8 +82,10 @@ MeshData makeSphere(uint32_t longitudeSegments = 64, uint32_t latitudeSegments =
 /// A torus around the Y axis: a tube of radius minorRadius whose core circle (radius
 /// majorRadius) lies in the XZ plane.
 ///
-/// u in [0, 1] runs once around the Y axis (the same direction as the sphere's u); v in
-/// [0, 1] runs once around the tube, starting on the outer equator and going up first. Both
+/// u in [0, n] runs once around the Y axis (the same direction as the sphere's u), with n the
+/// whole number nearest to majorRadius / minorRadius (at least 1), so texels are about square
+/// along the tube's core; v in [0, 1] runs once around the tube, starting on the outer
+/// equator and going up first. Both
 /// seams are duplicated. Counts: (majorSegments + 1) * (minorSegments + 1) vertices,
 /// 2 * majorSegments * minorSegments triangles; both segment counts are clamped to at least 3.
 MeshData makeTorus(uint32_t majorSegments = 96, uint32_t minorSegments = 48,

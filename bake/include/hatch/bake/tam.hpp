@@ -2,7 +2,7 @@
 #pragma once
 
 #include "hatch/bake/tam_spec.hpp"
-#include "hatch/renderer.hpp"
+#include "hatch/tam_texture.hpp"
 
 #include <cstdint>
 #include <span>

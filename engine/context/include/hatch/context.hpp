@@ -40,6 +40,8 @@ public:
     const DeviceHandles& handles() const;
     std::string deviceName() const;
     bool isCpuDevice() const;
+    /// Whether samplerAnisotropy is enabled (RendererDesc::maxAnisotropy may exceed 1).
+    bool hasAnisotropy() const;
     ValidationCounts validation() const;
     void clearValidation();
 

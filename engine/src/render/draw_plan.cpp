@@ -1,0 +1,190 @@
+#include "render/draw_plan.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <tuple>
+
+namespace hatch::detail {
+
+namespace {
+
+/// Checks an item's joint palette against its mesh (jointCount 0: rigid).
+Result<void> checkPalette(const DrawItem& item, uint32_t jointCount) {
+    const std::string mesh = "mesh id " + std::to_string(item.mesh);
+    if (jointCount == 0) {
+        if (!item.joints.empty())
+            return makeError("draw: joint matrices given for the rigid " + mesh);
+        return {};
+    }
+    if (item.joints.size() != size_t(jointCount) * 16)
+        return makeError("draw: skinned " + mesh + " needs " + std::to_string(jointCount) +
+                         " joint matrices (" + std::to_string(jointCount * 16) + " floats), got " +
+                         std::to_string(item.joints.size()) + " floats");
+    if (!std::all_of(item.joints.begin(), item.joints.end(),
+                     [](float x) { return std::isfinite(x); }))
+        return makeError("draw: the joint matrices of " + mesh + " are not all finite");
+    return {};
+}
+
+/// A material as this draw uses it: checked and packed once, its pipelines by item traits.
+struct MaterialUse {
+    bool ready = false;
+    const TamImages* tam = nullptr;
+    float boxFirstMip = 0;
+    std::array<VkPipeline, 8> pipelines{}; ///< by ItemTraits::index()
+};
+
+Result<const TamImages*> materialTam(const PlanResources& r, const Material& m, uint32_t index) {
+    if (!m.hatching)
+        return &r.whiteTam;
+    const TamImages* tam = r.tams.find(m.tam);
+    if (!tam)
+        return makeError(ErrorCode::NotFound, "draw: material " + std::to_string(index) +
+                                                  " uses TAM id " + std::to_string(m.tam) +
+                                                  ", which does not exist (never created, or "
+                                                  "destroyed)");
+    if (m.tone == ToneEvaluation::PerVertex && tam->shape.tones > 31)
+        return makeError(ErrorCode::Unsupported,
+                         "draw: material " + std::to_string(index) +
+                             ": per-vertex tone blends at most 31 tones; TAM id " +
+                             std::to_string(m.tam) + " has " + std::to_string(tam->shape.tones));
+    return tam;
+}
+
+} // namespace
+
+Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
+                      std::span<const DrawItem> items, DrawPlan& plan) {
+    plan.items.clear();
+    plan.materials.assign(frame.materials.size(), MaterialRecord{});
+    plan.joints = 0;
+    plan.anyOutline = false;
+    const LightCounts lights = countLights(frame.lights);
+    std::vector<MaterialUse> uses(frame.materials.size());
+    for (uint32_t i = 0; i < items.size(); ++i) {
+        const DrawItem& item = items[i];
+        const GpuMesh* mesh = r.meshes.find(item.mesh);
+        if (!mesh)
+            return makeError(ErrorCode::NotFound, "draw: unknown mesh id " +
+                                                      std::to_string(item.mesh) +
+                                                      " (never uploaded, or destroyed)");
+        if (item.texture != kNoTexture && !r.textures.contains(item.texture))
+            return makeError(ErrorCode::NotFound, "draw: unknown texture id " +
+                                                      std::to_string(item.texture) +
+                                                      " (never uploaded, or destroyed)");
+        if (item.material >= frame.materials.size())
+            return makeError("draw: item " + std::to_string(i) + " uses material " +
+                             std::to_string(item.material) + " of " +
+                             std::to_string(frame.materials.size()) + " given");
+        const Material& material = frame.materials[item.material];
+        MaterialUse& use = uses[item.material];
+        if (!use.ready) {
+            auto tam = materialTam(r, material, item.material);
+            if (!tam)
+                return tam.error();
+            auto record = packMaterial(material, (*tam)->shape, item.material);
+            if (!record)
+                return record.error();
+            plan.materials[item.material] = *record;
+            use.tam = *tam;
+            use.boxFirstMip = boxFilterFirstMip(material, use.tam->shape.size);
+            use.ready = true;
+        }
+        if (material.mapping == TextureMapping::Uv && !mesh->hasUvs && material.hatching)
+            return makeError("draw: item " + std::to_string(i) + ": material " +
+                             std::to_string(item.material) + " maps the TAM by UVs, but mesh id " +
+                             std::to_string(item.mesh) +
+                             " has none (use TextureMapping::Auto or Triplanar)");
+        const bool skinned = mesh->jointCount > 0;
+        if (auto palette = checkPalette(item, mesh->jointCount); !palette)
+            return palette.error();
+        const ItemTraits traits{mesh->hasUvs, skinned, item.texture != kNoTexture};
+        VkPipeline& pipeline = use.pipelines[traits.index()];
+        const PipelineVariant variant =
+            chooseVariant(material, lights, traits, use.tam->shape.mipLevels, use.boxFirstMip);
+        if (pipeline == VK_NULL_HANDLE) {
+            auto compiled = r.pipelines.hatch(variant, true);
+            if (!compiled)
+                return compiled.error();
+            pipeline = *compiled;
+        }
+        auto push = packDraw(item, material.tiling);
+        if (!push)
+            return push.error();
+        push->normalMatrix[7] = float(plan.joints); // relative to the view's first joint
+        push->normalMatrix[11] = float(item.material);
+        plan.joints += mesh->jointCount;
+        PlannedItem p;
+        p.pipeline = pipeline;
+        p.tamSet = use.tam->set.set;
+        const TextureId texture =
+            variant.surface == SurfaceTexture::Off ? kNoTexture : item.texture;
+        p.textureSet = r.textures.set(texture);
+        p.cull = material.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+        p.mesh = mesh;
+        p.item = i;
+        p.push = *push;
+        if (material.outlineWidth > 0) {
+            auto outline = r.pipelines.outline(skinned);
+            if (!outline)
+                return outline.error();
+            p.outline = *outline;
+            plan.anyOutline = true;
+        }
+        if (frame.depthPrepass) {
+            auto prepass = r.pipelines.prepass(skinned);
+            if (!prepass)
+                return prepass.error();
+            p.prepass = *prepass;
+        }
+        plan.items.push_back(p);
+    }
+    std::stable_sort(plan.items.begin(), plan.items.end(),
+                     [](const PlannedItem& a, const PlannedItem& b) {
+                         return std::tie(a.pipeline, a.tamSet, a.textureSet, a.cull) <
+                                std::tie(b.pipeline, b.tamSet, b.textureSet, b.cull);
+                     });
+    return {};
+}
+
+Result<void> preparePipelines(const PlanResources& r, std::span<const Material> materials,
+                              std::span<const Light> lights, bool depthPrepass, bool skinnedToo) {
+    if (lights.size() > kMaxLights)
+        return makeError("prepare: " + std::to_string(lights.size()) + " lights given; at most " +
+                         std::to_string(kMaxLights) + " are supported");
+    if (!std::all_of(lights.begin(), lights.end(), knownLightType))
+        return makeError("prepare: a light has an unknown type");
+    const LightCounts counts = countLights(lights);
+    for (uint32_t i = 0; i < materials.size(); ++i) {
+        const Material& m = materials[i];
+        auto tam = materialTam(r, m, i);
+        if (!tam)
+            return tam.error();
+        if (auto record = packMaterial(m, (*tam)->shape, i); !record)
+            return record.error();
+        const float boxFirstMip = boxFilterFirstMip(m, (*tam)->shape.size);
+        for (bool skinned : {false, true}) {
+            if (skinned && !skinnedToo)
+                break;
+            for (bool hasUvs : {true, false})
+                for (bool hasTexture : {false, true}) {
+                    const ItemTraits traits{hasUvs, skinned, hasTexture};
+                    const PipelineVariant v =
+                        chooseVariant(m, counts, traits, (*tam)->shape.mipLevels, boxFirstMip);
+                    if (auto p = r.pipelines.hatch(v, false); !p)
+                        return p.error();
+                }
+            if (m.outlineWidth > 0)
+                if (auto p = r.pipelines.outline(skinned); !p)
+                    return p.error();
+            if (depthPrepass)
+                if (auto p = r.pipelines.prepass(skinned); !p)
+                    return p.error();
+        }
+    }
+    return {};
+}
+
+} // namespace hatch::detail

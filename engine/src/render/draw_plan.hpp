@@ -1,0 +1,54 @@
+// DrawPlan: what one draw() records, worked out and checked before anything is recorded, so an
+// error never leaves a half-recorded pass in the caller's command buffer. Items are sorted by
+// pipeline, TAM and texture, so switching state between them is rare.
+#pragma once
+
+#include "render/pipeline_set.hpp"
+#include "render/uniforms.hpp"
+#include "resources/gpu_mesh.hpp"
+#include "resources/id_table.hpp"
+#include "resources/surface_textures.hpp"
+#include "resources/tam_images.hpp"
+
+#include <vector>
+
+namespace hatch::detail {
+
+struct PlannedItem {
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkPipeline outline = VK_NULL_HANDLE; ///< VK_NULL_HANDLE without an outline
+    VkPipeline prepass = VK_NULL_HANDLE; ///< VK_NULL_HANDLE without a depth prepass
+    VkDescriptorSet tamSet = VK_NULL_HANDLE;
+    VkDescriptorSet textureSet = VK_NULL_HANDLE;
+    VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
+    const GpuMesh* mesh = nullptr;
+    uint32_t item = 0; ///< index into the draw's items (joint palettes)
+    DrawPush push;     ///< joint and material offsets relative to the view's first ones
+};
+
+/// What a draw plan reads.
+struct PlanResources {
+    const IdTable<GpuMesh>& meshes;
+    const IdTable<TamImages>& tams;
+    const TamImages& whiteTam; ///< bound for items without hatching
+    const SurfaceTextures& textures;
+    PipelineSet& pipelines;
+};
+
+struct DrawPlan {
+    std::vector<PlannedItem> items; ///< in recording order
+    /// One record per FrameParams::materials entry (zero for materials no item uses).
+    std::vector<MaterialRecord> materials;
+    uint32_t joints = 0; ///< joint matrices of the skinned items, packed in item order
+    bool anyOutline = false;
+};
+
+/// Fills `plan` (reusing its storage) for `items` under `frame`.
+Result<void> planDraw(const PlanResources& resources, const FrameParams& frame,
+                      std::span<const DrawItem> items, DrawPlan& plan);
+
+/// Compiles what `materials` under `lights` need for every kind of mesh (Renderer::prepare).
+Result<void> preparePipelines(const PlanResources& resources, std::span<const Material> materials,
+                              std::span<const Light> lights, bool depthPrepass, bool skinnedToo);
+
+} // namespace hatch::detail
