@@ -17,28 +17,24 @@ layout(location = 4) in vec3 inObject;
 layout(location = 5) in vec3 inObjectNormal;
 #ifdef TONE_WEIGHTS
 #include "tone_weights.glsl"
-layout(location = 6) in vec4 inToneWeights[TONE_WEIGHT_VECS];
+layout(location = 6) in vec4 inLighterWeights[TONE_WEIGHT_VECS];
+layout(location = 6 + TONE_WEIGHT_VECS) in vec4 inDarkerWeights[TONE_WEIGHT_VECS];
 #endif
 
 layout(location = 0) out vec4 outColor;
 
 MaterialRecord material;
 
-// Where the TAM is sampled: coordinates, their screen derivatives, and the weight of the
-// box-filtered mips (thesis §6.2.5).
+// Where the TAM is sampled: coordinates and the weight of the box-filtered mips (thesis
+// §6.2.5).
 struct TamCoord {
     vec2 uv;
-    vec2 dx, dy;
     float boxWeight;
 };
 
 TamCoord tamCoord(vec2 uv) {
     TamCoord c;
     c.uv = uv;
-#ifdef TONE_WEIGHTS
-    c.dx = dFdx(uv);
-    c.dy = dFdy(uv);
-#endif
     c.boxWeight = 0.0;
     if (BOX_BLEND) {
         // sampling.y: the first mip whose cells are replaced. Crossfade over the level above
@@ -52,17 +48,11 @@ TamCoord tamCoord(vec2 uv) {
 }
 
 // One tone pair (lighter, darker; rg sharp, ba filtered across tones) with hardware
-// trilinear (or anisotropic) filtering. Praun's blend samples in non-uniform control flow, so
-// it passes the coordinates' derivatives explicitly (the LOD bias scales them).
+// trilinear (or anisotropic) filtering. Always in uniform control flow (implicit derivatives).
 vec4 tamSample(sampler2DArray map, TamCoord c, float layer) {
-#ifdef TONE_WEIGHTS
-    float scale = LOD_BIAS ? exp2(material.sampling.x) : 1.0;
-    return textureGrad(map, vec3(c.uv, layer), c.dx * scale, c.dy * scale);
-#else
     if (LOD_BIAS) // a bias operand costs lavapipe ~15% of the frame even when it is 0
         return texture(map, vec3(c.uv, layer), material.sampling.x);
     return texture(map, vec3(c.uv, layer));
-#endif
 }
 
 vec4 tonePair(TamCoord c, float layer) {
@@ -73,19 +63,31 @@ vec4 tonePair(TamCoord c, float layer) {
 }
 
 #ifdef TONE_WEIGHTS
-float toneWeight(int j) {
-    return inToneWeights[j >> 2][j & 3];
-}
-
-// Praun's blend: white and every tone with a weight at this fragment (at most six in a face).
+// Praun's blend: each vertex's weights lie in one layer, so a face's lie in at most three. The
+// fragment finds the (up to) three layers with weight and samples exactly those three times;
+// an unused slot has zero weight.
 float hatchAt(vec2 uv, float u, float filterWeight) {
     TamCoord c = tamCoord(uv);
-    int tones = min(int(material.sampling.z), MAX_WEIGHTED_TONES);
-    float h = toneWeight(0);
-    for (int j = 1; j <= tones; ++j) {
-        float w = toneWeight(j);
-        if (w > 0.0)
-            h += w * tonePair(c, float(j - 1)).g; // layer t holds tone t in g
+    ivec3 layer = ivec3(0);
+    vec3 lighter = vec3(0.0), darker = vec3(0.0);
+    int found = 0;
+    // A constant trip count: the loop unrolls and reads the weights with constant indices; the
+    // slots are chosen by selects, not by indexing (which would spill to memory).
+    for (int i = 0; i < TONE_WEIGHT_VECS; ++i) {
+        vec4 l = max(inLighterWeights[i], vec4(0.0)), d = max(inDarkerWeights[i], vec4(0.0));
+        for (int e = 0; e < 4; ++e) {
+            bool take = l[e] + d[e] > 0.0 && found < 3;
+            bvec3 slot = bvec3(take && found == 0, take && found == 1, take && found == 2);
+            layer = mix(layer, ivec3(4 * i + e), slot);
+            lighter = mix(lighter, vec3(l[e]), slot);
+            darker = mix(darker, vec3(d[e]), slot);
+            found += take ? 1 : 0;
+        }
+    }
+    float h = 0.0;
+    for (int s = 0; s < 3; ++s) {
+        vec4 pair = tonePair(c, float(layer[s]));
+        h += lighter[s] * pair.r + darker[s] * pair.g;
     }
     return h;
 }

@@ -16,7 +16,8 @@ layout(location = 4) out vec3 outObject;       // triplanar: the bind-pose posit
 layout(location = 5) out vec3 outObjectNormal; // … and normal, so strokes stay on a skin
 #ifdef TONE_WEIGHTS
 #include "tone_weights.glsl"
-layout(location = 6) out vec4 outToneWeights[TONE_WEIGHT_VECS];
+layout(location = 6) out vec4 outLighterWeights[TONE_WEIGHT_VECS];
+layout(location = 6 + TONE_WEIGHT_VECS) out vec4 outDarkerWeights[TONE_WEIGHT_VECS];
 #endif
 
 void main() {
@@ -37,20 +38,17 @@ void main() {
         float v = hatchLookup(m, outWorld, outNormal, draw.objectColor.rgb, lightColor);
         outVertexLookup = vec4(v, lightColor);
 #ifdef TONE_WEIGHTS
-        // The Appendix B blend of this vertex as weights: (1 - w) on the lighter tone (white
-        // for the first interval), w on the darker.
+        // The Appendix B blend of this vertex: layer k, 1 - w on its lighter tone (r), w on its
+        // darker (g). One-hot per layer, so the interpolated weights stay per layer.
         float tones = m.sampling.z;
         float clamped = clamp(toneCoordinate(v, tones), 0.0, tones);
-        float k = max(ceil(clamped), 1.0) - 1.0; // layer of the blend: tones k - 1 and k
+        float k = max(ceil(clamped), 1.0) - 1.0;
         float w = clamped - k;
-        float weights[TONE_WEIGHT_VECS * 4];
-        for (int j = 0; j < TONE_WEIGHT_VECS * 4; ++j)
-            weights[j] = 0.0;
-        weights[int(k)] = 1.0 - w;
-        weights[int(k) + 1] = w;
-        for (int i = 0; i < TONE_WEIGHT_VECS; ++i)
-            outToneWeights[i] = vec4(weights[4 * i], weights[4 * i + 1], weights[4 * i + 2],
-                                     weights[4 * i + 3]);
+        for (int i = 0; i < TONE_WEIGHT_VECS; ++i) {
+            vec4 hot = vec4(equal(vec4(4 * i) + vec4(0, 1, 2, 3), vec4(k)));
+            outLighterWeights[i] = hot * (1.0 - w);
+            outDarkerWeights[i] = hot * w;
+        }
 #endif
     }
 }

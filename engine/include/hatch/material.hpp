@@ -15,6 +15,7 @@ enum class ToneEvaluation : uint32_t {
     /// Praun et al.'s scheme, as the thesis runs it: the lighting and the tone blend weights
     /// are computed at the vertices and the weights are interpolated, so one face mixes the
     /// tones of all three vertices (up to six tones: Praun's 6-way blend). Soft, never dotty.
+    /// For TAMs of at most 16 tones (draw() refuses more); three TAM samples a fragment.
     PerVertex = 0,
     /// The lookup value per fragment: sharp, but steep tone gradients can skip TAM columns and
     /// cut strokes into dots (thesis Fig. 6.20a).

@@ -28,14 +28,6 @@ Result<void> checkPalette(const DrawItem& item, uint32_t jointCount) {
     return {};
 }
 
-/// A material as this draw uses it: checked and packed once, its pipelines by item traits.
-struct MaterialUse {
-    bool ready = false;
-    const TamImages* tam = nullptr;
-    float boxFirstMip = 0;
-    std::array<VkPipeline, 8> pipelines{}; ///< by ItemTraits::index()
-};
-
 Result<const TamImages*> materialTam(const PlanResources& r, const Material& m, uint32_t index) {
     if (!m.hatching)
         return &r.whiteTam;
@@ -45,10 +37,10 @@ Result<const TamImages*> materialTam(const PlanResources& r, const Material& m, 
                                                   " uses TAM id " + std::to_string(m.tam) +
                                                   ", which does not exist (never created, or "
                                                   "destroyed)");
-    if (m.tone == ToneEvaluation::PerVertex && tam->shape.tones > 31)
+    if (m.tone == ToneEvaluation::PerVertex && tam->shape.tones > 16)
         return makeError(ErrorCode::Unsupported,
                          "draw: material " + std::to_string(index) +
-                             ": per-vertex tone blends at most 31 tones; TAM id " +
+                             ": per-vertex tone blends at most 16 tones; TAM id " +
                              std::to_string(m.tam) + " has " + std::to_string(tam->shape.tones));
     return tam;
 }
@@ -62,7 +54,8 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
     plan.joints = 0;
     plan.anyOutline = false;
     const LightCounts lights = countLights(frame.lights);
-    std::vector<MaterialUse> uses(frame.materials.size());
+    std::vector<MaterialUseSlot>& uses = plan.uses;
+    uses.assign(frame.materials.size(), MaterialUseSlot{});
     for (uint32_t i = 0; i < items.size(); ++i) {
         const DrawItem& item = items[i];
         const GpuMesh* mesh = r.meshes.find(item.mesh);
@@ -79,7 +72,7 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
                              std::to_string(item.material) + " of " +
                              std::to_string(frame.materials.size()) + " given");
         const Material& material = frame.materials[item.material];
-        MaterialUse& use = uses[item.material];
+        MaterialUseSlot& use = uses[item.material];
         if (!use.ready) {
             auto tam = materialTam(r, material, item.material);
             if (!tam)
@@ -102,13 +95,14 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
             return palette.error();
         const ItemTraits traits{mesh->hasUvs, skinned, item.texture != kNoTexture};
         VkPipeline& pipeline = use.pipelines[traits.index()];
-        const PipelineVariant variant =
-            chooseVariant(material, lights, traits, use.tam->shape.mipLevels, use.boxFirstMip);
         if (pipeline == VK_NULL_HANDLE) {
+            const PipelineVariant variant =
+                chooseVariant(material, lights, traits, use.tam->shape.mipLevels, use.boxFirstMip);
             auto compiled = r.pipelines.hatch(variant, true);
             if (!compiled)
                 return compiled.error();
             pipeline = *compiled;
+            use.surfaceOn[traits.index()] = variant.surface != SurfaceTexture::Off;
         }
         auto push = packDraw(item, material.tiling);
         if (!push)
@@ -119,8 +113,7 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
         PlannedItem p;
         p.pipeline = pipeline;
         p.tamSet = use.tam->set.set;
-        const TextureId texture =
-            variant.surface == SurfaceTexture::Off ? kNoTexture : item.texture;
+        const TextureId texture = use.surfaceOn[traits.index()] ? item.texture : kNoTexture;
         p.textureSet = r.textures.set(texture);
         p.cull = material.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
         p.mesh = mesh;
@@ -141,11 +134,15 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
         }
         plan.items.push_back(p);
     }
-    std::stable_sort(plan.items.begin(), plan.items.end(),
-                     [](const PlannedItem& a, const PlannedItem& b) {
-                         return std::tie(a.pipeline, a.tamSet, a.textureSet, a.cull) <
-                                std::tie(b.pipeline, b.tamSet, b.textureSet, b.cull);
-                     });
+    plan.order.resize(plan.items.size());
+    for (uint32_t i = 0; i < plan.order.size(); ++i)
+        plan.order[i] = i;
+    const std::vector<PlannedItem>& planned = plan.items;
+    std::sort(plan.order.begin(), plan.order.end(), [&planned](uint32_t x, uint32_t y) {
+        const PlannedItem &a = planned[x], &b = planned[y];
+        return std::tie(a.pipeline, a.tamSet, a.textureSet, a.cull, a.mesh, x) <
+               std::tie(b.pipeline, b.tamSet, b.textureSet, b.cull, b.mesh, y);
+    });
     return {};
 }
 

@@ -10,9 +10,20 @@
 #include "resources/surface_textures.hpp"
 #include "resources/tam_images.hpp"
 
+#include <array>
 #include <vector>
 
 namespace hatch::detail {
+
+/// A material as one draw uses it: checked and packed once, its pipelines and surface choice by
+/// item traits.
+struct MaterialUseSlot {
+    bool ready = false;
+    const TamImages* tam = nullptr;
+    float boxFirstMip = 0;
+    std::array<VkPipeline, 8> pipelines{}; ///< by ItemTraits::index()
+    std::array<bool, 8> surfaceOn{};       ///< the variant samples the surface texture
+};
 
 struct PlannedItem {
     VkPipeline pipeline = VK_NULL_HANDLE;
@@ -36,11 +47,13 @@ struct PlanResources {
 };
 
 struct DrawPlan {
-    std::vector<PlannedItem> items; ///< in recording order
+    std::vector<PlannedItem> items; ///< in the draw's item order
+    std::vector<uint32_t> order;    ///< recording order: indices into `items`
     /// One record per FrameParams::materials entry (zero for materials no item uses).
     std::vector<MaterialRecord> materials;
     uint32_t joints = 0; ///< joint matrices of the skinned items, packed in item order
     bool anyOutline = false;
+    std::vector<MaterialUseSlot> uses; ///< per material, reused across draws
 };
 
 /// Fills `plan` (reusing its storage) for `items` under `frame`.

@@ -84,7 +84,8 @@ void recordPass(const RecordContext& c, VkCommandBuffer cmd, const PassState& pa
     if (depthPrepass) {
         fn.vkCmdSetDepthCompareOp(cmd, pass.depthCompare);
         fn.vkCmdSetDepthWriteEnable(cmd, pass.depthWrite ? VK_TRUE : VK_FALSE);
-        for (const PlannedItem& p : plan.items) {
+        for (uint32_t i : plan.order) {
+            const PlannedItem& p = plan.items[i];
             bind.pipeline(p.prepass);
             bind.cull(p.cull);
             bind.draw(p);
@@ -96,7 +97,8 @@ void recordPass(const RecordContext& c, VkCommandBuffer cmd, const PassState& pa
         fn.vkCmdSetDepthCompareOp(cmd, pass.depthCompare);
         fn.vkCmdSetDepthWriteEnable(cmd, pass.depthWrite ? VK_TRUE : VK_FALSE);
     }
-    for (const PlannedItem& p : plan.items) {
+    for (uint32_t i : plan.order) {
+        const PlannedItem& p = plan.items[i];
         bind.pipeline(p.pipeline);
         bind.set(1, p.tamSet);
         bind.set(2, p.textureSet);
@@ -109,8 +111,8 @@ void recordPass(const RecordContext& c, VkCommandBuffer cmd, const PassState& pa
         fn.vkCmdSetDepthCompareOp(cmd, pass.depthCompare);
         fn.vkCmdSetDepthWriteEnable(cmd, pass.depthWrite ? VK_TRUE : VK_FALSE);
         bind.cull(VK_CULL_MODE_FRONT_BIT);
-        for (const PlannedItem& p : plan.items)
-            if (p.outline != VK_NULL_HANDLE) {
+        for (uint32_t i : plan.order)
+            if (const PlannedItem& p = plan.items[i]; p.outline != VK_NULL_HANDLE) {
                 bind.pipeline(p.outline);
                 bind.draw(p);
             }
