@@ -1,12 +1,13 @@
-# install(EXPORT) of the libraries: find_package(hatch) gives hatch::hatch, hatch::bake and
-# hatch::context (the headless context / offscreen helper).
+# install(EXPORT) of the libraries: find_package(hatch) gives hatch::hatch, hatch::tam,
+# hatch::bake and hatch::context (the headless context / offscreen helper).
 include(CMakePackageConfigHelpers)
 
 set_target_properties(hatch PROPERTIES EXPORT_NAME hatch)
 set_target_properties(hatch_bake PROPERTIES EXPORT_NAME bake)
+set_target_properties(hatch_tam PROPERTIES EXPORT_NAME tam)
 set_target_properties(hatch_context PROPERTIES EXPORT_NAME context)
 
-install(TARGETS hatch hatch_bake hatch_context EXPORT hatchTargets
+install(TARGETS hatch hatch_tam hatch_bake hatch_context EXPORT hatchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/hatch

@@ -6,3 +6,6 @@ set(CMAKE_CXX_STANDARD 20)
 find_package(hatch 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE hatch::bake hatch::context)
+# A program that only renders: the renderer and the light TAM library, nothing else.
+add_executable(render_consumer render_consumer.cpp)
+target_link_libraries(render_consumer PRIVATE hatch::hatch hatch::tam)

@@ -1,4 +1,4 @@
-// Contact sheet and per-cell PNGs of a TAM, laid out like the thesis figures (GUIDE §4):
+// Contact sheet and per-cell PNGs of a TAM, laid out like the thesis figures (docs/baking.md):
 // tones across (lightest left), TAM levels down (coarsest top).
 #pragma once
 

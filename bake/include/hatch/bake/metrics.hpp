@@ -1,4 +1,4 @@
-// Quality metrics of a TAM (GUIDE §6). Darkness d = 1 - intensity/255 throughout.
+// Quality metrics of a TAM (docs/quality.md). Darkness d = 1 - intensity/255 throughout.
 #pragma once
 
 #include "hatch/bake/tam.hpp"

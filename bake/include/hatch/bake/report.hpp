@@ -1,4 +1,4 @@
-// The per-cell bake report (GUIDE §4) as a fixed-width text table and as JSON.
+// The per-cell bake report (docs/baking.md) as a fixed-width text table and as JSON.
 #pragma once
 
 #include "hatch/bake/tam.hpp"

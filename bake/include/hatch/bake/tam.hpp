@@ -15,7 +15,7 @@ namespace hatch::bake {
 inline constexpr uint32_t kAngleSteps = 4096;
 
 /// One stroke as the bakers chose it. Positions and lengths are relative to the image
-/// width, so the same record draws the stroke at every level (GUIDE §4, level nesting).
+/// width, so the same record draws the stroke at every level (level nesting, docs/baking.md).
 struct Stroke {
     uint32_t centerX = 0; ///< Q16 fraction of the tile width
     uint32_t centerY = 0; ///< Q16 fraction of the tile width

@@ -1,4 +1,4 @@
-// TamSpec: every parameter of a Tonal Art Map bake (GUIDE §4).
+// TamSpec: every parameter of a Tonal Art Map bake (docs/baking.md).
 //
 // The same struct is what `hatch-bake` parses from flags, what the KTX2 file records in its
 // key/value data (see spec_text.hpp) and what the bakers consume, so a TAM can always be
@@ -18,7 +18,7 @@ enum class ToneCurve {
     Explicit, ///< `TamSpec::toneTargets` as given (strictly increasing, each in (0,1))
 };
 
-/// Stroke direction layers (GUIDE §4). Angles in degrees, 0 = along +x, counter-clockwise.
+/// Stroke direction layers (docs/baking.md). Angles in degrees, 0 = along +x, counter-clockwise.
 enum class HatchStyle {
     Parallel, ///< one layer at `baseAngle`
     Cross90,  ///< second layer at baseAngle + 90°
