@@ -157,6 +157,74 @@ TEST(EngineIntegration, DrawsIntoHostFrame) {
     expectHostFrame(output);
 }
 
+/// Pixels of the NDC rectangle [x0, x1] × [y0, y1], shrunk by `margin` pixels on every side.
+template <class Visit>
+void forRect(const Rgb8& image, std::array<double, 4> ndc, uint32_t margin, Visit visit) {
+    const auto px = [&](double v, uint32_t size) { return uint32_t((v + 1.0) * 0.5 * size); };
+    for (uint32_t y = px(ndc[1], image.height) + margin; y + margin < px(ndc[3], image.height); ++y)
+        for (uint32_t x = px(ndc[0], image.width) + margin; x + margin < px(ndc[2], image.width);
+             ++x)
+            visit(image.at(x, y));
+}
+
+bool near(const uint8_t* p, std::array<double, 3> rgb) {
+    for (size_t c = 0; c < 3; ++c)
+        if (std::abs(int(p[c]) - int(std::lround(255.0 * rgb[c]))) > 3)
+            return false;
+    return true;
+}
+
+// The host's wall and panel (samples/engine-integration/engine_run.cpp): the red wall, drawn
+// before hatch in the same pass and nearer, hides the mesh; the yellow panel, drawn after hatch
+// and farther, shows only where the mesh is not in front of it.
+constexpr std::array<double, 4> kWall = {-0.75, -0.5, -0.3, 0.5};
+constexpr std::array<double, 3> kWallColor = {0.9, 0.1, 0.1};
+constexpr std::array<double, 4> kPanel = {0.3, -0.5, 0.75, 0.5};
+constexpr std::array<double, 3> kPanelColor = {0.95, 0.8, 0.05};
+
+TEST(EngineIntegration, HostGeometryBeforeAndAfterHatchInOnePass) {
+    if (!hostBuilt())
+        GTEST_SKIP() << "hatch-engine-integration is not built (HATCH_BUILD_SAMPLES=OFF)";
+    const std::string dir = hatch::test::scratchDir("engine_integration_one_pass");
+    for (bool separate : {false, true}) {
+        const std::string output = dir + (separate ? "/separate.png" : "/shared.png");
+        std::vector<std::string> args = frameArgs(output);
+        for (const char* a : {"--frames", "2", "--tam-tones", "4", "--tam-size", "64"})
+            args.push_back(a);
+        if (separate)
+            args.push_back("--separate-passes");
+        const RunResult run = runHost(args);
+        ASSERT_EQ(run.exitCode, 0) << run.err;
+        EXPECT_TRUE(run.err.empty()) << run.err;
+        const Rgb8 image = readRgb(output);
+        ASSERT_EQ(image.width, kWidth);
+        size_t wall = 0, wallRed = 0, panel = 0, panelYellow = 0, panelGrey = 0;
+        forRect(image, kWall, 2, [&](const uint8_t* p) {
+            ++wall;
+            wallRed += near(p, kWallColor) ? 1 : 0;
+        });
+        forRect(image, kPanel, 2, [&](const uint8_t* p) {
+            ++panel;
+            panelYellow += near(p, kPanelColor) ? 1 : 0;
+            panelGrey += spread(p) <= 12 ? 1 : 0;
+        });
+        ASSERT_GT(wall, 100u);
+        ASSERT_GT(panel, 100u);
+        if (separate) { // the host's pass had only the gradient
+            EXPECT_EQ(wallRed, 0u);
+            EXPECT_EQ(panelYellow, 0u);
+            continue;
+        }
+        EXPECT_EQ(wallRed, wall) << "hatch drew over the host's nearer wall";
+        // The panel shows around the mesh and the mesh shows in front of it; nothing else.
+        EXPECT_GT(panelYellow, panel / 10) << "the panel drawn after hatch is missing";
+        EXPECT_GT(panelGrey, panel / 10) << "the panel covered the mesh in front of it";
+        EXPECT_EQ(panelYellow + panelGrey, panel) << "the panel region shows something else";
+        expectHostGradientAtEdges(image);
+        expectHatching(image);
+    }
+}
+
 TEST(EngineIntegration, Bgra8FrameWithTamFile) {
     if (!hostBuilt())
         GTEST_SKIP() << "hatch-engine-integration is not built (HATCH_BUILD_SAMPLES=OFF)";

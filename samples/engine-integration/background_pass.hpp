@@ -26,6 +26,11 @@ public:
     /// EARLY/LATE_FRAGMENT_TESTS, and leaves both layouts as they were.
     void record(VkCommandBuffer cmd, VkImageView color, VkImageView depth, VkExtent2D extent,
                 const Gradient& gradient) const;
+    /// Begins the pass record() records (colour and depth cleared), for a frame that draws
+    /// more into it: the caller ends it.
+    void begin(VkCommandBuffer cmd, VkImageView color, VkImageView depth, VkExtent2D extent) const;
+    /// The gradient alone, into a pass that is begun (no depth test, no depth writes).
+    void recordInPass(VkCommandBuffer cmd, VkExtent2D extent, const Gradient& gradient) const;
 
 private:
     const VulkanApi& api_;

@@ -114,6 +114,10 @@ Options parseOptions(const std::vector<std::string>& args) {
             options.validation = true;
             continue;
         }
+        if (flag == "--separate-passes") {
+            options.separatePasses = true;
+            continue;
+        }
         std::string value;
         bool hasValue = false;
         if (const size_t equals = flag.find('='); flag.starts_with("--") && equals != flag.npos) {
@@ -141,9 +145,10 @@ std::string usage() {
     return "usage: hatch-engine-integration [options]\n"
            "\n"
            "A stand-in host engine: it creates its own Vulkan instance, device, queue and\n"
-           "frame images, draws a gradient of its own, lets hatch::Renderer draw a hatched\n"
-           "mesh over it (two frames in flight), copies the frame back and writes the last\n"
-           "frame as a PNG.\n"
+           "frame images, begins one rendering pass, draws a gradient and a red wall in front\n"
+           "of the mesh, lets hatch::Renderer record a hatched mesh into the same pass, then\n"
+           "draws a yellow panel behind the mesh (two frames in flight), copies the frame back\n"
+           "and writes the last frame as a PNG.\n"
            "\n"
            "  --output FILE      PNG of the last frame (default engine_integration.png)\n"
            "  --width N          frame width, 16…4096 (default 320)\n"
@@ -155,6 +160,8 @@ std::string usage() {
            "  --tam FILE.ktx2    a TAM written by hatch-bake (default: bake a small one)\n"
            "  --tam-tones N      tones of the baked TAM, 1…64 (default 6)\n"
            "  --tam-size N       finest size of the baked TAM, a power of two (default 128)\n"
+           "  --separate-passes  the gradient alone in the host's pass, then hatch in a pass\n"
+           "                     of its own (Renderer::draw instead of recordInPass)\n"
            "  --validation       VK_LAYER_KHRONOS_validation with synchronization checks;\n"
            "                     any warning or error makes the run fail (exit code 1)\n"
            "  --help             this text\n"

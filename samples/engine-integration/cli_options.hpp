@@ -22,6 +22,8 @@ struct Options {
     MeshChoice mesh = MeshChoice::Torus;
     TamRequest tam;
     bool validation = false;
+    /// hatch draws in a pass of its own after the host's, instead of in the host's pass.
+    bool separatePasses = false;
     bool help = false;
 };
 

@@ -28,6 +28,16 @@ Gradient backgroundGradient() {
     return {{0.14f, 0.30f, 0.66f, 1.0f}, {0.25f, 0.62f, 0.32f, 1.0f}};
 }
 
+/// The host's own geometry around the mesh (tests/engine_integration_test.cpp checks for exactly
+/// these): a red wall in front of its left part, drawn before hatch, and a yellow panel behind
+/// its right part, drawn after hatch.
+HostQuad frontWall() {
+    return {{-0.75f, -0.5f, -0.3f, 0.5f}, {0.9f, 0.1f, 0.1f}, 0.1f};
+}
+HostQuad backPanel() {
+    return {{0.3f, -0.5f, 0.75f, 0.5f}, {0.95f, 0.8f, 0.05f}, 0.9999f};
+}
+
 hatch::Material material(MeshChoice mesh) {
     hatch::Material result;
     result.tone = hatch::ToneEvaluation::Filtered;
@@ -79,11 +89,17 @@ RunSummary runEngine(const Options& options, ValidationLog& validation) {
 
     const VkExtent2D extent{options.width, options.height};
     const BackgroundPass background(device, colorFormat, kDepthFormat);
+    const HostGeometry geometry(device, colorFormat, kDepthFormat);
+    const HostQuad before = frontWall(), after = backPanel();
     // Declared last: its destructor waits for the frames in flight before anything they use
     // (the renderer's uniform slots, the background pipeline) is destroyed.
     FrameRing frames(device, {extent, colorFormat, kDepthFormat, kFramesInFlight});
 
     const float aspect = float(options.width) / float(options.height);
+    // Compile hatch's pipelines before the first frame (the lights keep their types).
+    unwrap(renderer.prepare(std::span(&hatchMaterial, 1),
+                            sceneFrame(0, options.frames, aspect, mesh).lights),
+           "hatch::Renderer::prepare");
     for (uint32_t i = 0; i < options.frames; ++i) {
         // Waits on the fence of frame i - 2: its images, its readback buffer and hatch's
         // uniform slot i % 2 are free again.
@@ -97,7 +113,10 @@ RunSummary runEngine(const Options& options, ValidationLog& validation) {
         content.hatchFrame.lights = scene.lights;
         content.hatchFrame.frameIndex = i;
         content.items = std::span(&scene.item, 1);
-        recordFrame(device.api(), slot, extent, background, renderer, content);
+        content.before = std::span(&before, 1);
+        content.after = std::span(&after, 1);
+        content.separatePasses = options.separatePasses;
+        recordFrame(device.api(), slot, extent, background, geometry, renderer, content);
         frames.submit(slot);
     }
 
