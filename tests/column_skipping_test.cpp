@@ -9,7 +9,7 @@
 // picks one column per pixel where the pixel spans several, which is aliasing of the tone;
 // the filtered mode blends the columns the pixel spans and should land much closer. The
 // error is the RMS difference of darkness over the pixels where the tone coordinate changes
-// by more than one column to the next pixel (from a plain-Phong rendering of the lookup).
+// by more than one column to the next pixel (from a no-hatch rendering, which shows the lookup).
 #include "../tools/figures/column_skipping_scene.hpp"
 #include "hatch/bake/baker.hpp"
 #include "scene_renderer.hpp"
@@ -92,27 +92,31 @@ TEST_F(ColumnSkippingTest, FilteredToneIsCloserToSupersampledThanPerFragment) {
     const std::vector<Light> lights = figures::columnSkippingLights();
     const std::string outDir = test::scratchDir("column_skipping");
 
-    FrameParams phong = figures::columnSkippingFrame(ToneEvaluation::PerFragment, lights);
-    phong.shading.plainPhong = true; // white object, white light, no ambient: the lookup
-    const std::vector<bool> steep = steepRegion(scene.render(phong, item, kSize, kSize), 16);
+    // Without hatching the image is the lookup value (white object, white light, no ambient).
+    Material noHatch = figures::columnSkippingMaterial(ToneEvaluation::PerFragment);
+    noHatch.hatching = false;
+    const FrameParams frame = figures::columnSkippingFrame({}, lights);
+    const std::vector<bool> steep =
+        steepRegion(scene.render(frame, noHatch, item, kSize, kSize), 16);
     size_t steepPixels = 0;
     for (bool s : steep)
         steepPixels += s;
     std::printf("steep region: %zu of %u pixels\n", steepPixels, kSize * kSize);
     ASSERT_GT(steepPixels, size_t(kSize) * kSize / 5) << "the scene must have steep tone";
 
-    FrameParams reference = figures::columnSkippingFrame(ToneEvaluation::PerFragment, lights);
-    reference.shading.lodBias = std::log2(float(kSupersample)); // same TAM levels at 4×
+    Material reference = figures::columnSkippingMaterial(ToneEvaluation::PerFragment);
+    reference.lodBias = std::log2(float(kSupersample)); // same TAM levels at 4×
     const test::RgbaImage truth = boxDownsample(
-        scene.render(reference, item, kSize * kSupersample, kSize * kSupersample), kSupersample);
+        scene.render(frame, reference, item, kSize * kSupersample, kSize * kSupersample),
+        kSupersample);
     test::writePng(truth, outDir + "/reference.png");
 
     const std::vector<bool> everywhere(size_t(kSize) * kSize, true);
     double errors[3] = {};
     const char* names[3] = {"per-vertex", "per-fragment", "filtered"};
     for (uint32_t m = 0; m < 3; ++m) {
-        const FrameParams frame = figures::columnSkippingFrame(ToneEvaluation(m), lights);
-        const test::RgbaImage image = scene.render(frame, item, kSize, kSize);
+        const Material material = figures::columnSkippingMaterial(ToneEvaluation(m));
+        const test::RgbaImage image = scene.render(frame, material, item, kSize, kSize);
         errors[m] = rmsDarknessError(image, truth, steep);
         std::printf("%-12s RMS darkness error vs supersampled: %.4f in the steep region, %.4f "
                     "overall\n",

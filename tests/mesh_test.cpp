@@ -253,10 +253,36 @@ TEST(MeshSphere, TangentsFollowUvs) {
     expectTangentsFollowUvs(hatch::makeSphere(7, 3), 0.75);
 }
 
-TEST(MeshSphere, UvsCoverTheUnitSquareWithoutSeamCrossings) {
+TEST(MeshSphere, UvsCoverTwoByOneWithoutSeamCrossings) {
     const MeshData mesh = hatch::makeSphere(64, 32);
-    expectUvBox(mesh, 1.0f, 1.0f);
+    expectUvBox(mesh, 2.0f, 1.0f); // u once around (twice a meridian's length), v pole to pole
     EXPECT_LE(maxUvSpan(mesh), 1.0 / 32.0 + 1e-6);
+}
+
+/// The ratio |dP/du| / |dP/dv| over the triangles whose centroid satisfies `where`: 1 for
+/// square texels. Returns the smallest and the largest.
+template <class Where> std::pair<double, double> texelAspect(const MeshData& mesh, Where where) {
+    double lo = 1e30, hi = 0;
+    for (size_t t = 0; t < hatch::triangleCount(mesh); ++t) {
+        const V3 centroid =
+            (1.0 / 3.0) * (position(corner(mesh, t, 0)) + position(corner(mesh, t, 1)) +
+                           position(corner(mesh, t, 2)));
+        if (!where(centroid))
+            continue;
+        const auto [dPdu, dPdv] = uvGradients(mesh, t);
+        const double aspect = length(dPdu) / length(dPdv);
+        lo = std::min(lo, aspect);
+        hi = std::max(hi, aspect);
+    }
+    return {lo, hi};
+}
+
+TEST(MeshSphere, TexelsAreSquareAtTheEquator) {
+    const MeshData mesh = hatch::makeSphere(64, 32);
+    const auto [lo, hi] = texelAspect(mesh, [](V3 c) { return std::abs(c.y) < 0.1; });
+    ASSERT_GT(hi, 0.0) << "no triangles at the equator";
+    EXPECT_NEAR(lo, 1.0, 0.02);
+    EXPECT_NEAR(hi, 1.0, 0.02);
 }
 
 TEST(MeshSphere, SurfaceAreaMatchesTheSphere) {
@@ -328,10 +354,25 @@ TEST(MeshTorus, TangentsFollowUvs) {
     expectTangentsFollowUvs(hatch::makeTorus());
 }
 
-TEST(MeshTorus, UvsCoverTheUnitSquareWithoutSeamCrossings) {
-    const MeshData mesh = hatch::makeTorus(96, 48);
-    expectUvBox(mesh, 1.0f, 1.0f);
+TEST(MeshTorus, UvsRunRoundRTimesOverRWithoutSeamCrossings) {
+    const MeshData mesh = hatch::makeTorus(96, 48); // R / r = 0.7 / 0.3: u in [0, 2]
+    expectUvBox(mesh, 2.0f, 1.0f);
     EXPECT_LE(maxUvSpan(mesh), 1.0 / 48.0 + 1e-6);
+    expectUvBox(hatch::makeTorus(32, 16, 1.0f, 0.25f), 4.0f, 1.0f);
+    expectUvBox(hatch::makeTorus(32, 16, 0.5f, 0.4f), 1.0f, 1.0f); // at least 1
+}
+
+TEST(MeshTorus, TexelsAreAboutSquareAlongTheCore) {
+    // Where the tube is at the core's distance from the axis (its top and bottom), u runs
+    // 2πR / 2 per unit and v 2πr: 0.7π against 0.6π.
+    const double R = 0.7;
+    const MeshData mesh = hatch::makeTorus(96, 48);
+    const auto [lo, hi] = texelAspect(mesh, [R](V3 c) {
+        return std::abs(std::sqrt(c.x * c.x + c.z * c.z) - R) < 0.03 && c.y > 0;
+    });
+    ASSERT_GT(hi, 0.0) << "no triangles along the core";
+    EXPECT_NEAR(lo, 0.7 / 0.6, 0.1); // the band is a few segments wide
+    EXPECT_NEAR(hi, 0.7 / 0.6, 0.1);
 }
 
 TEST(MeshTorus, SurfaceAreaMatchesTheTorus) {

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -72,11 +73,12 @@ struct GoldenCase {
     const char* name;
     Shape shape;
     std::vector<Light> lights;
-    std::function<void(Shading&, DrawItem&)> configure;
+    std::function<void(Material&, FrameParams&, DrawItem&)> configure;
 };
 
 std::vector<GoldenCase> goldenCases() {
-    using S = Shading;
+    using S = Material;
+    using F = FrameParams;
     using D = DrawItem;
     auto both = [](S& s) {
         s.lookup = LookupSource::DiffuseAndSpecular;
@@ -84,75 +86,79 @@ std::vector<GoldenCase> goldenCases() {
         s.specularIndex = 24;
     };
     return {
-        {"phong_knot_three_lights", Shape::Knot, threeColouredLights(),
-         [both](S& s, D& d) {
+        // Without hatching: the lookup (diffuse + specular, max over the lights, ambient) as a
+        // continuous grey, in the object's and the lights' colours.
+        {"no_hatch_knot_three_lights", Shape::Knot, threeColouredLights(),
+         [both](S& s, F& f, D& d) {
              both(s);
-             s.plainPhong = true;
-             s.ambientStrength = 0.1f;
+             s.hatching = false;
+             s.showObjectColor = true;
+             s.showLightColors = true;
+             f.ambientStrength = 0.1f;
              d.objectColor[0] = 0.9f, d.objectColor[1] = 0.6f, d.objectColor[2] = 0.4f;
          }},
         // The three tone evaluations on a specular highlight on a coarse sphere (16 × 8 quads),
         // where per-vertex interpolation differs most from per-fragment evaluation.
         {"coarse_sphere_per_vertex", Shape::CoarseSphere, keyLight(),
-         [both](S& s, D&) {
+         [both](S& s, F&, D&) {
              both(s);
              s.tone = ToneEvaluation::PerVertex;
          }},
         {"coarse_sphere_per_fragment", Shape::CoarseSphere, keyLight(),
-         [both](S& s, D&) {
+         [both](S& s, F&, D&) {
              both(s);
              s.tone = ToneEvaluation::PerFragment;
          }},
         {"coarse_sphere_filtered", Shape::CoarseSphere, keyLight(),
-         [both](S& s, D&) {
+         [both](S& s, F&, D&) {
              both(s);
              s.tone = ToneEvaluation::Filtered;
          }},
         {"torus_lookup_diffuse", Shape::Torus, keyLight(),
-         [](S& s, D&) { s.lookup = LookupSource::Diffuse; }},
+         [](S& s, F&, D&) { s.lookup = LookupSource::Diffuse; }},
         {"torus_lookup_specular", Shape::Torus, keyLight(),
-         [both](S& s, D&) {
+         [both](S& s, F& f, D&) {
+             f.ambientStrength = 0.3f;
              both(s);
              s.lookup = LookupSource::Specular;
              s.specularStrength = 1.0f;
-             s.ambientStrength = 0.3f;
          }},
-        {"torus_lookup_both", Shape::Torus, keyLight(), [both](S& s, D&) { both(s); }},
+        {"torus_lookup_both", Shape::Torus, keyLight(), [both](S& s, F&, D&) { both(s); }},
         {"knot_max_three_lights", Shape::Knot, threeColouredLights(),
-         [](S& s, D&) { s.combine = LightCombine::Max; }},
+         [](S& s, F&, D&) { s.combine = LightCombine::Max; }},
         {"knot_sum_three_lights", Shape::Knot, threeColouredLights(),
-         [](S& s, D&) { s.combine = LightCombine::Sum; }},
+         [](S& s, F&, D&) { s.combine = LightCombine::Sum; }},
         {"knot_show_light_colours", Shape::Knot, threeColouredLights(),
-         [](S& s, D&) {
+         [](S& s, F&, D&) {
              s.combine = LightCombine::Sum;
              s.showLightColors = true;
          }},
         {"sphere_coloured_ink_paper", Shape::Sphere, keyLight(),
-         [](S& s, D&) {
+         [](S& s, F&, D&) {
              s.hatchForeground[0] = 0.1f, s.hatchForeground[1] = 0.1f, s.hatchForeground[2] = 0.5f;
              s.hatchBackground[0] = 1.0f, s.hatchBackground[1] = 0.95f, s.hatchBackground[2] = 0.8f;
          }},
         {"torus_show_object_colour", Shape::Torus, keyLight(),
-         [](S& s, D& d) {
+         [](S& s, F&, D& d) {
              s.showObjectColor = true;
              d.objectColor[0] = 0.9f, d.objectColor[1] = 0.5f, d.objectColor[2] = 0.3f;
          }},
         {"sphere_object_colour_in_lookup", Shape::Sphere, keyLight(),
-         [](S& s, D& d) {
+         [](S& s, F&, D& d) {
              s.objectColorInLookup = true;
              d.objectColor[0] = 0.6f, d.objectColor[1] = 0.45f, d.objectColor[2] = 0.3f;
          }},
-        {"plane_default", Shape::Plane, keyLight(), [](S& s, D&) { s.tiling = 12; }},
-        {"plane_tiling", Shape::Plane, keyLight(), [](S& s, D&) { s.tiling = 32; }},
+        {"plane_default", Shape::Plane, keyLight(), [](S& s, F&, D&) { s.tiling = 12; }},
+        {"plane_tiling", Shape::Plane, keyLight(), [](S& s, F&, D&) { s.tiling = 32; }},
         {"plane_lod_bias", Shape::Plane, keyLight(),
-         [](S& s, D&) {
+         [](S& s, F&, D&) {
              s.tiling = 12;
              s.lodBias = 1.5f;
          }},
         {"plane_box_filter_switch", Shape::Plane, keyLight(),
-         [](S& s, D&) {
+         [](S& s, F&, D&) {
              s.tiling = 32;
-             s.boxFilterLevel = 1;
+             s.boxFilterCellSize = 32; // mip 1 and coarser of the 64-texel TAM
          }},
     };
 }
@@ -165,14 +171,26 @@ protected:
         auto tam = bake::bakeCpu(spec, bake::builtinPenProfile());
         ASSERT_TRUE(tam.ok()) << tam.error().message;
         scene_ = std::make_unique<test::SceneRenderer>(test::lavapipeContext(), *tam);
-        ASSERT_TRUE(scene_->ok());
-        meshes_ = {scene_->upload(makeSphere(48, 24)), scene_->upload(makeTorus(64, 24)),
-                   scene_->upload(makePlane(1)), scene_->upload(makeTrefoilKnot(192, 16)),
-                   scene_->upload(makeSphere(16, 8))};
+        RendererDesc msaa;
+        msaa.samples = VK_SAMPLE_COUNT_4_BIT;
+        msaa_ = std::make_unique<test::SceneRenderer>(test::lavapipeContext(), *tam, msaa);
+        ASSERT_TRUE(scene_->ok() && msaa_->ok());
+        for (test::SceneRenderer* scene : {scene_.get(), msaa_.get()})
+            meshes_ = {scene->upload(makeSphere(48, 24)), scene->upload(makeTorus(64, 24)),
+                       scene->upload(makePlane(1)), scene->upload(makeTrefoilKnot(192, 16)),
+                       scene->upload(makeSphere(16, 8))}; // the same ids in both
     }
-    static void TearDownTestSuite() { scene_.reset(); } // before the context goes away
+    static void TearDownTestSuite() { // before the context goes away
+        scene_.reset();
+        msaa_.reset();
+    }
 
-    static test::RgbaImage render(const GoldenCase& c) {
+    /// Renders case `c` on `scene` (scene_ by default); with `reverseZ`, with depth reversed:
+    /// near 1, far 0, cleared to 0 and compared GREATER.
+    static test::RgbaImage render(const GoldenCase& c, test::SceneRenderer* scene = nullptr,
+                                  bool reverseZ = false) {
+        if (!scene)
+            scene = scene_.get();
         FrameParams frame;
         DrawItem item;
         item.mesh = meshes_[size_t(c.shape)];
@@ -192,10 +210,31 @@ protected:
             item.model[0] = item.model[10] = 4; // 8 × 8 units: it fills the view
             break;
         }
-        frame.shading.tiling = 4;
-        c.configure(frame.shading, item);
+        Material material = scene->material();
+        material.tiling = 4;
+        c.configure(material, frame, item);
         frame.lights = c.lights;
-        return scene_->render(frame, item, kSize, kSize);
+        frame.materials = std::span(&material, 1);
+        std::function<void(RenderTarget&)> adjust;
+        if (reverseZ) {
+            // perspective(…, 0.1, 50) with the depth range reversed.
+            const float n = 0.1f, f = 50.0f;
+            frame.camera.projection[10] = n / (f - n);
+            frame.camera.projection[14] = n * f / (f - n);
+            adjust = [](RenderTarget& t) {
+                t.clearDepthValue = 0;
+                t.depthCompare = VK_COMPARE_OP_GREATER;
+            };
+        }
+        return scene->render(frame, std::span(&item, 1), kSize, kSize, adjust);
+    }
+
+    static const GoldenCase& goldenCase(const std::string& name) {
+        static const std::vector<GoldenCase> cases = goldenCases();
+        for (const GoldenCase& c : cases)
+            if (c.name == name)
+                return c;
+        throw std::runtime_error("no golden case " + name);
     }
 
     static test::RgbaImage renderCase(const std::string& name) {
@@ -207,10 +246,12 @@ protected:
     }
 
     static std::unique_ptr<test::SceneRenderer> scene_;
+    static std::unique_ptr<test::SceneRenderer> msaa_; ///< 4× MSAA targets, resolved
     static std::vector<MeshId> meshes_;
 };
 
 std::unique_ptr<test::SceneRenderer> RenderGoldenTest::scene_;
+std::unique_ptr<test::SceneRenderer> RenderGoldenTest::msaa_;
 std::vector<MeshId> RenderGoldenTest::meshes_;
 
 TEST_F(RenderGoldenTest, MatchesGoldenImages) {
@@ -267,6 +308,94 @@ TEST_F(RenderGoldenTest, ComparatorRejectsPerturbedImages) {
     EXPECT_EQ(diff->at(60, 60, 0), 255); // failing pixels are red
     EXPECT_EQ(diff->at(60, 60, 1), 0);
     EXPECT_FALSE(test::checkGolden("probe", noisy, dir, dir, kTolerance, false));
+}
+
+// Reverse-Z (depth 1 near, 0 far, cleared to 0, compared GREATER) draws the goldens of the
+// ordinary depth range, within the goldens' tolerance: cases where the object hides parts of
+// itself (the knot, the torus) and the outline pass.
+TEST_F(RenderGoldenTest, ReverseZMatchesTheNormalZGoldens) {
+    ASSERT_TRUE(scene_ && scene_->ok());
+    for (const char* name : {"knot_max_three_lights", "torus_lookup_diffuse",
+                             "coarse_sphere_per_fragment", "no_hatch_knot_three_lights"}) {
+        const test::RgbaImage image = render(goldenCase(name), nullptr, /*reverseZ=*/true);
+        ASSERT_EQ(image.pixels.size(), size_t(kSize) * kSize * 4) << name;
+        const auto failure = test::checkGolden(
+            name, image, goldenDir(), failureDir() + "/reverse_z", kTolerance, /*update=*/false);
+        EXPECT_FALSE(failure) << "reverse-Z: " << *failure;
+    }
+}
+
+/// Pixels whose red, green and blue are all within `slack` of 0 or of 255.
+size_t binaryPixels(const test::RgbaImage& image, int slack) {
+    size_t n = 0;
+    for (size_t i = 0; i < image.pixels.size(); i += 4) {
+        bool binary = true;
+        for (size_t c = 0; c < 3; ++c)
+            binary = binary && (image.pixels[i + c] <= slack || image.pixels[i + c] >= 255 - slack);
+        n += binary;
+    }
+    return n;
+}
+
+// 4× MSAA (RendererDesc::samples, a resolve in the self-begun pass): the golden of the torus;
+// inside the silhouette the same pixels as without MSAA (one shading sample per pixel); on the
+// silhouette the coverage of four samples, which a solid black torus shows as greys in steps
+// of a quarter while the single-sample image is black or white only.
+TEST_F(RenderGoldenTest, Msaa4GoldenAntialiasesTheSilhouetteOnly) {
+    ASSERT_TRUE(msaa_ && msaa_->ok());
+    const GoldenCase& torus = goldenCase("torus_lookup_diffuse");
+    const test::RgbaImage single = render(torus);
+    const test::RgbaImage msaa = render(torus, msaa_.get());
+    ASSERT_EQ(msaa.pixels.size(), size_t(kSize) * kSize * 4);
+    const auto failure =
+        test::checkGolden("torus_msaa4", msaa, goldenDir(), failureDir(), kTolerance);
+    EXPECT_FALSE(failure) << *failure;
+
+    // A solid black torus: the silhouette mask.
+    GoldenCase solid = torus;
+    solid.lights = {};
+    solid.configure = [](Material& m, FrameParams&, DrawItem&) { m.hatching = false; };
+    const test::RgbaImage solidSingle = render(solid);
+    const test::RgbaImage solidMsaa = render(solid, msaa_.get());
+    const size_t pixels = size_t(kSize) * kSize;
+    EXPECT_EQ(binaryPixels(solidSingle, 0), pixels) << "one sample: black or white";
+    const size_t edge = pixels - binaryPixels(solidMsaa, 8);
+    EXPECT_GT(edge, size_t(kSize) * 2) << "the silhouette has intermediate coverage";
+    size_t quarterSteps = 0, darkSingle = 0, darkMsaa = 0;
+    for (size_t i = 0; i < solidMsaa.pixels.size(); i += 4) {
+        const int v = solidMsaa.pixels[i];
+        const int step = int(std::lround(v / 63.75));
+        quarterSteps += std::abs(v - int(std::lround(step * 63.75))) <= 2;
+        darkSingle += 255 - solidSingle.pixels[i];
+        darkMsaa += 255 - v;
+    }
+    EXPECT_EQ(quarterSteps, pixels) << "4 samples: coverage in quarters";
+    EXPECT_NEAR(double(darkMsaa) / double(darkSingle), 1.0, 0.02) << "the same area covered";
+
+    // Interior: pixels whose 3×3 neighbourhood is fully covered in both solid images.
+    test::RgbaImage interiorSingle = single, interiorMsaa = msaa;
+    size_t interior = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            bool inside = x > 0 && y > 0 && x + 1 < kSize && y + 1 < kSize;
+            for (int dy = -1; inside && dy <= 1; ++dy)
+                for (int dx = -1; inside && dx <= 1; ++dx)
+                    inside = solidSingle.at(x + dx, y + dy, 0) == 0 &&
+                             solidMsaa.at(x + dx, y + dy, 0) == 0;
+            interior += inside;
+            if (!inside)
+                for (size_t c = 0; c < 4; ++c) // compared only inside
+                    interiorSingle.pixels[(size_t(y) * kSize + x) * 4 + c] =
+                        interiorMsaa.pixels[(size_t(y) * kSize + x) * 4 + c] = 255;
+        }
+    ASSERT_GT(interior, pixels / 5);
+    // Where two triangles share a pixel, each is shaded with its own derivatives (its own TAM
+    // level) and the resolve averages them, so stroke edges on internal triangle edges may
+    // differ a little (measured: 1.3 % of the pixels by more than 8/255): 2 % allowed.
+    const auto inside = test::compareImages(interiorSingle, interiorMsaa, {8, 0.02});
+    EXPECT_TRUE(inside.passed) << "interior, 4× vs 1×: " << inside.describe();
+    // … while the whole images differ on the silhouette.
+    EXPECT_GT(test::compareImages(single, msaa, {8, 0}).failingPixels, size_t(kSize));
 }
 
 } // namespace

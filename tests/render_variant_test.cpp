@@ -1,12 +1,13 @@
 // White-box tests of how a frame's options become a pipeline variant and uniforms: the light
 // counts per type that the shaders' unrolled light loops are specialised for, the specular
 // and light-colour switches, and the type-sorted light packing those loops rely on.
-#include "render_uniforms.hpp"
-#include "render_variant.hpp"
+#include "render/uniforms.hpp"
+#include "render/variant.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
+#include <string>
 #include <vector>
 
 namespace {
@@ -20,8 +21,8 @@ Light lightOf(LightType type) {
     return l;
 }
 
-PipelineVariant variantFor(const Shading& shading, const std::vector<Light>& lights) {
-    return chooseVariant(shading, lights, {}, 8);
+PipelineVariant variantFor(const Material& material, const std::vector<Light>& lights) {
+    return chooseVariant(material, countLights(lights), {}, 8, boxFilterFirstMip(material, 128));
 }
 
 TEST(PipelineVariants, CountTheLightsOfEachType) {
@@ -30,9 +31,9 @@ TEST(PipelineVariants, CountTheLightsOfEachType) {
         lightOf(LightType::Spot), lightOf(LightType::Directional), lightOf(LightType::Spot),
     };
     const PipelineVariant v = variantFor({}, lights);
-    EXPECT_EQ(v.directionalLights, 2u);
-    EXPECT_EQ(v.pointLights, 1u);
-    EXPECT_EQ(v.spotLights, 3u);
+    EXPECT_EQ(v.lights.directional, 2u);
+    EXPECT_EQ(v.lights.point, 1u);
+    EXPECT_EQ(v.lights.spot, 3u);
     const SpecializationValues values = specializationValues(v);
     EXPECT_EQ(values.directionalLights, 2u);
     EXPECT_EQ(values.pointLights, 1u);
@@ -57,7 +58,7 @@ TEST(PipelineVariants, EveryMixOfLightTypesHasItsOwnKey) {
 }
 
 TEST(PipelineVariants, SpecularOnlyWhereItCanReachTheImage) {
-    Shading s;
+    Material s;
     s.specularStrength = 0.5f;
     s.lookup = LookupSource::Diffuse;
     EXPECT_FALSE(variantFor(s, {}).specular) << "hatching from the diffuse term only";
@@ -66,22 +67,91 @@ TEST(PipelineVariants, SpecularOnlyWhereItCanReachTheImage) {
     s.lookup = LookupSource::Specular;
     EXPECT_TRUE(variantFor(s, {}).specular);
     s.lookup = LookupSource::Diffuse;
-    s.plainPhong = true;
-    EXPECT_TRUE(variantFor(s, {}).specular) << "Phong shows its highlights";
+    s.hatching = false;
+    EXPECT_FALSE(variantFor(s, {}).specular) << "no-hatch mode shows the (diffuse) lookup";
+    s.lookup = LookupSource::DiffuseAndSpecular;
+    EXPECT_TRUE(variantFor(s, {}).specular) << "… or the lookup with its highlights";
     s.specularStrength = 0;
     EXPECT_FALSE(variantFor(s, {}).specular);
-    s.plainPhong = false;
-    s.lookup = LookupSource::DiffuseAndSpecular;
+    s.hatching = true;
     EXPECT_FALSE(variantFor(s, {}).specular);
 }
 
-TEST(PipelineVariants, LightColoursOnlyWhenHatchingShowsThem) {
-    Shading s;
+TEST(PipelineVariants, LightColoursWheneverTheMaterialShowsThem) {
+    Material s;
     EXPECT_FALSE(variantFor(s, {}).lightColors);
     s.showLightColors = true;
     EXPECT_TRUE(variantFor(s, {}).lightColors);
-    s.plainPhong = true; // Phong multiplies by the light colours in its own code
-    EXPECT_FALSE(variantFor(s, {}).lightColors);
+    s.hatching = false; // the same colour composition without hatching
+    EXPECT_TRUE(variantFor(s, {}).lightColors);
+}
+
+TEST(PipelineVariants, ToneEvaluationAndNoHatchChooseTheShadingPath) {
+    Material s;
+    s.tone = ToneEvaluation::PerVertex;
+    EXPECT_EQ(variantFor(s, {}).path, ShadingPath::PerVertex);
+    s.tone = ToneEvaluation::PerFragment;
+    EXPECT_EQ(variantFor(s, {}).path, ShadingPath::PerFragment);
+    s.tone = ToneEvaluation::Filtered;
+    EXPECT_EQ(variantFor(s, {}).path, ShadingPath::Filtered);
+    s.tone = ToneEvaluation::InterpolatedLookup;
+    EXPECT_EQ(variantFor(s, {}).path, ShadingPath::InterpolatedLookup);
+    s.hatching = false;
+    EXPECT_EQ(variantFor(s, {}).path, ShadingPath::NoHatch);
+    // A hatched surface texture varies inside faces: per-vertex weights cannot carry it.
+    s.hatching = true;
+    s.tone = ToneEvaluation::PerVertex;
+    s.surface = SurfaceTexture::Hatched;
+    const ItemTraits textured{true, false, true};
+    EXPECT_EQ(chooseVariant(s, {}, textured, 8, boxFilterFirstMip(s, 128)).path,
+              ShadingPath::InterpolatedLookup);
+    s.surface = SurfaceTexture::AsIs;
+    EXPECT_EQ(chooseVariant(s, {}, textured, 8, boxFilterFirstMip(s, 128)).path,
+              ShadingPath::PerVertex);
+}
+
+// The box-filter switch by cell size (thesis §6.2.5: "levels of 32×32 and smaller are
+// replaced"): the first replaced mip counts down from the finest size.
+TEST(PipelineVariants, BoxFilterCellSizeCountsFromTheFinestLevel) {
+    Material s;
+    EXPECT_GE(boxFilterFirstMip(s, 256), 1000.0f) << "0 replaces nothing";
+    s.boxFilterCellSize = 256;
+    EXPECT_EQ(boxFilterFirstMip(s, 256), 0.0f);
+    s.boxFilterCellSize = 32;
+    EXPECT_EQ(boxFilterFirstMip(s, 256), 3.0f); // 256, 128, 64, then 32
+    EXPECT_EQ(boxFilterFirstMip(s, 64), 1.0f);
+    // A switch past the coarsest mip the sampler can reach compiles no box blend at all.
+    Material none;
+    EXPECT_FALSE(chooseVariant(none, {}, {}, 9, boxFilterFirstMip(none, 256)).boxBlend);
+    EXPECT_TRUE(chooseVariant(s, {}, {}, 9, boxFilterFirstMip(s, 256)).boxBlend);
+    s.hatching = false;
+    EXPECT_FALSE(chooseVariant(s, {}, {}, 9, boxFilterFirstMip(s, 256)).boxBlend);
+}
+
+TEST(MaterialPacking, RefusesTheSpecularTrapAndBadCellSizes) {
+    const TamShape tam{64, 6, 7};
+    Material m;
+    m.lookup = LookupSource::Specular;
+    ASSERT_TRUE(packMaterial(m, tam, 0).ok()) << "specular strength 1 by default";
+    m.specularStrength = 0;
+    const auto trap = packMaterial(m, tam, 3);
+    ASSERT_FALSE(trap.ok());
+    EXPECT_NE(trap.error().message.find("material 3"), std::string::npos);
+    m.lookup = LookupSource::DiffuseAndSpecular;
+    EXPECT_TRUE(packMaterial(m, tam, 0).ok());
+    m.boxFilterCellSize = 24; // not a power of two
+    EXPECT_FALSE(packMaterial(m, tam, 0).ok());
+    m.boxFilterCellSize = 128; // larger than the TAM
+    EXPECT_FALSE(packMaterial(m, tam, 0).ok());
+    m.boxFilterCellSize = 16;
+    m.boxFilterTransition = BoxFilterTransition::Hard;
+    const auto packed = packMaterial(m, tam, 0);
+    ASSERT_TRUE(packed.ok()) << packed.error().message;
+    EXPECT_EQ(packed->sampling[1], 2.0f); // mip 2 of 64 holds the 16-texel cells
+    EXPECT_EQ(packed->sampling[2], 6.0f); // the TAM's tones
+    EXPECT_EQ(packed->sampling[3], 1.0f); // hard
+    m.boxFilterTransition = BoxFilterTransition::Crossfade;
+    EXPECT_EQ(packMaterial(m, tam, 0)->sampling[3], 0.0f);
 }
 
 TEST(LightPacking, LightsAreSortedByTypeAndPackedForTheirTypesCode) {
@@ -106,7 +176,7 @@ TEST(LightPacking, LightsAreSortedByTypeAndPackedForTheirTypesCode) {
     const std::vector<Light> lights = {spot, point, directional};
     FrameParams frame;
     frame.lights = lights;
-    auto packed = packFrame(frame, 8, {64, 64});
+    auto packed = packView(frame, {64, 64});
     ASSERT_TRUE(packed.ok()) << packed.error().message;
     const LightUniform& first = packed->lights[0];
     const LightUniform& second = packed->lights[1];
@@ -132,7 +202,7 @@ TEST(LightPacking, AnUnknownLightTypeIsAnError) {
     odd.type = static_cast<LightType>(7);
     FrameParams frame;
     frame.lights = std::span(&odd, 1);
-    auto packed = packFrame(frame, 8, {64, 64});
+    auto packed = packView(frame, {64, 64});
     ASSERT_FALSE(packed.ok());
     EXPECT_NE(packed.error().message.find("unknown type"), std::string::npos);
 }

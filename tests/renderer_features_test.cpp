@@ -57,7 +57,7 @@ std::array<float, 16> rotationY(float radians) {
 TEST_F(RendererFeaturesTest, OutlineIsARingOfTheGivenWidth) {
     const Light light = frontLight(4); // white paper inside: only the outline is coloured
     for (float width : {0.0f, 2.0f, 5.0f}) {
-        Shading shading;
+        Material shading;
         shading.outlineWidth = width;
         shading.outlineColor[0] = 1; // red
         shading.outlineColor[1] = shading.outlineColor[2] = 0;
@@ -86,15 +86,34 @@ TEST_F(RendererFeaturesTest, OutlineIsARingOfTheGivenWidth) {
 
 TEST_F(RendererFeaturesTest, MeshesWithoutUvsHatchThroughTriplanarMapping) {
     const Light light = frontLight(0.5f);
-    Shading shading;
+    Material shading;
     shading.tiling = 4;
     const double withUvs = roughness(renderMesh(sphere_, shading, std::span(&light, 1)));
     const auto automatic = renderMesh(sphereWithoutUvs_, shading, std::span(&light, 1));
     test::RendererFixture::saveForInspection("triplanar_auto", automatic);
-    shading.mapping = TextureMapping::Uv; // forced UVs on a mesh whose UVs are all 0: flat
-    const double forcedUv = roughness(renderMesh(sphereWithoutUvs_, shading, std::span(&light, 1)));
     EXPECT_GT(roughness(automatic), 0.5 * withUvs) << "triplanar should show strokes";
-    EXPECT_LT(forcedUv, 0.1 * withUvs) << "constant UVs should sample one texel";
+    // The same all-zero UVs declared as UVs: mapped by them, one texel, flat.
+    MeshData constant = makeSphere(48, 24);
+    for (Vertex& v : constant.vertices)
+        v.uv[0] = v.uv[1] = 0;
+    auto constantUvs = renderer_->uploadMesh(constant);
+    ASSERT_TRUE(constantUvs.ok()) << constantUvs.error().message;
+    const double flat = roughness(renderMesh(*constantUvs, shading, std::span(&light, 1)));
+    EXPECT_LT(flat, 0.1 * withUvs) << "constant UVs should sample one texel";
+    // Forcing UV mapping on a mesh without UVs is refused.
+    shading.mapping = TextureMapping::Uv;
+    shading.tam = tamId_;
+    FrameParams frame;
+    frame.materials = std::span(&shading, 1);
+    frame.frameIndex = nextFrame();
+    DrawItem item;
+    item.mesh = sphereWithoutUvs_;
+    Result<void> drawn;
+    auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
+        drawn = renderer_->draw(cmd, offscreen_->target(), frame, std::span(&item, 1));
+    });
+    ASSERT_TRUE(pixels.ok());
+    EXPECT_FALSE(drawn.ok()) << "TextureMapping::Uv on a mesh without UVs";
 }
 
 // Rigid motion moves the strokes with the surface (no swimming, GUIDE §5): rotating the
@@ -104,7 +123,7 @@ TEST_F(RendererFeaturesTest, StrokesFollowRigidMotion) {
     for (TextureMapping mapping : {TextureMapping::Uv, TextureMapping::Triplanar})
         for (ToneEvaluation tone :
              {ToneEvaluation::PerVertex, ToneEvaluation::PerFragment, ToneEvaluation::Filtered}) {
-            Shading shading;
+            Material shading;
             shading.tiling = 4;
             shading.mapping = mapping;
             shading.tone = tone;
@@ -140,12 +159,12 @@ TEST_F(RendererFeaturesTest, StrokesFollowRigidMotion) {
 }
 
 TEST_F(RendererFeaturesTest, SurfaceTextureShownAsIsOrHatched) {
-    // Red for u in [0.5, 0.75), white elsewhere: the camera on +Z sees u from 0.5 (left, -X)
-    // to 1 (right, +X), so the left half of the sphere is red.
+    // Red for u in [0, 0.5), white elsewhere, repeating: the camera on +Z sees the sphere's u
+    // from 1 (left, -X) to 2 (right, +X), so the left half of the sphere is red.
     constexpr uint32_t w = 64;
     std::vector<uint8_t> rgba(w * 4);
     for (uint32_t x = 0; x < w; ++x) {
-        const bool redTexel = x >= w / 2 && x < 3 * w / 4;
+        const bool redTexel = x < w / 2;
         rgba[x * 4 + 0] = 255;
         rgba[x * 4 + 1] = rgba[x * 4 + 2] = redTexel ? 0 : 255;
         rgba[x * 4 + 3] = 255;
@@ -170,22 +189,24 @@ TEST_F(RendererFeaturesTest, SurfaceTextureShownAsIsOrHatched) {
                 sum += red(img, x, y);
         return sum / n;
     };
-    Shading shading;
+    Material shading;
     shading.surface = SurfaceTexture::Off;
     const auto off = render(shading, std::span(&bright, 1), std::span(&item, 1));
     shading.surface = SurfaceTexture::AsIs;
     const auto asIs = render(shading, std::span(&bright, 1), std::span(&item, 1));
     shading.surface = SurfaceTexture::Hatched;
     const auto hatched = render(shading, std::span(&bright, 1), std::span(&item, 1));
-    shading.plainPhong = true;
-    const auto phong = render(shading, std::span(&bright, 1), std::span(&item, 1));
+    Material noHatch = shading;
+    noHatch.hatching = false;
+    noHatch.surface = SurfaceTexture::AsIs;
+    const auto phong = render(noHatch, std::span(&bright, 1), std::span(&item, 1));
     test::RendererFixture::saveForInspection("surface_off", off);
     test::RendererFixture::saveForInspection("surface_as_is", asIs);
     test::RendererFixture::saveForInspection("surface_hatched", hatched);
     const size_t sphereArea = kSize * kSize / 5;
     EXPECT_EQ(countRed(off), 0u);
     EXPECT_GT(countRed(asIs), sphereArea / 5) << "the red half should show as is";
-    EXPECT_GT(countRed(phong), sphereArea / 5) << "Phong shows the texture as albedo";
+    EXPECT_GT(countRed(phong), sphereArea / 5) << "no-hatch mode shows the texture as is";
     EXPECT_EQ(countRed(hatched), 0u) << "a hatched texture is drawn in ink, not colour";
     // Hatched: the red half (luminance 0.21) is drawn in dark tones under full light.
     EXPECT_LT(meanRedOfLeftHalf(hatched), meanRedOfLeftHalf(off) - 10);
@@ -193,7 +214,7 @@ TEST_F(RendererFeaturesTest, SurfaceTextureShownAsIsOrHatched) {
     DrawItem redItem = item;
     redItem.texture = kNoTexture;
     redItem.objectColor[1] = redItem.objectColor[2] = 0;
-    Shading inLookup;
+    Material inLookup;
     inLookup.objectColorInLookup = true;
     const auto viaColour = render(inLookup, std::span(&bright, 1), std::span(&redItem, 1));
     for (uint32_t y = kSize * 2 / 5; y < kSize * 3 / 5; ++y)
@@ -201,7 +222,6 @@ TEST_F(RendererFeaturesTest, SurfaceTextureShownAsIsOrHatched) {
             ASSERT_EQ(red(hatched, x, y), red(viaColour, x, y)) << x << ", " << y;
     // Items without a texture are unaffected by the surface mode.
     item.texture = kNoTexture;
-    shading.plainPhong = false;
     EXPECT_EQ(render(shading, std::span(&bright, 1), std::span(&item, 1)), off);
 }
 
@@ -214,15 +234,18 @@ TEST_F(RendererFeaturesTest, DepthPrepassDrawsTheSameImage) {
     item.mesh = *torus;
     const Light light = frontLight(0.7f);
     for (ToneEvaluation tone : {ToneEvaluation::PerVertex, ToneEvaluation::Filtered}) {
-        Shading shading;
+        Material shading;
         shading.tone = tone;
         shading.tiling = 4;
         shading.outlineWidth = 1;
-        const auto direct =
-            render(shading, std::span(&light, 1), std::span(&item, 1), {0, 2, 1.5f});
-        shading.depthPrepass = true;
-        const auto prepassed =
-            render(shading, std::span(&light, 1), std::span(&item, 1), {0, 2, 1.5f});
+        shading.tam = tamId_;
+        FrameParams frame;
+        frame.camera = cameraAt({0, 2, 1.5f}, 1.0f);
+        frame.lights = std::span(&light, 1);
+        frame.materials = std::span(&shading, 1);
+        const auto direct = renderFrame(frame, std::span(&item, 1));
+        frame.depthPrepass = true;
+        const auto prepassed = renderFrame(frame, std::span(&item, 1));
         size_t differing = 0, drawn = 0;
         for (size_t i = 0; i < direct.size(); i += 4) {
             differing += std::abs(int(direct[i]) - int(prepassed[i])) > 24;
@@ -237,10 +260,10 @@ TEST_F(RendererFeaturesTest, ItemTilingOverridesTheFramesTiling) {
     const Light light = frontLight(0.5f);
     DrawItem item;
     item.mesh = sphere_;
-    Shading byFrame;
+    Material byFrame;
     byFrame.tiling = 4;
     const auto framed = render(byFrame, std::span(&light, 1), std::span(&item, 1));
-    Shading other;
+    Material other;
     other.tiling = 1;
     item.tiling = 4;
     EXPECT_EQ(render(other, std::span(&light, 1), std::span(&item, 1)), framed);
@@ -249,14 +272,18 @@ TEST_F(RendererFeaturesTest, ItemTilingOverridesTheFramesTiling) {
 }
 
 TEST_F(RendererFeaturesTest, PreparedVariantsDrawTheSame) {
-    Shading shading;
+    Material shading;
     shading.tone = ToneEvaluation::Filtered;
     shading.outlineWidth = 2;
     shading.mapping = TextureMapping::Triplanar;
     const Light light = frontLight(0.6f);
+    shading.tam = tamId_;
     const auto before = renderMesh(sphere_, shading, std::span(&light, 1));
-    ASSERT_TRUE(renderer_->prepare(shading, std::span(&light, 1)).ok());
+    ASSERT_TRUE(renderer_->prepare(std::span(&shading, 1), std::span(&light, 1)).ok());
+    const uint32_t prepared = renderer_->stats().pipelines;
     EXPECT_EQ(renderMesh(sphere_, shading, std::span(&light, 1)), before);
+    EXPECT_EQ(renderMesh(sphereWithoutUvs_, shading, std::span(&light, 1)).size(), before.size());
+    EXPECT_EQ(renderer_->stats().pipelines, prepared) << "prepare() compiled what draws need";
 }
 
 TEST_F(RendererFeaturesTest, BadInputIsAnErrorNotACrash) {
@@ -266,13 +293,19 @@ TEST_F(RendererFeaturesTest, BadInputIsAnErrorNotACrash) {
     EXPECT_FALSE(renderer_->uploadTexture({20000, 1, four, true}).ok());
     auto fresh = Renderer::create(test::lavapipeContext().handles());
     ASSERT_TRUE(fresh.ok());
-    EXPECT_FALSE(fresh->prepare({}, {}).ok()) << "prepare needs a TAM";
+    const Material hatched = material();
+    const auto noTam = fresh->prepare(std::span(&hatched, 1), {});
+    ASSERT_FALSE(noTam.ok()) << "prepare needs the material's TAM";
+    EXPECT_EQ(noTam.error().code, ErrorCode::NotFound);
     const std::vector<Light> nine(kMaxLights + 1);
     EXPECT_FALSE(renderer_->prepare({}, nine).ok()) << "more lights than kMaxLights";
 
-    auto drawFails = [&](const Shading& shading, const DrawItem& item) {
+    auto drawFails = [&](const Material& shading, const DrawItem& item) {
+        Material m = shading;
+        m.tam = tamId_;
         FrameParams frame;
-        frame.shading = shading;
+        frame.materials = std::span(&m, 1);
+        frame.frameIndex = nextFrame();
         bool failed = false;
         auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
             failed = !renderer_->draw(cmd, offscreen_->target(), frame, std::span(&item, 1)).ok();
@@ -288,7 +321,7 @@ TEST_F(RendererFeaturesTest, BadInputIsAnErrorNotACrash) {
     singular.mesh = sphere_;
     singular.model[0] = singular.model[5] = singular.model[10] = 0;
     EXPECT_TRUE(drawFails({}, singular));
-    Shading negativeOutline;
+    Material negativeOutline;
     negativeOutline.outlineWidth = -1;
     DrawItem negativeTiling;
     negativeTiling.mesh = sphere_;
@@ -296,9 +329,50 @@ TEST_F(RendererFeaturesTest, BadInputIsAnErrorNotACrash) {
     EXPECT_TRUE(drawFails({}, negativeTiling));
     DrawItem fine;
     fine.mesh = sphere_;
+    EXPECT_FALSE(drawFails({}, fine)) << "the control: a good item draws";
     EXPECT_TRUE(drawFails(negativeOutline, fine));
     negativeOutline.outlineWidth = std::nanf("");
     EXPECT_TRUE(drawFails(negativeOutline, fine));
+    DrawItem otherMaterial = fine;
+    otherMaterial.material = 1; // only one material is given
+    EXPECT_TRUE(drawFails({}, otherMaterial));
+}
+
+// A specular lookup with specular strength 0 would draw every pixel at the darkest tone: it
+// is refused by draw() and prepare(), in both modes; other lookups may have strength 0.
+TEST_F(RendererFeaturesTest, SpecularLookupWithoutSpecularStrengthIsAnError) {
+    const Light light = frontLight(0.8f);
+    DrawItem item;
+    item.mesh = sphere_;
+    for (bool hatching : {true, false}) {
+        Material m = material();
+        m.hatching = hatching;
+        m.lookup = LookupSource::Specular;
+        m.specularStrength = 0;
+        FrameParams frame;
+        frame.camera = cameraAt({0, 0, 3}, 1.0f);
+        frame.lights = std::span(&light, 1);
+        frame.materials = std::span(&m, 1);
+        frame.frameIndex = nextFrame();
+        Result<void> drawn;
+        auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
+            drawn = renderer_->draw(cmd, offscreen_->target(), frame, std::span(&item, 1));
+        });
+        ASSERT_TRUE(pixels.ok());
+        ASSERT_FALSE(drawn.ok()) << "hatching " << hatching;
+        EXPECT_EQ(drawn.error().code, ErrorCode::InvalidArgument);
+        EXPECT_NE(drawn.error().message.find("specular"), std::string::npos)
+            << drawn.error().message;
+        EXPECT_FALSE(renderer_->prepare(std::span(&m, 1), std::span(&light, 1)).ok());
+        // With strength it draws; diffuse + specular with strength 0 is plain diffuse.
+        m.specularStrength = 0.5f;
+        EXPECT_TRUE(renderer_->prepare(std::span(&m, 1), std::span(&light, 1)).ok());
+        m.specularStrength = 0;
+        m.lookup = LookupSource::DiffuseAndSpecular;
+        const auto both = render(m, std::span(&light, 1), std::span(&item, 1));
+        m.lookup = LookupSource::Diffuse;
+        EXPECT_EQ(both, render(m, std::span(&light, 1), std::span(&item, 1)));
+    }
 }
 
 // Uploads and a frame using every resource kind (TAM, box mips, a surface texture, the
@@ -314,7 +388,8 @@ TEST_F(RendererSyncTest, CleanUnderSynchronizationValidation) {
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     auto tam = bake::bakeCpu(test::smallSpec(bake::HatchStyle::Cross45), bake::builtinPenProfile());
     ASSERT_TRUE(tam.ok()) << tam.error().message;
-    ASSERT_TRUE(renderer->setTam(bake::toTamTexture(*tam)).ok());
+    auto tamId = renderer->createTam(bake::toTamTexture(*tam));
+    ASSERT_TRUE(tamId.ok()) << tamId.error().message;
     auto mesh = renderer->uploadMesh(makeTorus(24, 12));
     ASSERT_TRUE(mesh.ok());
     const std::vector<uint8_t> rgba(8 * 8 * 4, 200);
@@ -328,11 +403,14 @@ TEST_F(RendererSyncTest, CleanUnderSynchronizationValidation) {
     Light light;
     light.intensity = 0.7f;
     for (uint32_t frameIndex = 0; frameIndex < 3; ++frameIndex) {
+        Material material;
+        material.tam = *tamId;
+        material.outlineWidth = 1.5f;
+        material.boxFilterCellSize = 32; // mip 1 and coarser of the 64-texel TAM
+        material.surface = SurfaceTexture::Hatched;
         FrameParams frame;
         frame.camera = cameraAt({0, 1, 2.5f}, 1.0f);
-        frame.shading.outlineWidth = 1.5f;
-        frame.shading.boxFilterLevel = 1;
-        frame.shading.surface = SurfaceTexture::Hatched;
+        frame.materials = std::span(&material, 1);
         frame.lights = std::span(&light, 1);
         frame.frameIndex = frameIndex;
         auto pixels = target->render([&](VkCommandBuffer cmd) {

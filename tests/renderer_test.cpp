@@ -5,6 +5,7 @@
 #include "hatch/offscreen.hpp"
 #include "hatch/renderer.hpp"
 #include "renderer_fixture.hpp"
+#include "scene_renderer.hpp"
 
 #include <cmath>
 #include <numeric>
@@ -25,12 +26,12 @@ protected:
     }
 
     /// Renders the sphere lit by `lights` from a camera on +Z.
-    std::vector<uint8_t> renderSphere(const Shading& shading, std::vector<Light> lights,
+    std::vector<uint8_t> renderSphere(const Material& material, std::vector<Light> lights,
                                       float objectGrey = 1.0f) {
         DrawItem item;
         item.mesh = sphere_;
         item.objectColor[0] = item.objectColor[1] = item.objectColor[2] = objectGrey;
-        return render(shading, lights, std::span(&item, 1));
+        return render(material, lights, std::span(&item, 1));
     }
 
     /// Mean darkness (1 - red/255) over the disc of the sphere.
@@ -72,7 +73,7 @@ TEST_F(RendererTest, PureWhiteAtFullLight) {
 }
 
 TEST_F(RendererTest, MaxAndSumAcrossLights) {
-    Shading maxShading, sumShading;
+    Material maxShading, sumShading;
     sumShading.combine = LightCombine::Sum;
     const std::vector<Light> two = {frontLight(0.3f), frontLight(0.3f)};
     const double maxDark = sphereDarkness(renderSphere(maxShading, two));
@@ -85,7 +86,7 @@ TEST_F(RendererTest, MaxAndSumAcrossLights) {
 }
 
 TEST_F(RendererTest, ObjectColourDarkensTheLookup) {
-    Shading shading;
+    Material shading;
     shading.objectColorInLookup = true;
     const double white = sphereDarkness(renderSphere(shading, {frontLight(0.8f)}, 1.0f));
     const double grey = sphereDarkness(renderSphere(shading, {frontLight(0.8f)}, 0.5f));
@@ -93,7 +94,7 @@ TEST_F(RendererTest, ObjectColourDarkensTheLookup) {
 }
 
 TEST_F(RendererTest, ColouredHatchFormula) {
-    Shading shading;
+    Material shading;
     shading.hatchForeground[0] = 1; // red ink
     shading.hatchForeground[1] = 0;
     shading.hatchForeground[2] = 0;
@@ -109,11 +110,11 @@ TEST_F(RendererTest, ColouredHatchFormula) {
     }
 }
 
-TEST_F(RendererTest, PlainPhongIsSmoothAndHatchingIsNot) {
-    Shading hatching;
+TEST_F(RendererTest, NoHatchIsSmoothAndHatchingIsNot) {
+    Material hatching;
     hatching.tiling = 4; // strokes at about their baked size on screen
-    Shading phong = hatching;
-    phong.plainPhong = true;
+    Material phong = hatching;
+    phong.hatching = false;
     const auto smooth = renderSphere(phong, {frontLight(0.5f)});
     const auto hatched = renderSphere(hatching, {frontLight(0.5f)});
     auto roughness = [](const std::vector<uint8_t>& rgba) {
@@ -131,10 +132,10 @@ TEST_F(RendererTest, PlainPhongIsSmoothAndHatchingIsNot) {
 }
 
 TEST_F(RendererTest, SwitchLevelSelectsBoxFilteredMips) {
-    Shading tamOnly;
+    Material tamOnly;
     tamOnly.tiling = 8; // minified: the sampler picks coarse mips
-    Shading boxed = tamOnly;
-    boxed.boxFilterLevel = 0; // box-filtered levels everywhere
+    Material boxed = tamOnly;
+    boxed.boxFilterCellSize = tam_.finestSize; // box-filtered levels everywhere
     const auto a = renderSphere(tamOnly, {frontLight(0.5f)});
     const auto b = renderSphere(boxed, {frontLight(0.5f)});
     size_t differing = 0;
@@ -145,20 +146,86 @@ TEST_F(RendererTest, SwitchLevelSelectsBoxFilteredMips) {
     EXPECT_NEAR(sphereDarkness(a), sphereDarkness(b), 0.05);
 }
 
+// boxFilterCellSize with a hard switch vs a crossfade (thesis §6.2.5), on a floor seen at a
+// grazing angle, where the mip level grows steadily up the image. With cells of 16 and smaller
+// replaced (mip 2 of this 64-texel TAM), a hard switch shows at every pixel either the TAM
+// (as with no replacement) or the box-filtered mips (as with every level replaced), never a
+// mix; the crossfade mixes the two over the level above (mip 1 to 2), so a band of pixels
+// lies strictly between them.
+TEST_F(RendererTest, BoxFilterHardSwitchAndCrossfadeDiffer) {
+    auto plane = renderer_->uploadMesh(makePlane(1));
+    ASSERT_TRUE(plane.ok()) << plane.error().message;
+    DrawItem item;
+    item.mesh = *plane;
+    item.model[0] = item.model[10] = 4; // 8 × 8 units
+    const Light fromAbove = [] {
+        Light l;
+        l.direction[0] = 0;
+        l.direction[1] = -1;
+        l.direction[2] = 0;
+        l.intensity = 0.45f; // a mid tone on the whole floor
+        return l;
+    }();
+    auto renderWith = [&](uint32_t cellSize, BoxFilterTransition transition) {
+        Material m = material();
+        m.tiling = 24;
+        m.boxFilterCellSize = cellSize;
+        m.boxFilterTransition = transition;
+        FrameParams frame;
+        frame.camera = test::cameraLookingAt({0, 0.5f, 1.4f}, {0, 0, -0.4f}, {0, 1, 0});
+        frame.lights = std::span(&fromAbove, 1);
+        frame.materials = std::span(&m, 1);
+        return renderFrame(frame, std::span(&item, 1));
+    };
+    const auto tamOnly = renderWith(0, BoxFilterTransition::Crossfade);
+    const auto allBoxed = renderWith(tam_.finestSize, BoxFilterTransition::Hard);
+    const auto hard = renderWith(16, BoxFilterTransition::Hard);
+    const auto crossfade = renderWith(16, BoxFilterTransition::Crossfade);
+    saveForInspection("box_hard", hard);
+    saveForInspection("box_crossfade", crossfade);
+    constexpr int kSlack = 2;
+    auto between = [&](const std::vector<uint8_t>& img, size_t i) { // strictly between
+        const int a = tamOnly[i], b = allBoxed[i], v = img[i];
+        return std::abs(v - a) > kSlack && std::abs(v - b) > kSlack;
+    };
+    size_t hardMixed = 0, crossMixed = 0, hardIsTam = 0, hardIsBox = 0, hardVsCross = 0,
+           tamVsBox = 0;
+    for (size_t i = 0; i < hard.size(); i += 4) {
+        hardMixed += between(hard, i);
+        crossMixed += between(crossfade, i);
+        const bool differs = std::abs(int(tamOnly[i]) - int(allBoxed[i])) > kSlack;
+        tamVsBox += differs;
+        if (differs) {
+            hardIsTam += std::abs(int(hard[i]) - int(tamOnly[i])) <= kSlack;
+            hardIsBox += std::abs(int(hard[i]) - int(allBoxed[i])) <= kSlack;
+        }
+        hardVsCross += std::abs(int(hard[i]) - int(crossfade[i])) > kSlack;
+    }
+    const size_t pixels = hard.size() / 4;
+    ASSERT_GT(tamVsBox, pixels / 10) << "the TAM and its box-filtered mips must differ here";
+    EXPECT_LE(hardMixed, pixels / 500) << "a hard switch never mixes the two";
+    EXPECT_GT(crossMixed, pixels / 50) << "the crossfade mixes them over one mip level";
+    EXPECT_GT(hardIsTam, tamVsBox / 10) << "near the camera the hard switch keeps the TAM";
+    EXPECT_GT(hardIsBox, tamVsBox / 10) << "far away it shows the box-filtered mips";
+    EXPECT_GT(hardVsCross, pixels / 50);
+}
+
 TEST_F(RendererTest, ToneEvaluationModesAllRender) {
-    Shading shading;
+    Material shading;
     shading.tiling = 4;
     shading.specularStrength = 0.8f;
     shading.lookup = LookupSource::DiffuseAndSpecular;
     std::vector<double> darkness;
     std::vector<std::vector<uint8_t>> images;
-    for (ToneEvaluation mode :
-         {ToneEvaluation::PerVertex, ToneEvaluation::PerFragment, ToneEvaluation::Filtered}) {
+    for (ToneEvaluation mode : {ToneEvaluation::PerVertex, ToneEvaluation::PerFragment,
+                                ToneEvaluation::Filtered, ToneEvaluation::InterpolatedLookup}) {
         shading.tone = mode;
         images.push_back(renderSphere(shading, {frontLight(0.6f)}));
         darkness.push_back(sphereDarkness(images.back()));
     }
-    EXPECT_NE(images[0], images[1]); // per-vertex interpolates the lookup
+    EXPECT_NE(images[0], images[1]); // per-vertex blends the vertices' tones
+    EXPECT_NE(images[3], images[1]); // interpolated lookup: per-vertex lighting
+    EXPECT_NE(images[3], images[0]); // … which is not Praun's blend
     for (double d : darkness)        // but all modes render the same overall tone
         EXPECT_NEAR(d, darkness[1], 0.05);
 }
@@ -167,10 +234,13 @@ TEST_F(RendererTest, BadInputIsAnErrorNotACrash) {
     MeshData broken = makeSphere(8, 4);
     broken.indices.push_back(999999);
     EXPECT_FALSE(renderer_->uploadMesh(broken).ok());
-    EXPECT_FALSE(renderer_->setTam({64, 6, 3, tam_.texels}).ok()); // not a full mip chain
+    EXPECT_FALSE(renderer_->createTam({64, 6, 3, tam_.texels}).ok()); // not a full mip chain
+    EXPECT_FALSE(renderer_->updateTam(tamId_, {64, 6, 3, tam_.texels}).ok());
+    EXPECT_EQ(renderer_->stats().retiredPending, 0u) << "a failed update retires nothing";
     std::vector<Light> tooMany(kMaxLights + 1, frontLight(1));
     FrameParams frame;
     frame.lights = tooMany;
+    frame.frameIndex = nextFrame();
     auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
         EXPECT_FALSE(renderer_->draw(cmd, offscreen_->target(), frame, {}).ok());
     });

@@ -71,31 +71,46 @@ protected:
         light_.intensity = 0.7f;
     }
 
+    /// A material and whether the frame lays down depth first.
+    struct Shading {
+        Material material;
+        bool depthPrepass = false;
+        ToneEvaluation tone() const { return material.tone; }
+        TextureMapping mapping() const { return material.mapping; }
+    };
+
     std::vector<uint8_t> draw(const Shading& shading, const DrawItem& item) {
-        return render(shading, std::span(&light_, 1), std::span(&item, 1), {0.3f, 0.6f, 2.6f});
+        Material m = shading.material;
+        m.tam = tamId_;
+        FrameParams frame;
+        frame.camera = cameraAt({0.3f, 0.6f, 2.6f}, 1.0f);
+        frame.lights = std::span(&light_, 1);
+        frame.materials = std::span(&m, 1);
+        frame.depthPrepass = shading.depthPrepass;
+        return renderFrame(frame, std::span(&item, 1));
     }
 
     // Shadings that between them use every vertex shader and mapping.
     static std::vector<Shading> shadings() {
         std::vector<Shading> out;
-        for (ToneEvaluation tone :
-             {ToneEvaluation::PerVertex, ToneEvaluation::PerFragment, ToneEvaluation::Filtered}) {
+        for (ToneEvaluation tone : {ToneEvaluation::PerVertex, ToneEvaluation::PerFragment,
+                                    ToneEvaluation::Filtered, ToneEvaluation::InterpolatedLookup}) {
             Shading s;
-            s.tone = tone;
-            s.tiling = 3;
+            s.material.tone = tone;
+            s.material.tiling = 3;
             out.push_back(s);
         }
         Shading triplanar;
-        triplanar.mapping = TextureMapping::Triplanar;
-        triplanar.tiling = 2;
+        triplanar.material.mapping = TextureMapping::Triplanar;
+        triplanar.material.tiling = 2;
         out.push_back(triplanar);
         Shading outlined;
-        outlined.outlineWidth = 2;
+        outlined.material.outlineWidth = 2;
         outlined.depthPrepass = true;
         out.push_back(outlined);
-        Shading phong;
-        phong.plainPhong = true;
-        out.push_back(phong);
+        Shading noHatch;
+        noHatch.material.hatching = false;
+        out.push_back(noHatch);
         return out;
     }
 
@@ -113,7 +128,7 @@ TEST_F(SkinningTest, BindPosePaletteDrawsTheRigidImage) {
         const auto actual = draw(shading, skinned);
         ASSERT_EQ(expected.size(), size_t(kSize) * kSize * 4);
         EXPECT_EQ(actual, expected)
-            << "tone " << int(shading.tone) << ", mapping " << int(shading.mapping);
+            << "tone " << int(shading.tone()) << ", mapping " << int(shading.mapping());
     }
 }
 
@@ -133,8 +148,8 @@ TEST_F(SkinningTest, MovingEveryJointAlikeEqualsTheSameModelMatrix) {
         // The blended matrix differs from `motion` in the last bits, so a few edge pixels may
         // differ; strokes that swam would change most of the sphere.
         const Comparison c = compareImages(expected, actual, {8, 0.005});
-        EXPECT_TRUE(c.passed) << "tone " << int(shading.tone) << ", mapping "
-                              << int(shading.mapping) << ": " << c.describe();
+        EXPECT_TRUE(c.passed) << "tone " << int(shading.tone()) << ", mapping "
+                              << int(shading.mapping()) << ": " << c.describe();
         const auto unmoved = image(draw(shading, DrawItem{rigid_}), kSize);
         EXPECT_FALSE(compareImages(unmoved, actual, {8, 0.005}).passed)
             << "the motion must show, or the comparison above proves nothing";
@@ -145,7 +160,7 @@ TEST_F(SkinningTest, AJointMovesOnlyTheVerticesItWeighsOn) {
     // Joint 1 (the upper half) turns; the lowest rows of the image show only the part
     // weighted fully to joint 0 and stay as they were.
     Shading shading;
-    shading.tiling = 3;
+    shading.material.tiling = 3;
     DrawItem bind{skinned_};
     const std::vector<float> bindPalette = palette({kIdentity, kIdentity});
     bind.joints = bindPalette;
@@ -176,7 +191,7 @@ TEST_F(SkinningTest, TwoSkinnedItemsUseTheirOwnPalettes) {
     std::array<DrawItem, 2> rigid{DrawItem{rigid_}, DrawItem{rigid_}};
     std::copy(left.begin(), left.end(), rigid[0].model);
     std::copy(right.begin(), right.end(), rigid[1].model);
-    Shading shading;
+    const Material shading;
     const auto expected = image(render(shading, std::span(&light_, 1), rigid), kSize);
     const auto actual = image(render(shading, std::span(&light_, 1), skinned), kSize);
     const Comparison c = compareImages(expected, actual, {8, 0.005});
@@ -218,8 +233,11 @@ TEST_F(SkinningTest, BadPalettesAreErrorsNotCrashes) {
                          return m;
                      }())
                      .ok());
+    const Material hatched = material();
     auto drawError = [&](const DrawItem& item) -> std::string {
         FrameParams frame;
+        frame.materials = std::span(&hatched, 1);
+        frame.frameIndex = nextFrame();
         std::string message;
         auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
             auto r = renderer_->draw(cmd, offscreen_->target(), frame, std::span(&item, 1));
@@ -247,14 +265,20 @@ TEST_F(SkinningTest, BadPalettesAreErrorsNotCrashes) {
     small.maxJointsPerFrame = 3; // one skinned item fits, two do not
     auto renderer = Renderer::create(context().handles(), small);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
-    ASSERT_TRUE(
-        renderer->setTam({tam_.finestSize, tam_.toneCount, tam_.mipCount, tam_.texels}).ok());
+    auto smallTam =
+        renderer->createTam({tam_.finestSize, tam_.toneCount, tam_.mipCount, tam_.texels});
+    ASSERT_TRUE(smallTam.ok()) << smallTam.error().message;
+    Material smallMaterial;
+    smallMaterial.tam = *smallTam;
     auto mesh = renderer->uploadMesh(skinnedSphere());
     ASSERT_TRUE(mesh.ok());
     std::array<DrawItem, 2> items{DrawItem{*mesh}, DrawItem{*mesh}};
     items[0].joints = items[1].joints = two;
+    uint64_t smallFrame = 0;
     for (size_t count : {size_t(1), size_t(2)}) {
         FrameParams frame;
+        frame.materials = std::span(&smallMaterial, 1);
+        frame.frameIndex = smallFrame++;
         auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
             auto r =
                 renderer->draw(cmd, offscreen_->target(), frame, std::span(items.data(), count));
@@ -292,7 +316,11 @@ TEST_F(SkinningSyncTest, CleanUnderSynchronizationValidation) {
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     auto tam = bake::bakeCpu(smallSpec(bake::HatchStyle::Cross45), bake::builtinPenProfile());
     ASSERT_TRUE(tam.ok()) << tam.error().message;
-    ASSERT_TRUE(renderer->setTam(bake::toTamTexture(*tam)).ok());
+    auto tamId = renderer->createTam(bake::toTamTexture(*tam));
+    ASSERT_TRUE(tamId.ok()) << tamId.error().message;
+    Material material;
+    material.tam = *tamId;
+    material.outlineWidth = 1.5f;
     auto mesh = renderer->uploadMesh(skinnedSphere());
     ASSERT_TRUE(mesh.ok()) << mesh.error().message;
     auto target = Offscreen::create(ctx.handles(), 48, 48);
@@ -305,8 +333,8 @@ TEST_F(SkinningSyncTest, CleanUnderSynchronizationValidation) {
         item.joints = joints;
         FrameParams frame;
         frame.camera = cameraAt({0, 1, 2.5f}, 1.0f);
-        frame.shading.outlineWidth = 1.5f;
-        frame.shading.depthPrepass = true;
+        frame.materials = std::span(&material, 1);
+        frame.depthPrepass = true;
         frame.lights = std::span(&light, 1);
         frame.frameIndex = frameIndex;
         auto pixels = target->render([&](VkCommandBuffer cmd) {

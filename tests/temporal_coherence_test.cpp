@@ -104,13 +104,14 @@ protected:
             test::directionalLight({-float(std::sin(a)), -0.3f, -float(std::cos(a))}, 1.0f);
         FrameParams frame;
         frame.camera = cameraAt({0, 0, 3}, 1.0f);
-        frame.shading.tone = mode;
-        frame.shading.tiling = 4;
-        frame.shading.ambientStrength = ambient;
+        frame.ambientStrength = ambient;
         frame.lights = std::span(&light, 1);
+        Material material = scene_->material();
+        material.tone = mode;
+        material.tiling = 4;
         DrawItem item;
         item.mesh = sphere_;
-        return scene_->render(frame, item, kSize, kSize);
+        return scene_->render(frame, material, item, kSize, kSize);
     }
 
     /// Frame i shows the light at step position(i) of the sweep, with ambient(i).
@@ -145,6 +146,8 @@ const char* modeName(ToneEvaluation mode) {
         return "per-fragment";
     case ToneEvaluation::Filtered:
         return "filtered";
+    case ToneEvaluation::InterpolatedLookup:
+        return "interpolated lookup";
     }
     return "?";
 }
@@ -159,8 +162,8 @@ void report(const char* what, const Popping& p) {
 
 TEST_F(TemporalCoherenceTest, SlowLightSweepDoesNotPop) {
     ASSERT_TRUE(scene_ && scene_->ok());
-    for (ToneEvaluation mode :
-         {ToneEvaluation::PerVertex, ToneEvaluation::PerFragment, ToneEvaluation::Filtered}) {
+    for (ToneEvaluation mode : {ToneEvaluation::PerVertex, ToneEvaluation::PerFragment,
+                                ToneEvaluation::Filtered, ToneEvaluation::InterpolatedLookup}) {
         const Popping p = measurePopping(sweep(mode, steady, noAmbient));
         report(modeName(mode), p);
         EXPECT_GT(p.medianDiff, 1e-3) << "the sweep must change the image";

@@ -1,7 +1,7 @@
 // White-box tests of how the renderer lays out textures: the TAM's tone pairs and its
 // box-filtered twin, and surface-texture mip chains.
-#include "tam_layers.hpp"
-#include "texture_mips.hpp"
+#include "resources/tam_layers.hpp"
+#include "resources/texture_mips.hpp"
 
 #include <gtest/gtest.h>
 

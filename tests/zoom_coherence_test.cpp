@@ -1,7 +1,7 @@
 // Spatial coherence (GUIDE §6, thesis §6.2.1): over an 8× zoom of a hatched plane the
 // on-screen stroke width stays nearly constant with the TAM, and does not with a plain
-// mipmapped texture of the same strokes (Shading::boxFilterLevel = 0: ordinary box-filtered
-// mips of the finest TAM level, thesis §6.2.5).
+// mipmapped texture of the same strokes (Material::boxFilterCellSize = the finest size:
+// ordinary box-filtered mips of the finest TAM level replace every level, thesis §6.2.5).
 #include "hatch/bake/baker.hpp"
 #include "hatch/mesh.hpp"
 #include "scene_renderer.hpp"
@@ -59,13 +59,14 @@ test::RgbaImage renderPlane(test::SceneRenderer& scene, MeshId plane, float scal
     frame.lights = std::span(&light, 1);
     // Tiling such that at the largest scale one finest texel covers one pixel.
     const float visible = 2.0f * kCameraHeight * std::tan(0.4f);
-    frame.shading.tiling = kLargestScale * kPlaneSize * kImage / (visible * kFinest);
+    Material material = scene.material();
+    material.tiling = kLargestScale * kPlaneSize * kImage / (visible * kFinest);
     if (plainMipmaps)
-        frame.shading.boxFilterLevel = 0;
+        material.boxFilterCellSize = kFinest;
     DrawItem item;
     item.mesh = plane;
     item.model[0] = item.model[10] = scale;
-    return scene.render(frame, item, kImage, kImage);
+    return scene.render(frame, material, item, kImage, kImage);
 }
 
 /// Stroke widths measured at zoom 1, √2, 2, …, 8 (every second one an octave step).

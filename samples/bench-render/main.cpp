@@ -152,7 +152,8 @@ int main(int argc, char** argv) {
 
     std::printf("device: %s%s\n", ctx->deviceName().c_str(),
                 ctx->isCpuDevice() ? " (CPU: a lavapipe figure is a CPU figure)" : "");
-    const render_cli::FrameView view = render_cli::frameView(scene, 0);
+    const render_cli::FrameView view =
+        render_cli::frameView(scene, 0, {sceneContent.center, sceneContent.radius});
     std::printf("scene: %s: %zu objects, %zu triangles, %zu lights, %ux%u, TAM %u tones %u px, "
                 "%u frames per mode (median)\n",
                 options.scene.c_str(), items.size(), sceneContent.triangles, view.lights.size(),

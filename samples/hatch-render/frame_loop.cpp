@@ -1,6 +1,7 @@
 // drawFrames: the renderer on an offscreen target, one draw() call and one submission per
 // frame (each object carries its own tiling in its DrawItem, and each skinned mesh the joint
 // palette of the frame's time in its clip).
+#include "object_materials.hpp"
 #include "render_session.hpp"
 #include "scene.hpp"
 #include "scene_objects.hpp"
@@ -22,20 +23,36 @@ struct Scene {
     Renderer renderer;
     std::vector<DrawItem> items;            ///< one per SceneContent::draws
     std::vector<std::vector<float>> joints; ///< the current frame's palettes, per draw
+    std::vector<Material> materials;        ///< one per object (DrawItem::material)
 };
 
-std::variant<Scene, RenderFailure> makeScene(const DeviceHandles& device, const bake::Tam& tam,
+std::variant<Scene, RenderFailure> makeScene(const DeviceHandles& device,
+                                             const RenderOptions& options, const TamInput& tam,
                                              const SceneContent& content) {
-    auto renderer = Renderer::create(device, rendererDescFor(content));
+    RendererDesc desc = rendererDescFor(content);
+    desc.samples = VkSampleCountFlagBits(options.samples);
+    auto renderer = Renderer::create(device, desc);
     if (!renderer)
         return runtimeError(renderer.error().message);
-    if (auto created = renderer->createTam(bake::toTamTexture(tam)); !created)
-        return runtimeError(created.error().message);
+    auto sceneTam = renderer->createTam(bake::toTamTexture(*tam.loaded));
+    if (!sceneTam)
+        return runtimeError(sceneTam.error().message);
+    std::vector<TamId> namedTams;
+    for (size_t i = 0; i < tam.named.size(); ++i) {
+        auto id = renderer->createTam(bake::toTamTexture(*tam.named[i].loaded));
+        if (!id)
+            return runtimeError(options.tams[i].origin + ": " + id.error().message);
+        namedTams.push_back(*id);
+    }
+    auto materials = objectMaterials(options, *sceneTam, namedTams);
+    if (auto* failure = std::get_if<RenderFailure>(&materials))
+        return *failure;
     auto items = uploadScene(*renderer, content);
     if (auto* failure = std::get_if<RenderFailure>(&items))
         return *failure;
     return Scene{std::move(*renderer), std::move(std::get<std::vector<DrawItem>>(items)),
-                 std::vector<std::vector<float>>(content.draws.size())};
+                 std::vector<std::vector<float>>(content.draws.size()),
+                 std::move(std::get<std::vector<Material>>(materials))};
 }
 
 /// Points each skinned item at its palette `seconds` after frame 0.
@@ -89,29 +106,37 @@ std::variant<std::vector<DrawItem>, RenderFailure> uploadScene(Renderer& rendere
             item.texture = textures[*draw.texture];
         item.tiling = draw.tiling;
         item.joints = draw.joints;
+        item.material = draw.object;
         items.push_back(item);
     }
     return items;
 }
 
 std::optional<RenderFailure> drawFrames(const DeviceHandles& device, const RenderOptions& options,
-                                        const bake::Tam& tam, const SceneContent& content,
+                                        const TamInput& tam, const SceneContent& content,
                                         RenderedFrames& frames) {
-    auto made = makeScene(device, tam, content);
+    auto made = makeScene(device, options, tam, content);
     if (auto* failure = std::get_if<RenderFailure>(&made))
         return *failure;
     Scene& scene = std::get<Scene>(made);
-    auto offscreen = Offscreen::create(device, options.width, options.height);
+    auto offscreen = Offscreen::create(
+        device, {options.width, options.height, VkSampleCountFlagBits(options.samples)});
     if (!offscreen)
         return runtimeError(offscreen.error().message);
     // Compile the pipelines before the timed frames (light orbits keep the lights' types).
-    const std::span<const Material> materials(&options.shading.material, 1);
-    if (auto prepared = scene.renderer.prepare(materials, frameView(options, 0).lights); !prepared)
+    const std::span<const Material> materials = scene.materials;
+    const SceneBounds bounds{content.center, content.radius};
+    if (auto prepared = scene.renderer.prepare(materials, frameView(options, 0, bounds).lights);
+        !prepared)
         return runtimeError(prepared.error().message);
 
-    const RenderTarget target = offscreen->target();
+    RenderTarget target = offscreen->target();
+    if (options.reverseZ) {
+        target.depthCompare = VK_COMPARE_OP_GREATER;
+        target.clearDepthValue = 0.0f;
+    }
     for (uint32_t i = 0; i < options.animation.frames; ++i) {
-        const FrameView view = frameView(options, i);
+        const FrameView view = frameView(options, i, bounds);
         poseScene(scene, content, double(i) / options.animation.framesPerSecond);
         Result<void> drawn;
         const auto start = std::chrono::steady_clock::now();

@@ -36,7 +36,9 @@ void printSummary(const RenderedFrames& frames, const RenderOptions& options,
                 scene.textures.size() == 1 ? "" : "s", options.lights.size(),
                 options.lights.size() == 1 ? "" : "s");
     std::string source = options.tamPath;
-    if (frames.bakeSeconds) {
+    if (!frames.cachedTam.empty()) {
+        source = "cached bake " + frames.cachedTam;
+    } else if (frames.bakeSeconds) {
         char baked[64];
         std::snprintf(baked, sizeof baked, "baked in %.3f s", *frames.bakeSeconds);
         source = baked;

@@ -6,13 +6,7 @@
 namespace hatch::render_cli {
 
 bake::TamSpec defaultRenderSpec() {
-    bake::TamSpec spec;
-    spec.finestSize = 256;
-    spec.levelCount = 5;
-    spec.toneCount = 8;
-    spec.candidates = 300;
-    spec.candidatesDark = 300;
-    return spec;
+    return bake::TamSpec{}; // the default bake: 16 tones, 1000 candidates (cached, tam_cache)
 }
 
 Light defaultLight() {

@@ -44,6 +44,21 @@ Result<void> setFrames(std::string_view value, RenderOptions& options) {
     return {};
 }
 
+Result<void> setMsaa(std::string_view value, RenderOptions& options) {
+    auto samples = parseCount(value, 1, 4);
+    if (!samples)
+        return samples.error();
+    if (*samples != 1 && *samples != 4)
+        return makeError("expected 1 or 4 samples a pixel");
+    options.samples = *samples;
+    return {};
+}
+
+Result<void> setReverseZ(std::string_view, RenderOptions& options) {
+    options.reverseZ = true;
+    return {};
+}
+
 Result<void> setZoom(std::string_view value, RenderOptions& options) {
     auto distances = parseNumbers(value, 2, kDistance);
     if (!distances)
@@ -99,6 +114,9 @@ std::vector<RenderFlag> cameraFlags() {
          cameraNumber(&OrbitCamera::elevationDegrees, kElevation)},
         {"camera-fov", "DEG", "vertical field of view in degrees (10..120, default: 45.8)",
          cameraNumber(&OrbitCamera::fovDegrees, kFieldOfView)},
+        {"msaa", "N", "samples a pixel, 1 or 4 (multisample antialiasing; default: 1)", setMsaa},
+        {"reverse-z", "", "reversed depth (1 near, 0 far; depth test GREATER), as engines use",
+         setReverseZ},
         {"frames", "N",
          "render N frames (1.." + std::to_string(kMaxFrames) +
              ") as FILE_0000.png ...; more than one also makes FILE.gif",

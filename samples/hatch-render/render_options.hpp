@@ -58,6 +58,19 @@ struct SceneObject {
     std::optional<ClipChoice> animation;
     float animationTime = 0; ///< seconds into the clip at frame 0, >= 0
     std::string origin;      ///< for messages: "objects[2]", "--model", ...
+    /// The object's own material: shading flags (name without "--", value as on the command
+    /// line; switches "true" or "false") applied over the scene's shading, in order.
+    std::vector<std::pair<std::string, std::string>> shading;
+    std::string tam; ///< the name of one of RenderOptions::tams; empty: the scene's TAM
+};
+
+/// A TAM besides the scene's own (RenderOptions::tamPath / spec), by name: a file, or a spec to
+/// bake.
+struct NamedTam {
+    std::string name;
+    std::string path; ///< empty: bake `spec`
+    bake::TamSpec spec;
+    std::string origin; ///< for messages: "tams.ink45"
 };
 
 /// The camera orbits the origin, looking at it with +Y up.
@@ -84,7 +97,7 @@ struct ShadingOptions {
     float ambientStrength = 0.0f;
 };
 
-/// The spec of a TAM baked on the fly: small enough to start quickly.
+/// The spec of a TAM baked on the fly: the default spec (bakes are cached: tam_cache.hpp).
 bake::TamSpec defaultRenderSpec();
 
 /// The light used when no --light is given: directional, from the upper left front.
@@ -106,10 +119,13 @@ struct ValueSources {
 struct RenderOptions {
     std::vector<SceneObject> objects;         ///< empty: one knot
     std::string tamPath;                      ///< empty: bake `spec` on the fly
+    std::vector<NamedTam> tams;               ///< more TAMs, for objects that name them
     bake::TamSpec spec = defaultRenderSpec(); ///< only without --tam
     bool specFlagsGiven = false;              ///< on the command line
     uint32_t width = 640;
     uint32_t height = 480;
+    uint32_t samples = 1;  ///< --msaa: 1 or 4 samples a pixel
+    bool reverseZ = false; ///< --reverse-z: depth 1 near … 0 far, depth test GREATER
     OrbitCamera camera;
     std::vector<Light> lights; ///< at most kMaxLights; empty: defaultLight()
     ShadingOptions shading;

@@ -1,6 +1,8 @@
 // renderFrames: context, TAM, frames, then the validation verdict.
 #include "render_session.hpp"
 
+#include "tam_cache.hpp"
+
 #include "hatch/samples/context.hpp"
 
 #include <chrono>
@@ -34,19 +36,29 @@ std::variant<RenderedFrames, RenderFailure> renderFrames(const RenderOptions& op
     frames.device = context->deviceName();
     if (!tam.loaded) {
         const auto start = std::chrono::steady_clock::now();
-        auto baked = bakeTam(context->handles(), options.spec, *tam.profile);
+        auto baked = bakeOrReuse(context->handles(), options.spec, *tam.profile, frames.cachedTam);
         if (auto* failure = std::get_if<RenderFailure>(&baked))
             return *failure;
         frames.bakeSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         tam.loaded = std::move(std::get<bake::Tam>(baked));
     }
+    for (size_t i = 0; i < tam.named.size(); ++i) {
+        TamInput& named = tam.named[i];
+        if (named.loaded)
+            continue;
+        std::string cached;
+        auto baked = bakeOrReuse(context->handles(), options.tams[i].spec, *named.profile, cached);
+        if (auto* failure = std::get_if<RenderFailure>(&baked))
+            return runtimeError(options.tams[i].origin + ": " + failure->message);
+        named.loaded = std::move(std::get<bake::Tam>(baked));
+    }
     frames.toneCount = tam.loaded->toneCount;
     frames.finestSize = tam.loaded->finestSize;
     frames.levelCount = tam.loaded->spec.levelCount;
 
     // The renderer's resources are gone before the context that owns the device.
-    if (auto failure = drawFrames(context->handles(), options, *tam.loaded, content, frames))
+    if (auto failure = drawFrames(context->handles(), options, tam, content, frames))
         return *failure;
     if (auto failure = validationVerdict(*context))
         return *failure;

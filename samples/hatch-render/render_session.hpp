@@ -23,7 +23,8 @@ struct RenderedFrames {
     std::vector<bake::Image8> images; ///< RGB, one per frame
     std::vector<double> frameSeconds; ///< per frame: record, submit, wait and read back
     std::string device;
-    std::optional<double> bakeSeconds; ///< set when the TAM was baked here
+    std::optional<double> bakeSeconds; ///< set when the TAM was baked here (or found cached)
+    std::string cachedTam;             ///< the cache file the scene's TAM came from, if any
     uint32_t toneCount = 0;            ///< of the TAM
     uint32_t finestSize = 0;
     uint32_t levelCount = 0;
@@ -41,10 +42,11 @@ RendererDesc rendererDescFor(const SceneContent& content);
 std::variant<std::vector<DrawItem>, RenderFailure> uploadScene(Renderer& renderer,
                                                                const SceneContent& content);
 
-/// Creates the renderer and an offscreen target on `device`, uploads `tam` and the scene's
-/// meshes and textures, and renders every frame of options.animation into `frames`.
+/// Creates the renderer and an offscreen target on `device`, uploads the TAMs of `tam` (all
+/// loaded) and the scene's meshes and textures, and renders every frame of options.animation
+/// into `frames`.
 std::optional<RenderFailure> drawFrames(const DeviceHandles& device, const RenderOptions& options,
-                                        const bake::Tam& tam, const SceneContent& content,
+                                        const TamInput& tam, const SceneContent& content,
                                         RenderedFrames& frames);
 
 } // namespace hatch::render_cli

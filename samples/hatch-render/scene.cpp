@@ -42,7 +42,23 @@ MeshData makeMesh(MeshKind kind, uint32_t segments, uint32_t tubeSegments) {
     return makeTrefoilKnot(segments ? segments : 256, tubeSegments ? tubeSegments : 24);
 }
 
-FrameView frameView(const RenderOptions& options, uint32_t frame) {
+namespace {
+
+/// The near and far planes around `bounds` seen from `eye`: far just past the sphere, near at
+/// its front (a thousandth of the far plane at least, so depth keeps its precision).
+std::array<float, 2> depthRange(const std::array<float, 3>& eye, const SceneBounds& bounds) {
+    float d2 = 0;
+    for (int i = 0; i < 3; ++i)
+        d2 += (eye[i] - bounds.center[i]) * (eye[i] - bounds.center[i]);
+    const float distance = std::sqrt(d2);
+    const float farZ = (distance + bounds.radius) * 1.05f;
+    const float nearZ = std::max(0.95f * (distance - bounds.radius), farZ * 1e-3f);
+    return {nearZ, farZ};
+}
+
+} // namespace
+
+FrameView frameView(const RenderOptions& options, uint32_t frame, const SceneBounds& bounds) {
     const Animation& animation = options.animation;
     const float turn = float(frame) / float(animation.frames);
     const float along = animation.frames > 1 ? float(frame) / float(animation.frames - 1) : 0.0f;
@@ -58,8 +74,13 @@ FrameView frameView(const RenderOptions& options, uint32_t frame) {
 
     FrameView view;
     const Mat4 viewMatrix = lookAt(eye, {0, 0, 0}, {0, 1, 0});
-    const Mat4 projection = perspective(radians(options.camera.fovDegrees),
-                                        float(options.width) / float(options.height), 0.1f, 50.0f);
+    const auto [nearZ, farZ] = depthRange(eye, bounds);
+    Mat4 projection = perspective(radians(options.camera.fovDegrees),
+                                  float(options.width) / float(options.height), nearZ, farZ);
+    if (options.reverseZ) { // depth 1 at the near plane, 0 at the far plane
+        projection[10] = nearZ / (farZ - nearZ);
+        projection[14] = nearZ * farZ / (farZ - nearZ);
+    }
     std::copy(viewMatrix.begin(), viewMatrix.end(), view.camera.view);
     std::copy(projection.begin(), projection.end(), view.camera.projection);
     std::copy(eye.begin(), eye.end(), view.camera.position);

@@ -6,6 +6,7 @@
 #include "hatch/mesh.hpp"
 #include "hatch/renderer.hpp"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -20,9 +21,16 @@ struct FrameView {
     std::vector<Light> lights;
 };
 
+/// A sphere around the scene, which the camera's depth range covers.
+struct SceneBounds {
+    std::array<float, 3> center{};
+    float radius = 2.0f;
+};
+
 /// The camera and lights of frame `frame` (0-based) of options.animation.frames: angles
 /// advance by DEG * frame / frames, the zoom distance goes linearly from its first value at
-/// frame 0 to its second at the last frame.
-FrameView frameView(const RenderOptions& options, uint32_t frame);
+/// frame 0 to its second at the last frame. The near and far planes hug `bounds` (depth
+/// reversed with options.reverseZ: 1 near, 0 far).
+FrameView frameView(const RenderOptions& options, uint32_t frame, const SceneBounds& bounds = {});
 
 } // namespace hatch::render_cli

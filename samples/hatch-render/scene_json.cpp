@@ -35,6 +35,7 @@ constexpr FlagKey kTopFlags[] = {
     {"width", JsonType::Integer, "width"},
     {"height", JsonType::Integer, "height"},
     {"output", JsonType::Text, "out", true},
+    {"msaa", JsonType::Integer, "msaa"},
 };
 constexpr FlagKey kCameraFlags[] = {
     {"distance", JsonType::Number, "camera-distance"},
@@ -76,8 +77,8 @@ public:
         : options_(options), folder_(std::move(folder)) {}
 
     Result<void> apply(const Json& scene) {
-        std::vector<std::string> keys = {"description", "objects", "lights",   "camera",
-                                         "shading",     "tam",     "animation"};
+        std::vector<std::string> keys = {"description", "objects", "lights",    "camera",
+                                         "shading",     "tam",     "animation", "tams"};
         for (const FlagKey& flag : kTopFlags)
             keys.emplace_back(flag.key);
         if (auto checked = checkObject(scene, "", keys); !checked)
@@ -105,6 +106,12 @@ public:
                 return applied;
         if (scene.contains("tam"))
             if (auto applied = applyTam(scene["tam"]); !applied)
+                return applied;
+        if (scene.contains("tams"))
+            if (auto applied = applyNamedTams(scene["tams"]); !applied)
+                return applied;
+        if (scene.contains("objects"))
+            if (auto applied = applyObjectMaterials(scene["objects"]); !applied)
                 return applied;
         return {};
     }
@@ -152,6 +159,97 @@ private:
         options_.objectColor.reset(); // earlier flags give way to the scene
         options_.tilingGiven = false;
         return {};
+    }
+
+    /// "tams": {"NAME": "file.ktx2" or {spec keys}, …}, TAMs that objects name.
+    Result<void> applyNamedTams(const Json& value) {
+        if (!value.is_object())
+            return errorAt("tams", "expected an object of named TAMs");
+        if (value.size() > kMaxNamedTams)
+            return errorAt("tams", "at most " + std::to_string(kMaxNamedTams) + " TAMs");
+        options_.tams.clear();
+        for (const auto& [name, tam] : value.items()) {
+            const std::string path = childPath("tams", name);
+            if (name.empty() || name == "default")
+                return errorAt(path, "a TAM needs a name other than 'default' (the scene's TAM)");
+            // The same rules as the scene's "tam", read into a scratch copy.
+            RenderOptions scratch;
+            SceneReader reader(scratch, folder_);
+            if (auto applied = reader.applyTam(tam); !applied)
+                return errorAt(path, applied.error().message);
+            options_.tams.push_back({name, scratch.tamPath, scratch.spec, path});
+        }
+        return {};
+    }
+
+    /// Each object's "shading" (its own material over the scene's) and "tam" (a name from
+    /// "tams").
+    Result<void> applyObjectMaterials(const Json& objects) {
+        for (size_t i = 0; i < objects.size() && i < options_.objects.size(); ++i) {
+            const Json& object = objects[i];
+            SceneObject& target = options_.objects[i];
+            const std::string path = "objects[" + std::to_string(i) + "]";
+            if (object.contains("tam")) {
+                auto name = textAt(object["tam"], childPath(path, "tam"));
+                if (!name)
+                    return name.error();
+                const bool known = *name == "default" ||
+                                   std::any_of(options_.tams.begin(), options_.tams.end(),
+                                               [&](const NamedTam& t) { return t.name == *name; });
+                if (!known)
+                    return errorAt(childPath(path, "tam"),
+                                   "no TAM named " + samples::quoted(*name) + " in \"tams\"");
+                target.tam = *name == "default" ? "" : *name;
+            }
+            if (object.contains("shading"))
+                if (auto read =
+                        readObjectShading(object["shading"], childPath(path, "shading"), target);
+                    !read)
+                    return read;
+        }
+        return {};
+    }
+
+    /// An object's shading keys: checked by applying them to a scratch copy, kept as flag
+    /// texts to apply over the scene's material when the scene is drawn.
+    Result<void> readObjectShading(const Json& shading, const std::string& path,
+                                   SceneObject& object) {
+        std::vector<std::string> keys;
+        for (const FlagKey& flag : kShadingFlags)
+            if (isMaterialKey(flag.key))
+                keys.emplace_back(flag.key);
+        for (const ShadingSwitch& shadingSwitch : shadingSwitches())
+            keys.push_back(shadingSwitch.name);
+        if (auto checked = checkObject(shading, path, keys); !checked)
+            return checked;
+        RenderOptions scratch;
+        object.shading.clear();
+        for (const ShadingSwitch& shadingSwitch : shadingSwitches()) {
+            if (!shading.contains(shadingSwitch.name))
+                continue;
+            auto on = boolAt(shading[shadingSwitch.name], childPath(path, shadingSwitch.name));
+            if (!on)
+                return on.error();
+            object.shading.emplace_back(shadingSwitch.name, *on ? "true" : "false");
+        }
+        for (const FlagKey& flag : kShadingFlags) {
+            if (!shading.contains(flag.key) || !isMaterialKey(flag.key))
+                continue;
+            const std::string keyPath = childPath(path, flag.key);
+            auto text = flagTextAt(shading[flag.key], keyPath, flag.type);
+            if (!text)
+                return text.error();
+            if (auto applied = findFlag(flag.flag)->apply(*text, scratch); !applied)
+                return errorAt(keyPath, applied.error().message);
+            object.shading.emplace_back(flag.flag, *text);
+        }
+        return {};
+    }
+
+    /// Shading keys that belong to an object's material: not the frame's ambient light, and
+    /// not "tiling" (an object has its own "tiling" key).
+    static bool isMaterialKey(std::string_view key) {
+        return key != "ambient" && key != "ambient-color" && key != "tiling";
     }
 
     Result<void> applyLights(const Json& value) {

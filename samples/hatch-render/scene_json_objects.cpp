@@ -174,7 +174,7 @@ Result<SceneObject> readObject(const Json& value, const std::string& path, const
     if (auto checked = checkObject(value, path,
                                    {"name", "mesh", "model", "segments", "tube-segments",
                                     "normalize", "transform", "color", "texture", "texture-file",
-                                    "tiling", "animation", "animation-time"});
+                                    "shading", "tam", "tiling", "animation", "animation-time"});
         !checked)
         return checked.error();
     SceneObject object;

@@ -12,6 +12,7 @@
 namespace hatch::render_cli {
 
 inline constexpr size_t kMaxSceneObjects = 64;
+inline constexpr size_t kMaxNamedTams = 8; ///< "tams" of a scene, besides its own
 
 /// `value` relative to `folder` unless it is absolute.
 std::string resolvePath(const std::filesystem::path& folder, const std::string& value);

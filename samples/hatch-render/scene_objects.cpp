@@ -139,9 +139,34 @@ public:
         return std::nullopt;
     }
 
-    std::variant<SceneContent, RenderFailure> finish() { return std::move(content_); }
+    std::variant<SceneContent, RenderFailure> finish() {
+        boundScene();
+        return std::move(content_);
+    }
 
 private:
+    /// The bounding box of every vertex at rest, placed, and the sphere around it.
+    void boundScene() {
+        std::array<float, 3> low{1e30f, 1e30f, 1e30f}, high{-1e30f, -1e30f, -1e30f};
+        for (const SceneDraw& draw : content_.draws)
+            for (const Vertex& v : draw.mesh.vertices)
+                for (int r = 0; r < 3; ++r) {
+                    const float p = draw.model[r] * v.position[0] +
+                                    draw.model[4 + r] * v.position[1] +
+                                    draw.model[8 + r] * v.position[2] + draw.model[12 + r];
+                    low[r] = std::min(low[r], p);
+                    high[r] = std::max(high[r], p);
+                }
+        if (low[0] > high[0])
+            return;
+        float radiusSquared = 0;
+        for (int r = 0; r < 3; ++r) {
+            content_.center[r] = 0.5f * (low[r] + high[r]);
+            radiusSquared += 0.25f * (high[r] - low[r]) * (high[r] - low[r]);
+        }
+        content_.radius = std::max(std::sqrt(radiusSquared), 1e-3f);
+    }
+
     /// The clip the model object plays: --animation, else its own; none: the rest pose.
     std::variant<std::optional<size_t>, RenderFailure> clipOf(const SceneObject& object,
                                                               const assets::Skeleton& skeleton) {
@@ -161,6 +186,7 @@ private:
         if (content_.triangles > kMaxSceneTriangles)
             return badInput(object.origin + ": the scene has more than " +
                             std::to_string(kMaxSceneTriangles) + " triangles");
+        draw.object = uint32_t(&object - options_.objects.data());
         content_.draws.push_back(std::move(draw));
         return std::nullopt;
     }

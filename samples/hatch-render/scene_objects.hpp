@@ -27,6 +27,7 @@ struct SceneDraw {
     /// frame 0 (DrawItem::joints). Empty for rigid meshes.
     std::optional<DrawPose> pose;
     std::vector<float> joints;
+    uint32_t object = 0; ///< index into RenderOptions::objects: its material
 };
 
 struct SceneContent {
@@ -34,6 +35,9 @@ struct SceneContent {
     std::vector<assets::Texture> textures;
     size_t triangles = 0;
     size_t joints = 0; ///< joint matrices over every skinned draw: a frame's palette size
+    /// A sphere around every draw at rest (world space): the camera's depth range covers it.
+    std::array<float, 3> center{};
+    float radius = 1.0f;
 };
 
 /// The objects of `options` (at least one). A model or texture file that cannot be loaded,

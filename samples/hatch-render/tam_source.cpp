@@ -23,14 +23,32 @@ std::variant<TamInput, RenderFailure> loadTamFile(const std::string& path) {
 
 } // namespace
 
-std::variant<TamInput, RenderFailure> prepareTam(const RenderOptions& options) {
-    if (!options.tamPath.empty())
-        return loadTamFile(options.tamPath);
-    auto profile = bake::resolveProfile(options.spec);
+namespace {
+
+std::variant<TamInput, RenderFailure> prepareOne(const std::string& path,
+                                                 const bake::TamSpec& spec) {
+    if (!path.empty())
+        return loadTamFile(path);
+    auto profile = bake::resolveProfile(spec);
     if (!profile)
         return badInput(profile.error().message);
     TamInput input;
     input.profile = std::move(*profile);
+    return input;
+}
+
+} // namespace
+
+std::variant<TamInput, RenderFailure> prepareTam(const RenderOptions& options) {
+    auto input = prepareOne(options.tamPath, options.spec);
+    if (auto* failure = std::get_if<RenderFailure>(&input))
+        return *failure;
+    for (const NamedTam& tam : options.tams) {
+        auto named = prepareOne(tam.path, tam.spec);
+        if (auto* failure = std::get_if<RenderFailure>(&named))
+            return badInput(tam.origin + ": " + failure->message);
+        std::get<TamInput>(input).named.push_back(std::move(std::get<TamInput>(named)));
+    }
     return input;
 }
 

@@ -14,14 +14,16 @@
 
 namespace hatch::render_cli {
 
-/// Exactly one of the two is set.
+/// Exactly one of `loaded` and `profile` is set.
 struct TamInput {
     std::optional<bake::Tam> loaded;            ///< from --tam
     std::optional<bake::StrokeProfile> profile; ///< to bake options.spec with
+    /// The scene's named TAMs (RenderOptions::tams), in order, each loaded or to bake.
+    std::vector<TamInput> named;
 };
 
-/// Reads and checks --tam, or resolves the stroke profile of the spec to bake. Every failure
-/// is bad input.
+/// Reads and checks --tam, or resolves the stroke profile of the spec to bake; the same for
+/// each named TAM. Every failure is bad input.
 std::variant<TamInput, RenderFailure> prepareTam(const RenderOptions& options);
 
 /// Bakes `spec` with the GPU baker on `device` (the baker's resources are gone on return).

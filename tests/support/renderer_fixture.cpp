@@ -22,20 +22,31 @@ void RendererFixture::SetUp() {
     auto tam = bake::bakeCpu(spec, bake::builtinPenProfile());
     ASSERT_TRUE(tam.ok()) << tam.error().message;
     tam_ = std::move(*tam);
-    ASSERT_TRUE(
-        renderer_->setTam({tam_.finestSize, tam_.toneCount, tam_.mipCount, tam_.texels}).ok());
+    auto tamId =
+        renderer_->createTam({tam_.finestSize, tam_.toneCount, tam_.mipCount, tam_.texels});
+    ASSERT_TRUE(tamId.ok()) << tamId.error().message;
+    tamId_ = *tamId;
     auto offscreen = Offscreen::create(ctx.handles(), kSize, kSize);
     ASSERT_TRUE(offscreen.ok()) << offscreen.error().message;
     offscreen_.emplace(std::move(*offscreen));
 }
 
-std::vector<uint8_t> RendererFixture::render(const Shading& shading, std::span<const Light> lights,
+std::vector<uint8_t> RendererFixture::render(const Material& material,
+                                             std::span<const Light> lights,
                                              std::span<const DrawItem> items,
                                              const std::array<float, 3>& eye) {
+    Material hatched = material;
+    hatched.tam = tamId_;
     FrameParams frame;
     frame.camera = cameraAt(eye, 1.0f);
-    frame.shading = shading;
     frame.lights = lights;
+    frame.materials = std::span(&hatched, 1);
+    return renderFrame(frame, items);
+}
+
+std::vector<uint8_t> RendererFixture::renderFrame(FrameParams frame,
+                                                  std::span<const DrawItem> items) {
+    frame.frameIndex = nextFrame();
     auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
         auto r = renderer_->draw(cmd, offscreen_->target(), frame, items);
         EXPECT_TRUE(r.ok()) << r.error().message;
@@ -44,11 +55,11 @@ std::vector<uint8_t> RendererFixture::render(const Shading& shading, std::span<c
     return pixels ? *pixels : std::vector<uint8_t>{};
 }
 
-std::vector<uint8_t> RendererFixture::renderMesh(MeshId mesh, const Shading& shading,
+std::vector<uint8_t> RendererFixture::renderMesh(MeshId mesh, const Material& material,
                                                  std::span<const Light> lights) {
     DrawItem item;
     item.mesh = mesh;
-    return render(shading, lights, std::span(&item, 1));
+    return render(material, lights, std::span(&item, 1));
 }
 
 Light RendererFixture::frontLight(float intensity) {

@@ -20,13 +20,26 @@ protected:
 
     void SetUp() override;
 
-    /// Renders `items` from a camera at `eye` looking at the origin; RGBA8 pixels.
-    std::vector<uint8_t> render(const Shading& shading, std::span<const Light> lights,
+    /// A default material hatched with the fixture's TAM.
+    Material material() const {
+        Material m;
+        m.tam = tamId_;
+        return m;
+    }
+
+    /// Renders `items` with `material` (hatched with the fixture's TAM, whatever its `tam`) from
+    /// a camera at `eye` looking at the origin, as the next frame; RGBA8 pixels.
+    std::vector<uint8_t> render(const Material& material, std::span<const Light> lights,
                                 std::span<const DrawItem> items,
                                 const std::array<float, 3>& eye = {0, 0, 3});
     /// One item of `mesh` with the identity transform.
-    std::vector<uint8_t> renderMesh(MeshId mesh, const Shading& shading,
+    std::vector<uint8_t> renderMesh(MeshId mesh, const Material& material,
                                     std::span<const Light> lights);
+    /// Renders `frame` as it is (its materials, TAMs and camera) as the next frame.
+    std::vector<uint8_t> renderFrame(FrameParams frame, std::span<const DrawItem> items);
+
+    /// The next frame index (each render() is one frame; frame indices never go back).
+    uint64_t nextFrame() { return frameIndex_++; }
 
     /// A directional light travelling along -Z (from a camera on +Z towards the scene).
     static Light frontLight(float intensity);
@@ -43,6 +56,8 @@ protected:
     std::optional<Renderer> renderer_;
     std::optional<Offscreen> offscreen_;
     bake::Tam tam_;
+    TamId tamId_ = 0;
+    uint64_t frameIndex_ = 0;
 };
 
 } // namespace hatch::test

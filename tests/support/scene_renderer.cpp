@@ -7,17 +7,20 @@
 
 namespace hatch::test {
 
-SceneRenderer::SceneRenderer(HeadlessContext& context, const bake::Tam& tam) : context_(&context) {
-    auto renderer = Renderer::create(context.handles());
+SceneRenderer::SceneRenderer(HeadlessContext& context, const bake::Tam& tam,
+                             const RendererDesc& desc)
+    : context_(&context), desc_(desc) {
+    auto renderer = Renderer::create(context.handles(), desc);
     if (!renderer) {
         ADD_FAILURE() << "Renderer::create: " << renderer.error().message;
         return;
     }
-    auto uploaded = renderer->setTam({tam.finestSize, tam.toneCount, tam.mipCount, tam.texels});
-    if (!uploaded) {
-        ADD_FAILURE() << "setTam: " << uploaded.error().message;
+    auto created = renderer->createTam({tam.finestSize, tam.toneCount, tam.mipCount, tam.texels});
+    if (!created) {
+        ADD_FAILURE() << "createTam: " << created.error().message;
         return;
     }
+    tam_ = *created;
     renderer_.emplace(std::move(*renderer));
 }
 
@@ -32,13 +35,26 @@ MeshId SceneRenderer::upload(const MeshData& mesh) {
     return *id;
 }
 
+RgbaImage SceneRenderer::render(const FrameParams& frame, const Material& material,
+                                const DrawItem& item, uint32_t width, uint32_t height) {
+    Material hatched = material;
+    hatched.tam = tam_;
+    FrameParams withMaterial = frame;
+    withMaterial.materials = std::span(&hatched, 1);
+    DrawItem first = item;
+    first.material = 0;
+    return render(withMaterial, std::span(&first, 1), width, height);
+}
+
 RgbaImage SceneRenderer::render(const FrameParams& frame, std::span<const DrawItem> items,
-                                uint32_t width, uint32_t height) {
+                                uint32_t width, uint32_t height,
+                                const std::function<void(RenderTarget&)>& adjust) {
     if (!renderer_)
         return {};
     auto slot = targets_.find({width, height});
     if (slot == targets_.end()) {
-        auto created = Offscreen::create(context_->handles(), width, height);
+        auto created =
+            Offscreen::create(context_->handles(), OffscreenDesc{width, height, desc_.samples});
         if (!created) {
             ADD_FAILURE() << "Offscreen::create: " << created.error().message;
             return {};
@@ -46,8 +62,13 @@ RgbaImage SceneRenderer::render(const FrameParams& frame, std::span<const DrawIt
         slot = targets_.emplace(std::pair{width, height}, std::move(*created)).first;
     }
     Offscreen& target = slot->second;
+    FrameParams next = frame;
+    next.frameIndex = frameIndex_++;
     auto pixels = target.render([&](VkCommandBuffer cmd) {
-        auto drawn = renderer_->draw(cmd, target.target(), frame, items);
+        RenderTarget t = target.target();
+        if (adjust)
+            adjust(t);
+        auto drawn = renderer_->draw(cmd, t, next, items);
         if (!drawn)
             ADD_FAILURE() << "draw: " << drawn.error().message;
     });

@@ -8,34 +8,53 @@
 #include "hatch/renderer.hpp"
 #include "image_compare.hpp"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <span>
+#include <tuple>
 #include <utility>
 
 namespace hatch::test {
 
 class SceneRenderer {
 public:
-    /// Creates the renderer and uploads `tam`. Any failure fails the calling test
-    /// (non-fatally) and leaves ok() false.
-    SceneRenderer(HeadlessContext& context, const bake::Tam& tam);
+    /// Creates the renderer with `desc` and creates `tam` as its TAM. Any failure fails the
+    /// calling test (non-fatally) and leaves ok() false. Targets get `desc.samples` samples.
+    SceneRenderer(HeadlessContext& context, const bake::Tam& tam, const RendererDesc& desc = {});
 
     bool ok() const { return renderer_.has_value(); }
+    /// The renderer itself, for more TAMs, textures or destroying things (ok() must be true).
+    Renderer& renderer() { return *renderer_; }
+    /// The TAM created from the constructor's `tam`.
+    TamId tam() const { return tam_; }
+    /// A default material hatched with tam().
+    Material material() const {
+        Material m;
+        m.tam = tam_;
+        return m;
+    }
     /// Uploads a mesh; a failure fails the calling test and returns 0.
     MeshId upload(const MeshData& mesh);
-    /// Renders `items` into a width × height target (created on first use of that size) and
-    /// returns the pixels; a failure fails the calling test and returns an empty image.
+    /// Renders `items` with `frame` (its materials as given; frameIndex replaced by the next
+    /// frame) into a width × height target (created on first use of that size) and returns
+    /// the pixels; a failure fails the calling test and returns an empty image.
+    /// `adjust`, when given, changes the target before the draw (depth compare, viewport, …).
     RgbaImage render(const FrameParams& frame, std::span<const DrawItem> items, uint32_t width,
-                     uint32_t height);
-    RgbaImage render(const FrameParams& frame, const DrawItem& item, uint32_t width,
-                     uint32_t height) {
-        return render(frame, std::span(&item, 1), width, height);
-    }
+                     uint32_t height, const std::function<void(RenderTarget&)>& adjust = {});
+    /// One item drawn with `material`, hatched with tam() whatever material.tam says.
+    RgbaImage render(const FrameParams& frame, const Material& material, const DrawItem& item,
+                     uint32_t width, uint32_t height);
+
+    /// The frame index the next render() uses.
+    uint64_t nextFrame() const { return frameIndex_; }
 
 private:
     HeadlessContext* context_ = nullptr;
     std::optional<Renderer> renderer_;
+    RendererDesc desc_;
+    TamId tam_ = 0;
+    uint64_t frameIndex_ = 0;
     std::map<std::pair<uint32_t, uint32_t>, Offscreen> targets_;
 };
 
