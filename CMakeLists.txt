@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(hatch VERSION 0.1.0 LANGUAGES CXX)
+project(hatch VERSION 0.2.0 LANGUAGES CXX)
 
 option(HATCH_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(HATCH_BUILD_SAMPLES "Build the sample programs" ${PROJECT_IS_TOP_LEVEL})

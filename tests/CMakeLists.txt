@@ -80,3 +80,11 @@ if(TARGET engine_integration_test)
       HATCH_ENGINE_INTEGRATION_EXE="$<TARGET_FILE:hatch-engine-integration>")
   endif()
 endif()
+
+# Every C++ block of the embedding and rendering docs is compiled (an object library in the
+# build), and the test rebuilds it, so a documented example that stops compiling fails CI.
+include(HatchDocSnippets)
+hatch_doc_snippets(TARGET doc_snippets
+  DOCS ${PROJECT_SOURCE_DIR}/docs/embedding.md ${PROJECT_SOURCE_DIR}/docs/rendering.md)
+add_test(NAME Docs.CodeBlocksCompile
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc_snippets)

@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(hatch_package_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
-find_package(hatch 0.1 REQUIRED)
+find_package(hatch 0.2 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE hatch::bake hatch::context)
 # A program that only renders: the renderer and the light TAM library, nothing else.

@@ -2,7 +2,7 @@
 #pragma once
 
 #define HATCH_VERSION_MAJOR 0
-#define HATCH_VERSION_MINOR 1
+#define HATCH_VERSION_MINOR 2
 #define HATCH_VERSION_PATCH 0
 /// Packed as major * 10000 + minor * 100 + patch.
 #define HATCH_VERSION                                                                              \
