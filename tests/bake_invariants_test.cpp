@@ -1,4 +1,4 @@
-// The invariants every bake must satisfy (GUIDE §4), for every hatching style, on small specs:
+// The invariants every bake must satisfy (docs/baking.md), for every hatching style, on small specs:
 // GPU == CPU, tone nesting, level nesting, tolerance, toroidal wrap, determinism and the
 // box-filtered small mips.
 #include "hatch/bake/metrics.hpp"

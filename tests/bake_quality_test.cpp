@@ -1,4 +1,4 @@
-// Bake quality (GUIDE §6): the candidate search spreads strokes more evenly than random
+// Bake quality (docs/quality.md): the candidate search spreads strokes more evenly than random
 // placement, and the GPU baker is clean under synchronization validation.
 #include "hatch/bake/metrics.hpp"
 

@@ -1,4 +1,4 @@
-// Quality metrics (GUIDE §6) on synthetic images with known answers.
+// Quality metrics (docs/quality.md) on synthetic images with known answers.
 #include "hatch/bake/metrics.hpp"
 
 #include <gtest/gtest.h>

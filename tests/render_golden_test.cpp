@@ -1,4 +1,4 @@
-// Golden images of the renderer (GUIDE §7): 128×128 renders of a representative set of
+// Golden images of the renderer (docs/testing.md): 128×128 renders of a representative set of
 // shading options on procedural meshes, hatched with a small TAM that the CPU reference baker
 // bakes here (exact and deterministic), compared with tests/golden/render/NAME.png.
 //

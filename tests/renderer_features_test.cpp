@@ -116,7 +116,7 @@ TEST_F(RendererFeaturesTest, MeshesWithoutUvsHatchThroughTriplanarMapping) {
     EXPECT_FALSE(drawn.ok()) << "TextureMapping::Uv on a mesh without UVs";
 }
 
-// Rigid motion moves the strokes with the surface (no swimming, GUIDE §5): rotating the
+// Rigid motion moves the strokes with the surface (no swimming, docs/rendering.md): rotating the
 // object, the camera and the light together must give the same image as not rotating
 // them, for UV and triplanar mapping, in every tone mode.
 TEST_F(RendererFeaturesTest, StrokesFollowRigidMotion) {

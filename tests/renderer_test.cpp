@@ -1,5 +1,5 @@
 // The hatching renderer on lavapipe, under validation: it records into the caller's command
-// buffer, and its shading obeys the properties of GUIDE §5 / thesis ch. 5.
+// buffer, and its shading obeys the properties of docs/rendering.md / thesis ch. 5.
 #include "hatch/bake/baker.hpp"
 #include "hatch/mesh.hpp"
 #include "hatch/offscreen.hpp"

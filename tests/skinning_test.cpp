@@ -1,4 +1,4 @@
-// Skinned meshes (GUIDE §5: skinned animation must not make strokes swim): a bind-pose
+// Skinned meshes (docs/rendering.md: skinned animation must not make strokes swim): a bind-pose
 // palette draws the rigid image, a palette that moves every joint alike draws what the same
 // motion as a model matrix draws (strokes ride on the surface, with UV and triplanar
 // mapping, in every tone mode, with outlines and a depth prepass), a joint moves only the

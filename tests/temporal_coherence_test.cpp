@@ -1,4 +1,4 @@
-// Temporal coherence (GUIDE §6, thesis §6.2.2): under a slow light sweep no frame changes
+// Temporal coherence (docs/quality.md, thesis §6.2.2): under a slow light sweep no frame changes
 // much more than its neighbours (no popping), in every tone evaluation mode; and the same
 // measure rejects sequences that pop.
 //

@@ -1,4 +1,4 @@
-// Spatial coherence (GUIDE §6, thesis §6.2.1): over an 8× zoom of a hatched plane the
+// Spatial coherence (docs/quality.md, thesis §6.2.1): over an 8× zoom of a hatched plane the
 // on-screen stroke width stays nearly constant with the TAM, and does not with a plain
 // mipmapped texture of the same strokes (Material::boxFilterCellSize = the finest size:
 // ordinary box-filtered mips of the finest TAM level replace every level, thesis §6.2.5).

@@ -1,5 +1,5 @@
 // Images for rendering tests: RGBA8 images, PNG reading and writing (OpenImageIO), a
-// tolerance-based comparison and golden-image checks with -actual/-diff output (GUIDE §7).
+// tolerance-based comparison and golden-image checks with -actual/-diff output (docs/testing.md).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// On-screen stroke width of a hatched image (GUIDE §6: the width must stay nearly constant
+// On-screen stroke width of a hatched image (docs/quality.md: the width must stay nearly constant
 // over a wide zoom range with a TAM, and does not with a plain mipmapped texture).
 //
 // The measure: threshold the region at its mean darkness (ink = darker than the mean), then

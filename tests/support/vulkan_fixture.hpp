@@ -1,5 +1,5 @@
 // Vulkan for tests: process-wide headless contexts on lavapipe with validation, a fixture that
-// fails a test on any validation message (GUIDE §7), and small bake specs.
+// fails a test on any validation message (docs/testing.md), and small bake specs.
 #pragma once
 
 #include "hatch/bake/gpu_baker.hpp"
