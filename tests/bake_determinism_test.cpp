@@ -1,5 +1,5 @@
-// Determinism across thread counts (docs/baking.md): lavapipe reads LP_NUM_THREADS when the device is
-// created, so each GPU bake runs in a child process — this test binary re-executed with
+// Determinism across thread counts (docs/baking.md): lavapipe reads LP_NUM_THREADS when the device
+// is created, so each GPU bake runs in a child process — this test binary re-executed with
 // --gtest_filter=Determinism.ChildBake, HATCH_CHILD_OUT=<file> and LP_NUM_THREADS=<n>. The
 // children's bakes must be byte-identical to each other and to the CPU reference bake.
 #include "test_paths.hpp"

@@ -1,5 +1,5 @@
-// The invariants every bake must satisfy (docs/baking.md), for every hatching style, on small specs:
-// GPU == CPU, tone nesting, level nesting, tolerance, toroidal wrap, determinism and the
+// The invariants every bake must satisfy (docs/baking.md), for every hatching style, on small
+// specs: GPU == CPU, tone nesting, level nesting, tolerance, toroidal wrap, determinism and the
 // box-filtered small mips.
 #include "hatch/bake/metrics.hpp"
 
