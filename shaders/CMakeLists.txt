@@ -4,7 +4,7 @@ hatch_embed_shaders(hatch_bake_shaders
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/bake)
 
 file(GLOB HATCH_RENDER_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.vert
-     ${CMAKE_CURRENT_SOURCE_DIR}/render/*.frag)
+     ${CMAKE_CURRENT_SOURCE_DIR}/render/*.frag ${CMAKE_CURRENT_SOURCE_DIR}/render/*.comp)
 hatch_embed_shaders(hatch_render_shaders
   SOURCES ${HATCH_RENDER_SHADERS}
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/render)

@@ -183,6 +183,19 @@ struct DrawItem {
     std::span<const float> joints;
 };
 
+/// A TAM already on the device, as a GPU bake leaves it (hatch::bake::TamImage): an
+/// R8_UNORM 2D-array image, layer = tone from light to dark, a full mip chain from `size`
+/// down to 1×1 (mip 0 the finest), with `view` a 2D-array view of every level and layer,
+/// created with VK_IMAGE_USAGE_SAMPLED_BIT, in `layout` (SHADER_READ_ONLY_OPTIMAL or GENERAL),
+/// last written at `stage` / `access`, owned by the renderer's queue family.
+struct TamImageSource {
+    VkImageView view = VK_NULL_HANDLE;
+    uint32_t size = 0, layers = 0, mipLevels = 0;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    VkAccessFlags2 access = VK_ACCESS_2_MEMORY_WRITE_BIT;
+};
+
 /// What the renderer holds, for tools and tests.
 struct RendererStats {
     uint32_t meshes = 0, textures = 0, tams = 0;
@@ -215,6 +228,17 @@ public:
     /// Frames already recorded keep sampling the old images until they are retired.
     Result<void> updateTam(TamId id, const TamTexture& tam);
     Result<void> destroyTam(TamId id);
+
+    /// createTam / updateTam from a TAM on the device, with no CPU round trip: records compute
+    /// passes and copies into `cmd` (recording, outside any render pass, on the renderer's
+    /// queue family) that build the renderer's images from `source`, byte for byte what
+    /// createTam() makes of the same texels. Nothing waits: the TAM is ready for draws recorded
+    /// after it into `cmd` or into later submissions to the same queue. `source` must stay
+    /// alive until `cmd` has executed; the renderer's scratch is retired like a destroyed
+    /// resource, so record this into the command buffer of the frame about to be drawn (or of
+    /// an earlier one).
+    Result<TamId> createTam(VkCommandBuffer cmd, const TamImageSource& source);
+    Result<void> updateTam(VkCommandBuffer cmd, TamId id, const TamImageSource& source);
 
     /// Frees every retired resource now. Only when the device no longer uses them (after
     /// vkDeviceWaitIdle or the fences of every frame recorded so far).

@@ -14,6 +14,7 @@
 #include "resources/samplers.hpp"
 #include "resources/surface_textures.hpp"
 #include "resources/tam_images.hpp"
+#include "resources/tam_packer.hpp"
 
 #include <algorithm>
 #include <array>
@@ -52,6 +53,7 @@ struct Renderer::Impl {
     IdTable<GpuMesh> meshes;
     IdTable<TamImages> tams;
     std::optional<TamImages> whiteTam; // bound for items drawn without hatching
+    TamPacker packer;                  // TAMs from images on the device
     std::optional<SurfaceTextures> textures;
     RetireQueue retired;
     DrawPlan plan; // kept to reuse its storage
@@ -74,6 +76,10 @@ struct Renderer::Impl {
     /// The first frame index from which a resource retired now may be freed.
     uint64_t freeFrom() const {
         return frames.anyFrame() ? frames.lastFrame() + desc.framesInFlight : 0;
+    }
+    /// The same for what a command buffer recorded now uses: it may belong to the next frame.
+    uint64_t freeFromNextFrame() const {
+        return (frames.anyFrame() ? frames.lastFrame() + 1 : 0) + desc.framesInFlight;
     }
     PlanResources planResources() { return {meshes, tams, *whiteTam, *textures, pipelines}; }
     void message(MessageSeverity severity, const std::string& text) const {
@@ -188,6 +194,10 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
     if (!whiteTam)
         return whiteTam.error();
     impl->whiteTam.emplace(std::move(*whiteTam));
+    auto packer = TamPacker::create(impl->memory);
+    if (!packer)
+        return packer.error();
+    impl->packer = std::move(*packer);
     return Renderer(std::move(impl));
 }
 
@@ -252,6 +262,29 @@ Result<void> Renderer::destroyTam(TamId id) {
     if (!tam)
         return makeError(ErrorCode::NotFound, "destroyTam: unknown TAM id " + std::to_string(id));
     impl_->retired.retire(std::move(tam), impl_->freeFrom());
+    return {};
+}
+
+Result<TamId> Renderer::createTam(VkCommandBuffer cmd, const TamImageSource& source) {
+    Impl& m = *impl_;
+    auto packed = m.packer.record(cmd, source, m.tamSetLayout.get(), m.tamSampler.get());
+    if (!packed)
+        return packed.error();
+    m.retired.retire(std::move(packed->second), m.freeFromNextFrame());
+    return m.tams.insert(std::move(packed->first));
+}
+
+Result<void> Renderer::updateTam(VkCommandBuffer cmd, TamId id, const TamImageSource& source) {
+    Impl& m = *impl_;
+    TamImages* current = m.tams.find(id);
+    if (!current)
+        return makeError(ErrorCode::NotFound, "updateTam: unknown TAM id " + std::to_string(id));
+    auto packed = m.packer.record(cmd, source, m.tamSetLayout.get(), m.tamSampler.get());
+    if (!packed)
+        return packed.error();
+    m.retired.retire(std::move(packed->second), m.freeFromNextFrame());
+    m.retired.retire(std::make_unique<TamImages>(std::move(*current)), m.freeFrom());
+    *current = std::move(packed->first);
     return {};
 }
 
