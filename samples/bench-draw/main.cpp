@@ -13,8 +13,7 @@
 #include "hatch/context.hpp"
 #include "hatch/offscreen.hpp"
 #include "hatch/renderer.hpp"
-#include "hatch/vk/dispatch.hpp"
-#include "hatch/vk/unique.hpp"
+#include "hatch/samples/frame_timer.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -139,19 +138,9 @@ int main(int argc, char** argv) {
     auto target = Offscreen::create(h, 1280, 720);
     if (!target)
         return fail(target.error().message);
-    auto fn = vk::loadDispatch(h);
-    if (!fn)
-        return fail(fn.error().message);
-    VkPhysicalDeviceProperties props{};
-    fn->vkGetPhysicalDeviceProperties(h.physicalDevice, &props);
-    const vk::DeviceRef device{h.device, &*fn, nullptr};
-    VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    queryInfo.queryCount = 2;
-    VkQueryPool rawPool = VK_NULL_HANDLE;
-    if (fn->vkCreateQueryPool(h.device, &queryInfo, nullptr, &rawPool) != VK_SUCCESS)
-        return fail("vkCreateQueryPool failed");
-    const vk::Unique<VkQueryPool> pool(device, rawPool);
+    auto timer = samples::FrameTimer::create(h);
+    if (!timer)
+        return fail(timer.error().message);
 
     std::printf("device: %s%s\n", ctx->deviceName().c_str(),
                 ctx->isCpuDevice() ? " (CPU: a lavapipe figure is a CPU figure)" : "");
@@ -181,28 +170,23 @@ int main(int argc, char** argv) {
             double recordMs = 0;
             Result<void> drawn;
             auto pixels = target->render([&](VkCommandBuffer cmd) {
-                fn->vkCmdResetQueryPool(cmd, pool.get(), 0, 2);
-                fn->vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool.get(), 0);
+                timer->begin(cmd);
                 const auto start = std::chrono::steady_clock::now();
                 drawn = renderer->draw(cmd, target->target(), frame, *c.items);
                 recordMs = std::chrono::duration<double, std::milli>(
                                std::chrono::steady_clock::now() - start)
                                .count();
-                fn->vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, pool.get(),
-                                         1);
+                timer->end(cmd);
             });
             if (!drawn)
                 return fail(drawn.error().message);
             if (!pixels)
                 return fail(pixels.error().message);
-            uint64_t stamps[2] = {0, 0};
-            fn->vkGetQueryPoolResults(h.device, pool.get(), 0, 2, sizeof stamps, stamps,
-                                      sizeof(uint64_t),
-                                      VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+            const double gpuMs = timer->milliseconds();
             if (f == 0)
                 continue;
             c.record.push_back(recordMs);
-            c.gpu.push_back(double(stamps[1] - stamps[0]) * props.limits.timestampPeriod * 1e-6);
+            c.gpu.push_back(gpuMs);
         }
     }
     std::printf("%-24s %12s %12s %10s\n", "case", "record ms", "gpu ms", "gpu ratio");

@@ -18,8 +18,7 @@
 #include "hatch/context.hpp"
 #include "hatch/offscreen.hpp"
 #include "hatch/renderer.hpp"
-#include "hatch/vk/dispatch.hpp"
-#include "hatch/vk/unique.hpp"
+#include "hatch/samples/frame_timer.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -136,19 +135,9 @@ int main(int argc, char** argv) {
     if (!target)
         return fail(target.error().message);
 
-    auto fn = vk::loadDispatch(h);
-    if (!fn)
-        return fail(fn.error().message);
-    VkPhysicalDeviceProperties props{};
-    fn->vkGetPhysicalDeviceProperties(h.physicalDevice, &props);
-    const vk::DeviceRef device{h.device, &*fn, nullptr};
-    VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    queryInfo.queryCount = 2;
-    VkQueryPool rawPool = VK_NULL_HANDLE;
-    if (fn->vkCreateQueryPool(h.device, &queryInfo, nullptr, &rawPool) != VK_SUCCESS)
-        return fail("vkCreateQueryPool failed");
-    const vk::Unique<VkQueryPool> pool(device, rawPool);
+    auto timer = samples::FrameTimer::create(h);
+    if (!timer)
+        return fail(timer.error().message);
 
     std::printf("device: %s%s\n", ctx->deviceName().c_str(),
                 ctx->isCpuDevice() ? " (CPU: a lavapipe figure is a CPU figure)" : "");
@@ -223,26 +212,21 @@ int main(int argc, char** argv) {
             frame.frameIndex = uint64_t(f) * modeCount + m; // one view per frame
             const auto start = std::chrono::steady_clock::now();
             auto pixels = target->render([&](VkCommandBuffer cmd) {
-                fn->vkCmdResetQueryPool(cmd, pool.get(), 0, 2);
-                fn->vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool.get(), 0);
+                timer->begin(cmd);
                 const auto& drawn = modes[m].skinned ? skinnedItems : items;
                 if (auto r = renderer->draw(cmd, target->target(), frame, drawn); !r)
                     std::fprintf(stderr, "hatch-bench-render: %s\n", r.error().message.c_str());
-                fn->vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, pool.get(),
-                                         1);
+                timer->end(cmd);
             });
             const double ms =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
             if (!pixels)
                 return fail(pixels.error().message);
-            uint64_t stamps[2] = {0, 0};
-            fn->vkGetQueryPoolResults(h.device, pool.get(), 0, 2, sizeof stamps, stamps,
-                                      sizeof(uint64_t),
-                                      VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+            const double gpuMs = timer->milliseconds();
             if (f == 0)
                 continue;
-            gpu[m].push_back(double(stamps[1] - stamps[0]) * props.limits.timestampPeriod * 1e-6);
+            gpu[m].push_back(gpuMs);
             wall[m].push_back(ms);
         }
     }

@@ -54,18 +54,25 @@ Result<TamImages> uploadTam(const vk::MemoryContext& memory, const TamTexture& t
     });
     if (!uploaded)
         return uploaded.error();
+    return assembleTam(memory.device, std::move(*image), std::move(*boxImage), setLayout, sampler,
+                       {tam.size, tam.layers, tam.mipLevels});
+}
+
+Result<TamImages> assembleTam(const vk::DeviceRef& device, vk::Image pairs, vk::Image boxPairs,
+                              VkDescriptorSetLayout setLayout, VkSampler sampler,
+                              const TamShape& shape) {
     const std::array<VkDescriptorImageInfo, 2> images{{
-        {sampler, image->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-        {sampler, boxImage->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+        {sampler, pairs.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+        {sampler, boxPairs.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
     }};
-    auto set = createImageSet(memory.device, setLayout, images, "TAM");
+    auto set = createImageSet(device, setLayout, images, "TAM");
     if (!set)
         return set.error();
     TamImages t;
-    t.pairs = std::move(*image);
-    t.boxPairs = std::move(*boxImage);
+    t.pairs = std::move(pairs);
+    t.boxPairs = std::move(boxPairs);
     t.set = std::move(*set);
-    t.shape = {tam.size, tam.layers, tam.mipLevels};
+    t.shape = shape;
     return t;
 }
 

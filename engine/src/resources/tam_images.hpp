@@ -16,6 +16,11 @@ struct TamImages {
     TamShape shape;
 };
 
+/// The TAM of two uploaded (or packed) images, with its descriptor set: `sampler` samples both.
+Result<TamImages> assembleTam(const vk::DeviceRef& device, vk::Image pairs, vk::Image boxPairs,
+                              VkDescriptorSetLayout setLayout, VkSampler sampler,
+                              const TamShape& shape);
+
 /// Checks `tam` (a power-of-two square with a full mip chain, the texel count that implies)
 /// and uploads it with `submit`; `sampler` samples both images.
 Result<TamImages> uploadTam(const vk::MemoryContext& memory, const TamTexture& tam,

@@ -202,19 +202,11 @@ TamPacker::record(VkCommandBuffer cmd, const TamImageSource& source,
                               VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 
-    const std::array<VkDescriptorImageInfo, 2> images{{
-        {tamSampler, image->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-        {tamSampler, boxImage->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-    }};
-    auto set = createImageSet(d, tamSetLayout, images, "TAM");
-    if (!set)
-        return set.error();
-    TamImages t;
-    t.pairs = std::move(*image);
-    t.boxPairs = std::move(*boxImage);
-    t.set = std::move(*set);
-    t.shape = {source.size, source.layers, source.mipLevels};
-    return std::pair{std::move(t), std::move(scratch)};
+    auto tam = assembleTam(d, std::move(*image), std::move(*boxImage), tamSetLayout, tamSampler,
+                           {source.size, source.layers, source.mipLevels});
+    if (!tam)
+        return tam.error();
+    return std::pair{std::move(*tam), std::move(scratch)};
 }
 
 } // namespace hatch::detail
