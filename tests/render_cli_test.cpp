@@ -1,6 +1,7 @@
 // hatch-render end to end: runs the built binary and checks its exit codes, stdout/stderr and
 // the files it writes. A render writes a PNG (and, with --frames, numbered PNGs and a GIF);
 // bad input fails with exit code 2, one error line and no output files.
+#include "hatch/bake/atomic_file.hpp"
 #include "hatch/bake/baker.hpp"
 #include "hatch/bake/ktx2.hpp"
 #include "hatch/bake/stroke_profile.hpp"
@@ -11,7 +12,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <set>
 #include <string>
@@ -163,6 +166,37 @@ TEST_F(RenderCli, SmallRenderWritesOnePng) {
     EXPECT_EQ(entriesOf(dir + "/out"), std::set<std::string>{"r.png"});
     expectRgbPng(png);
     expectInkOnPaper(png);
+}
+
+// The on-the-fly bake is cached by its spec: the second run reads it back instead of baking,
+// and draws the same picture; a damaged cache file is baked over.
+std::vector<uint8_t> readFile(const std::string& path) {
+    auto bytes = hatch::bake::readFile(path);
+    EXPECT_TRUE(bytes.ok()) << path;
+    return bytes.valueOr({});
+}
+
+TEST_F(RenderCli, OnTheFlyBakeIsCachedBySpec) {
+    const std::string dir = hatch::test::scratchDir("render_cli_cache");
+    const std::string cache = dir + "/cache";
+    ::setenv("HATCH_CACHE_DIR", cache.c_str(), 1);
+    const RunResult first = runHatchRender(withTinySpec({"--out", dir + "/a.png"}));
+    const RunResult second = runHatchRender(withTinySpec({"--out", dir + "/b.png"}));
+    ::setenv("HATCH_CACHE_DIR", "off", 1);
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    ASSERT_EQ(second.exitCode, 0) << second.err;
+    EXPECT_TRUE(contains(first.out, "tam: baked in")) << first.out;
+    EXPECT_TRUE(contains(second.out, "tam: cached bake " + cache + "/tam-")) << second.out;
+    EXPECT_EQ(readFile(dir + "/a.png"), readFile(dir + "/b.png"));
+    // A damaged file under the spec's name is not trusted: the third run bakes again.
+    for (const auto& entry : std::filesystem::directory_iterator(cache))
+        std::ofstream(entry.path(), std::ios::binary | std::ios::trunc) << "not a KTX2 file";
+    ::setenv("HATCH_CACHE_DIR", cache.c_str(), 1);
+    const RunResult third = runHatchRender(withTinySpec({"--out", dir + "/c.png"}));
+    ::setenv("HATCH_CACHE_DIR", "off", 1);
+    ASSERT_EQ(third.exitCode, 0) << third.err;
+    EXPECT_TRUE(contains(third.out, "tam: baked in")) << third.out;
+    EXPECT_EQ(readFile(dir + "/a.png"), readFile(dir + "/c.png"));
 }
 
 TEST_F(RenderCli, FramesWriteNumberedPngsAndAGif) {

@@ -2,6 +2,7 @@
 
 #include "hatch/bake/atomic_file.hpp"
 
+#include <cstdlib>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -122,6 +123,9 @@ std::string hatchRenderBinary() {
 }
 
 RunResult runHatchRender(const std::vector<std::string>& args) {
+    // Hermetic runs: no TAM cache shared between tests (or with the user's), unless a test
+    // sets one on purpose.
+    ::setenv("HATCH_CACHE_DIR", "off", 0);
     return runProgram(hatchRenderBinary(), args);
 }
 
