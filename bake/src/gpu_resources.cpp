@@ -4,7 +4,7 @@
 
 #include "bake_plan.hpp"
 
-#include <hatch_spv/begin_cell_comp.h>
+#include <hatch_spv/control_comp.h>
 #include <hatch_spv/draw_comp.h>
 #include <hatch_spv/expand_comp.h>
 #include <hatch_spv/expand_h_comp.h>
@@ -15,6 +15,8 @@
 #include <hatch_spv/reduce_v_comp.h>
 #include <hatch_spv/score_comp.h>
 #include <hatch_spv/select_comp.h>
+#include <hatch_spv/small_mips_comp.h>
+#include <hatch_spv/snapshot_comp.h>
 
 #include <algorithm>
 #include <cstring>
@@ -29,6 +31,10 @@ Result<GpuContext> GpuContext::create(const DeviceHandles& handles) {
     GpuContext ctx;
     ctx.fn = std::make_unique<vk::Dispatch>(*dispatch);
     ctx.device = {handles.device, ctx.fn.get(), handles.allocator};
+    auto job = loadJobDispatch(*ctx.fn, handles.device);
+    if (!job)
+        return job.error();
+    ctx.job = std::make_unique<JobDispatch>(*job);
     ctx.memory.device = ctx.device;
     ctx.fn->vkGetPhysicalDeviceMemoryProperties(handles.physicalDevice, &ctx.memory.memory);
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
@@ -90,7 +96,9 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
         const char* name;
     };
     const Entry entries[] = {
-        {&p.beginCell, hatch_spv_begin_cell_comp, "begin_cell.comp"},
+        {&p.control, hatch_spv_control_comp, "control.comp"},
+        {&p.snapshot, hatch_spv_snapshot_comp, "snapshot.comp"},
+        {&p.smallMips, hatch_spv_small_mips_comp, "small_mips.comp"},
         {&p.reduceH, hatch_spv_reduce_h_comp, "reduce_h.comp"},
         {&p.reduceV, hatch_spv_reduce_v_comp, "reduce_v.comp"},
         {&p.reduce, hatch_spv_reduce_comp, "reduce.comp"},
@@ -138,7 +146,8 @@ void copy(const GpuContext& ctx, VkCommandBuffer cmd, const vk::Buffer& src, VkD
 } // namespace
 
 Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPipelines& pl,
-                                              const TamSpec& spec, const TamTables& tables) {
+                                              const TamSpec& spec, const TamTables& tables,
+                                              std::span<const uvec4> dispatchTemplates) {
     GpuBakeBuffers b;
     LevelLayout layout{};
     uint32_t images = 0, pyramid = 0;
@@ -147,7 +156,6 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
         const uint32_t n = 1u << (2 * sizeLog);
         layout.sizeLog[l] = sizeLog;
         layout.imageOffset[l] = images;
-        b.imageOffset[l] = images;
         images += n;
         const uint32_t depth = pyramidDepth(sizeLog);
         for (uint32_t k = 0; k <= depth; ++k) {
@@ -161,37 +169,58 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
         layout.tmpOffset[l] = pyramid;
         pyramid += n / 2;
     }
-    b.imageTexels = images;
-    b.candidateCapacity = std::max(spec.candidates, spec.candidatesDark);
+    b.cellCount = spec.toneCount * spec.levelCount;
     b.strokeCapacity = 1u << 18;
+    const uint32_t candidateCapacity = std::max(spec.candidates, spec.candidatesDark);
 
-    auto make = [&](vk::Buffer& out, VkDeviceSize size, vk::MemoryUse use) -> Result<void> {
-        auto buf = vk::Buffer::create(ctx.memory, size, kStorage, use);
+    // The control block's static part.
+    BakeControl& c = b.controlInit;
+    c.cellCount = b.cellCount;
+    c.levelCount = spec.levelCount;
+    c.toneCount = spec.toneCount;
+    c.strokeLimit = b.strokeCapacity - 1;
+    c.dispatchCount = static_cast<uint32_t>(dispatchTemplates.size());
+    c.texelWords = images / 4;
+    const Tam shape = makeEmptyTam(spec);
+    if (shape.mipCount > HATCH_MAX_MIPS || dispatchTemplates.size() > HATCH_MAX_DISPATCHES)
+        return makeError("the GPU baker cannot hold this spec's mips or passes");
+    for (uint32_t m = 0; m < shape.mipCount; ++m)
+        c.mipByteOffset[m] = static_cast<uint32_t>(shape.mipOffset(m));
+    std::copy(dispatchTemplates.begin(), dispatchTemplates.end(), c.templates);
+    b.texelBytes = static_cast<uint32_t>(shape.texels.size());
+
+    std::vector<CellParams> cells;
+    for (uint32_t tone = 0; tone < spec.toneCount; ++tone)
+        for (uint32_t level = 0; level < spec.levelCount; ++level)
+            cells.push_back(makeCellParams(spec, tone, level));
+
+    auto make = [&](vk::Buffer& out, VkDeviceSize size, VkBufferUsageFlags extra) -> Result<void> {
+        auto buf = vk::Buffer::create(ctx.memory, size, kStorage | extra, vk::MemoryUse::Device);
         if (!buf)
             return buf.error();
         out = std::move(*buf);
         return {};
     };
-    const VkDeviceSize readbackSize = std::max<VkDeviceSize>(
-        {sizeof(CellState), VkDeviceSize(b.strokeCapacity) * 16, VkDeviceSize(images) * 4});
-    for (auto r : {make(b.params, sizeof(CellParams), vk::MemoryUse::Upload),
-                   make(b.state, sizeof(CellState), vk::MemoryUse::Device),
-                   make(b.images, VkDeviceSize(images) * 4, vk::MemoryUse::Device),
-                   make(b.pyramid, VkDeviceSize(pyramid) * 4, vk::MemoryUse::Device),
-                   make(b.scores, VkDeviceSize(b.candidateCapacity) * sizeof(CandidateScore),
-                        vk::MemoryUse::Device),
-                   make(b.strokes, VkDeviceSize(b.strokeCapacity) * 16, vk::MemoryUse::Device),
-                   make(b.readback, readbackSize, vk::MemoryUse::Readback)})
+    for (auto r : {make(b.params, sizeof(CellParams), 0), make(b.state, sizeof(CellState), 0),
+                   make(b.images, VkDeviceSize(images) * 4, 0),
+                   make(b.pyramid, VkDeviceSize(pyramid) * 4, 0),
+                   make(b.scores, VkDeviceSize(candidateCapacity) * sizeof(CandidateScore), 0),
+                   make(b.strokes, VkDeviceSize(b.strokeCapacity) * 16, 0),
+                   make(b.control, sizeof(BakeControl), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT),
+                   make(b.cellResults, VkDeviceSize(b.cellCount) * 16, 0),
+                   make(b.texels, (VkDeviceSize(b.texelBytes) + 3) / 4 * 4, 0)})
         if (!r)
             return r.error();
     auto layoutBuf = uploadBuffer(ctx, std::span<const LevelLayout>(&layout, 1));
     auto trig = uploadBuffer(ctx, std::span<const int32_t>(tables.trig));
     auto profile = uploadBuffer(ctx, std::span<const uint32_t>(tables.profile));
-    if (!layoutBuf || !trig || !profile)
+    auto cellTable = uploadBuffer(ctx, std::span<const CellParams>(cells));
+    if (!layoutBuf || !trig || !profile || !cellTable)
         return makeError("could not upload the bake tables");
     b.layout = std::move(*layoutBuf);
     b.trig = std::move(*trig);
     b.profile = std::move(*profile);
+    b.cellTable = std::move(*cellTable);
 
     const vk::DeviceRef& d = ctx.device;
     VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount};
@@ -211,9 +240,10 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
     alloc.pSetLayouts = &setLayout;
     if (VkResult r = d.fn->vkAllocateDescriptorSets(d.device, &alloc, &b.set); r != VK_SUCCESS)
         return vk::vkError("vkAllocateDescriptorSets", r);
-    const vk::Buffer* bound[kBindingCount] = {&b.params,  &b.state,  &b.images,
-                                              &b.pyramid, &b.layout, &b.scores,
-                                              &b.strokes, &b.trig,   &b.profile};
+    const vk::Buffer* bound[kBindingCount] = {
+        &b.params,  &b.state,   &b.images,    &b.pyramid,     &b.layout,
+        &b.scores,  &b.strokes, &b.trig,      &b.profile,     &b.cellTable,
+        &b.control, &b.cellResults, &b.texels};
     std::array<VkDescriptorBufferInfo, kBindingCount> infos{};
     std::array<VkWriteDescriptorSet, kBindingCount> writes{};
     for (uint32_t i = 0; i < kBindingCount; ++i) {
@@ -230,48 +260,22 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
 }
 
 void GpuBakeBuffers::recordClear(const GpuContext& ctx, VkCommandBuffer cmd) const {
-    ctx.fn->vkCmdFillBuffer(cmd, state.get(), 0, VK_WHOLE_SIZE, 0);
-    ctx.fn->vkCmdFillBuffer(cmd, images.get(), 0, VK_WHOLE_SIZE, 0);
-    ctx.fn->vkCmdFillBuffer(cmd, pyramid.get(), 0, VK_WHOLE_SIZE, 0);
-    ctx.fn->vkCmdFillBuffer(cmd, scores.get(), 0, VK_WHOLE_SIZE, 0);
-    vk::computeBarrier(*ctx.fn, cmd);
+    const vk::Dispatch& fn = *ctx.fn;
+    fn.vkCmdFillBuffer(cmd, state.get(), 0, VK_WHOLE_SIZE, 0);
+    fn.vkCmdFillBuffer(cmd, images.get(), 0, VK_WHOLE_SIZE, 0);
+    fn.vkCmdFillBuffer(cmd, pyramid.get(), 0, VK_WHOLE_SIZE, 0);
+    fn.vkCmdFillBuffer(cmd, scores.get(), 0, VK_WHOLE_SIZE, 0);
+    fn.vkCmdFillBuffer(cmd, params.get(), 0, VK_WHOLE_SIZE, 0);
+    fn.vkCmdFillBuffer(cmd, cellResults.get(), 0, VK_WHOLE_SIZE, 0);
+    fn.vkCmdFillBuffer(cmd, texels.get(), 0, VK_WHOLE_SIZE, 0xffffffffu); // white paper
+    ctx.job->vkCmdUpdateBuffer(cmd, control.get(), 0, sizeof(BakeControl), &controlInit);
+    vk::computeBarrier(fn, cmd);
 }
 
-void GpuBakeBuffers::recordStateReadback(const GpuContext& ctx, VkCommandBuffer cmd) const {
-    copy(ctx, cmd, state, 0, readback, 0, sizeof(CellState));
-    vk::hostReadBarrier(*ctx.fn, cmd);
-}
-
-void GpuBakeBuffers::recordStrokeReadback(const GpuContext& ctx, VkCommandBuffer cmd, uint32_t from,
-                                          uint32_t to) const {
-    copy(ctx, cmd, strokes, VkDeviceSize(from) * 16, readback, 0, VkDeviceSize(to - from) * 16);
-    vk::hostReadBarrier(*ctx.fn, cmd);
-}
-
-void GpuBakeBuffers::recordImageReadback(const GpuContext& ctx, VkCommandBuffer cmd) const {
-    copy(ctx, cmd, images, 0, readback, 0, VkDeviceSize(imageTexels) * 4);
-    vk::hostReadBarrier(*ctx.fn, cmd);
-}
-
-CellState GpuBakeBuffers::readState() const {
-    readback.invalidate();
-    CellState s;
-    std::memcpy(&s, readback.mapped(), sizeof s);
-    return s;
-}
-
-std::vector<std::array<uint32_t, 4>> GpuBakeBuffers::readStrokes(uint32_t from, uint32_t to) const {
-    readback.invalidate();
-    std::vector<std::array<uint32_t, 4>> out(to - from);
-    std::memcpy(out.data(), readback.mapped(), out.size() * 16);
-    return out;
-}
-
-std::vector<uint32_t> GpuBakeBuffers::readImages() const {
-    readback.invalidate();
-    std::vector<uint32_t> out(imageTexels);
-    std::memcpy(out.data(), readback.mapped(), out.size() * 4);
-    return out;
+void GpuBakeBuffers::recordStatusCopy(const GpuContext& ctx, VkCommandBuffer cmd,
+                                      const vk::Buffer& dst, VkDeviceSize offset) const {
+    copy(ctx, cmd, control, 0, dst, offset + offsetof(BakeStatus, control), sizeof(BakeControl));
+    copy(ctx, cmd, state, 0, dst, offset + offsetof(BakeStatus, state), sizeof(CellState));
 }
 
 } // namespace hatch::bake::detail

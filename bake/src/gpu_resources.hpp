@@ -6,6 +6,8 @@
 #include "hatch/vk/buffer.hpp"
 #include "hatch/vk/compute_pipeline.hpp"
 #include "hatch/vk/one_shot.hpp"
+#include "bake_control.hpp"
+#include "job_dispatch.hpp"
 #include "tam_math.hpp"
 
 #include <array>
@@ -15,11 +17,12 @@
 namespace hatch::bake::detail {
 
 inline constexpr uint32_t kPyramidSlots = 12; // HATCH_PYRAMID_SLOTS in bake_bindings.glsl
-inline constexpr uint32_t kBindingCount = 9;
+inline constexpr uint32_t kBindingCount = 13;
 inline constexpr uint32_t kCpuItemsPerInvocation = 16;
 
 struct GpuContext {
     std::unique_ptr<vk::Dispatch> fn; // stable address for DeviceRef
+    std::unique_ptr<JobDispatch> job; // the job's extra entry points (stable address)
     vk::DeviceRef device;
     vk::MemoryContext memory;
     VkQueue queue = VK_NULL_HANDLE;
@@ -35,7 +38,7 @@ struct GpuContext {
 struct GpuPipelines {
     vk::Unique<VkDescriptorSetLayout> setLayout;
     vk::Unique<VkPipelineLayout> layout;
-    vk::ComputePipeline beginCell, reduceH, reduceV, reduce, pyramidSmall, expand, expandH, expandV,
+    vk::ComputePipeline control, snapshot, smallMips, reduceH, reduceV, reduce, pyramidSmall, expand, expandH, expandV,
         score, select, draw;
 
     static Result<GpuPipelines> create(const GpuContext& ctx);
@@ -50,35 +53,44 @@ struct LevelLayout {
     uint32_t tmpOffset[HATCH_MAX_LEVELS];
 };
 
+/// What the CPU reads back after each piece of recorded work: the control block and the
+/// current cell's state.
+struct BakeStatus {
+    BakeControl control;
+    CellState state;
+};
+
+/// One bake's device buffers. Created by GpuBaker::begin, destroyed with the job.
 struct GpuBakeBuffers {
-    vk::Buffer params;  // host-visible CellParams
-    vk::Buffer state;   // device CellState
-    vk::Buffer images;  // device darkness, all levels
-    vk::Buffer pyramid; // device pyramids and weight maps
-    vk::Buffer layout;  // host-visible LevelLayout
-    vk::Buffer scores;  // device CandidateScore per candidate
-    vk::Buffer strokes; // device uvec4 per stroke
-    vk::Buffer trig;    // host-visible tables
+    vk::Buffer params;      // device CellParams of the current cell (control.comp copies it)
+    vk::Buffer state;       // device CellState
+    vk::Buffer images;      // device darkness, all levels
+    vk::Buffer pyramid;     // device pyramids and weight maps
+    vk::Buffer layout;      // host-visible LevelLayout
+    vk::Buffer scores;      // device CandidateScore per candidate
+    vk::Buffer strokes;     // device uvec4 per stroke
+    vk::Buffer trig;        // host-visible tables
     vk::Buffer profile;
-    vk::Buffer readback; // host-visible: state, strokes, images
+    vk::Buffer cellTable;   // host-visible CellParams of every cell, tone-major
+    vk::Buffer control;     // device BakeControl (also the indirect dispatch arguments)
+    vk::Buffer cellResults; // device uvec4 per cell: added, steps, strokes in total
+    vk::Buffer texels;      // device 8-bit TAM texels, Tam::texels layout, padded to words
     vk::Unique<VkDescriptorPool> pool;
     VkDescriptorSet set = VK_NULL_HANDLE;
-    std::array<uint32_t, HATCH_MAX_LEVELS> imageOffset{};
-    uint32_t imageTexels = 0;
-    uint32_t candidateCapacity = 0;
+    BakeControl controlInit{}; // the static part, uploaded by recordClear
+    uint32_t cellCount = 0;
+    uint32_t texelBytes = 0; // Tam::texels size
     uint32_t strokeCapacity = 0;
 
     static Result<GpuBakeBuffers> create(const GpuContext& ctx, const GpuPipelines& pl,
-                                         const TamSpec& spec, const TamTables& tables);
+                                         const TamSpec& spec, const TamTables& tables,
+                                         std::span<const uvec4> dispatchTemplates);
 
+    /// Zeroes the working state and uploads the control block's static part.
     void recordClear(const GpuContext& ctx, VkCommandBuffer cmd) const;
-    void recordStateReadback(const GpuContext& ctx, VkCommandBuffer cmd) const;
-    void recordStrokeReadback(const GpuContext& ctx, VkCommandBuffer cmd, uint32_t from,
-                              uint32_t to) const;
-    void recordImageReadback(const GpuContext& ctx, VkCommandBuffer cmd) const;
-    CellState readState() const;
-    std::vector<std::array<uint32_t, 4>> readStrokes(uint32_t from, uint32_t to) const;
-    std::vector<uint32_t> readImages() const;
+    /// Copies the control block and the cell state to `dst` at `offset` (a BakeStatus).
+    void recordStatusCopy(const GpuContext& ctx, VkCommandBuffer cmd, const vk::Buffer& dst,
+                          VkDeviceSize offset) const;
 };
 
 } // namespace hatch::bake::detail

@@ -1,11 +1,15 @@
-// Recording of one bake step: pyramid (REDUCE then EXPAND stages) → score → select → draw.
+// Recording of step slots. A slot is control.comp (which picks the cell and the group counts
+// on the GPU), the column snapshot, and one bake step: pyramid (REDUCE then EXPAND stages) →
+// score → select → draw, every pass an indirect dispatch whose group counts control.comp
+// wrote (all zero once the bake is done, so slots past the end cost only their commands).
 #pragma once
 
 #include "gpu_resources.hpp"
+#include "gpu_timer.hpp"
+
+#include <vector>
 
 namespace hatch::bake::detail {
-
-class GpuTimer;
 
 /// log2 of the largest pyramid input handled by the single-workgroup small-stage pass
 /// (HATCH_SMALL_LOG in bake_bindings.glsl). Lavapipe runs a workgroup on one thread and its
@@ -27,9 +31,31 @@ enum class PyramidPass : uint32_t {
 /// square) over the receiving levels of `level`; 0 when no level has such a stage.
 uint32_t pyramidPassItems(const TamSpec& spec, uint32_t level, uint32_t k, PyramidPass pass);
 
-/// Records one step of the cell whose parameters and descriptor set are bound. `timer` may be
-/// null; when given it brackets the pyramid, score, select and draw passes with timestamps.
-void recordStep(const GpuContext& ctx, const GpuPipelines& pl, VkCommandBuffer cmd,
-                const TamSpec& spec, const CellParams& params, GpuTimer* timer);
+/// One indirect dispatch of a slot: its pipeline, push constants and group-count template.
+struct SlotDispatch {
+    const vk::ComputePipeline* pipeline = nullptr;
+    uint32_t stage = 0; ///< push constant `stage`
+    uvec4 groups;       ///< template for control.comp (x, y, z, HATCH_GROUPS_* flags)
+    BakePass pass = BakePass::Control; ///< what the timer books it as
+};
+
+/// The dispatches of a slot in recording order; entry i uses indirect arguments i
+/// (HATCH_DISPATCH_SNAPSHOT first).
+std::vector<SlotDispatch> slotDispatches(const GpuContext& ctx, const GpuPipelines& pl,
+                                         const TamSpec& spec);
+
+/// The group-count templates of `dispatches`, for the control block.
+std::vector<uvec4> dispatchTemplates(const std::vector<SlotDispatch>& dispatches);
+
+/// Records `count` step slots; the descriptor set is bound by the caller. `timer` may be null;
+/// when given it brackets the control, pyramid, score, select and draw passes
+/// with timestamps.
+void recordSlots(const GpuContext& ctx, const GpuPipelines& pl, const GpuBakeBuffers& buf,
+                 const std::vector<SlotDispatch>& dispatches, VkCommandBuffer cmd, uint32_t count,
+                 GpuTimer* timer);
+
+/// A memory barrier from compute and transfer writes to compute, transfer and indirect
+/// argument reads.
+void bakeBarrier(const vk::Dispatch& fn, VkCommandBuffer cmd);
 
 } // namespace hatch::bake::detail

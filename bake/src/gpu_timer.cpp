@@ -50,6 +50,9 @@ void GpuTimer::collect(BakeTimings& timings) {
             continue;
         const double s = double(stamps[i + 1] - stamps[i]) * periodNs_ * 1e-9;
         switch (passes_[i]) {
+        case BakePass::Control:
+            timings.controlSeconds += s;
+            break;
         case BakePass::Pyramid:
             timings.pyramidSeconds += s;
             break;

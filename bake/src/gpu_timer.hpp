@@ -8,7 +8,7 @@
 
 namespace hatch::bake::detail {
 
-enum class BakePass { Pyramid, Score, Select, Draw, End };
+enum class BakePass { Control, Pyramid, Score, Select, Draw, End };
 
 class GpuTimer {
 public:

@@ -12,7 +12,14 @@ layout(std430, set = 0, binding = 8) restrict readonly buffer ProfileTable { uin
 
 #define HATCH_PYRAMID_SLOTS 12
 
+#include "bake_control.h"
+
+// The current cell's parameters: control.comp copies them from the cell table (binding 9).
+#ifdef HATCH_WRITES_PARAMS
+layout(std430, set = 0, binding = 0) restrict buffer Params { CellParams params; };
+#else
 layout(std430, set = 0, binding = 0) restrict readonly buffer Params { CellParams params; };
+#endif
 layout(std430, set = 0, binding = 1) buffer State { CellState state; };
 // Each pixel of each level is one word: Q16 darkness in the high half, the level's weight map
 // (A_0 of its pyramid, < 2^11) in the low half, so scoring reads both with one load.
@@ -27,6 +34,12 @@ layout(std430, set = 0, binding = 4) restrict readonly buffer Layout {
 };
 layout(std430, set = 0, binding = 5) restrict buffer Scores { CandidateScore scores[]; };
 layout(std430, set = 0, binding = 6) restrict buffer Strokes { uvec4 strokes[]; };
+layout(std430, set = 0, binding = 9) restrict readonly buffer CellTable { CellParams cellTable[]; };
+layout(std430, set = 0, binding = 10) buffer Control { BakeControl ctl; };
+// Per cell once it is done: strokes added, steps run, strokes recorded in total.
+layout(std430, set = 0, binding = 11) restrict buffer CellResults { uvec4 cellResults[]; };
+// The TAM's 8-bit texels, laid out like the KTX2 level data (Tam::texels), 4 per word.
+layout(std430, set = 0, binding = 12) restrict buffer Texels { uint texelWords[]; };
 
 // stage: pyramid stage k; items: work items per invocation in flat passes (1 on GPUs; more on
 // CPU devices, where each workgroup has a fixed cost).

@@ -1,10 +1,13 @@
 // GpuBaker: bakes a TAM with Vulkan compute on the caller's device.
 //
 // Every step scores all candidates in one dispatch, selects the best on the GPU and draws it
-// into the current level and every finer level of the column. The CPU reads back only once
-// per batch of steps (never per stroke). Output equals bakeCpu() exactly.
+// into the current level and every finer level of the column. The bake is GPU-driven (see
+// bake_job.hpp): the GPU moves from cell to cell itself, and the CPU reads back once at the
+// end. The default spec bakes in a handful of queue submissions. Output equals bakeCpu()
+// exactly.
 #pragma once
 
+#include "hatch/bake/bake_job.hpp"
 #include "hatch/bake/baker.hpp"
 #include "hatch/device.hpp"
 #include "hatch/result.hpp"
@@ -13,18 +16,18 @@
 
 namespace hatch::bake {
 
-/// Where a GPU bake spent its time (GPU timestamps when `profile` was requested).
-struct BakeTimings {
-    double pyramidSeconds = 0; ///< weight maps (Gaussian pyramids) of the receiving levels
-    double scoreSeconds = 0;   ///< scoring every candidate
-    double selectSeconds = 0;  ///< choosing the best candidate
-    double drawSeconds = 0;    ///< drawing it into the receiving levels
-    uint32_t steps = 0;        ///< steps recorded (including no-op steps past a cell's end)
-    uint32_t submissions = 0;  ///< queue submissions (the CPU waits on each)
-};
-
 struct GpuBakeOptions {
     bool profile = false; ///< time each pass with GPU timestamps (slower: one query per pass)
+    /// Keep the finished TAM as a GPU image (BakeJob::image / takeImage). bake() ignores it.
+    bool keepImage = false;
+    /// Release the TAM image to this queue family at the end (VK_QUEUE_FAMILY_IGNORED: no
+    /// ownership transfer; use it when the renderer's family differs from the bake's).
+    uint32_t imageQueueFamily = VK_QUEUE_FAMILY_IGNORED;
+    /// Own-submission mode: submit to this queue instead of the device's (for example a
+    /// second compute queue, so the bake does not queue behind frames). Its family must
+    /// support compute. VK_NULL_HANDLE: DeviceHandles::queue.
+    VkQueue queue = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0; ///< family of `queue` (used only when `queue` is set)
 };
 
 class GpuBaker {
@@ -36,17 +39,26 @@ public:
     GpuBaker& operator=(GpuBaker&&) noexcept;
     ~GpuBaker();
 
-    /// Bakes `spec` and returns the TAM on the CPU. Submits to the device's queue and waits.
+    /// Starts a bake of `spec` as a job the host advances (bake_job.hpp). Creates the job's
+    /// buffers; records and submits nothing yet.
+    Result<BakeJob> begin(const TamSpec& spec, const StrokeProfile& profile,
+                          const GpuBakeOptions& options = {}) const;
+
+    /// Bakes `spec` and returns the TAM on the CPU: a job driven with advance() and wait()
+    /// on the options' queue (default: the device's). Blocks; `progress` is called after each
+    /// submission completes.
     Result<Tam> bake(const TamSpec& spec, const StrokeProfile& profile,
                      const ProgressCallback& progress = {}, const GpuBakeOptions& options = {});
 
-    /// Timings of the last bake (steps and submissions always; pass times when profiled).
+    /// Timings of the last bake() (steps and submissions always; pass times when profiled).
     const BakeTimings& lastTimings() const;
 
+    struct Shared; ///< device context and pipelines, shared with the jobs (library internal)
+
 private:
-    struct Impl;
-    explicit GpuBaker(std::unique_ptr<Impl> impl);
-    std::unique_ptr<Impl> impl_;
+    explicit GpuBaker(std::shared_ptr<const Shared> shared);
+    std::shared_ptr<const Shared> shared_;
+    BakeTimings timings_;
 };
 
 } // namespace hatch::bake
