@@ -1,14 +1,20 @@
 // hatch-bench-bake: bake time of the default spec and of a small spec on the device it runs
-// on, the CPU reference's time for the same specs, whether both agree, and the tone-accuracy,
-// uniformity and level-coherence summary. Prints a table. A benchmark, not a test.
+// on, the CPU reference's time for the same specs (GPU and CPU bakes interleaved, so a change
+// in the machine's load hits both alike), whether both agree, queue submissions, and the
+// tone-accuracy, uniformity and level-coherence summary. Prints a table. With --job-steps N it
+// also runs the default spec as a scheduled job advanced N step slots per "frame" (one
+// submission each), the way a viewer would, and reports frames and total time. A benchmark,
+// not a test.
 //
 //   hatch-bench-bake [--device auto|lavapipe|gpu|NAME] [--repeat N] [--profile] [--no-cpu]
+//                    [--job-steps N]
 #include "hatch/bake/baker.hpp"
 #include "hatch/bake/gpu_baker.hpp"
 #include "hatch/bake/metrics.hpp"
 #include "hatch/context.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -24,6 +30,7 @@ struct Options {
     uint32_t repeat = 3;
     bool profile = false;
     bool cpu = true;
+    uint32_t jobSteps = 0; ///< 0: no scheduled-job run
 };
 
 struct Case {
@@ -51,9 +58,11 @@ bool parse(int argc, char** argv, Options& o) {
             o.profile = true;
         else if (a == "--no-cpu")
             o.cpu = false;
+        else if (a == "--job-steps" && i + 1 < argc)
+            o.jobSteps = uint32_t(std::max(1, std::atoi(argv[++i])));
         else {
             std::fprintf(stderr, "usage: hatch-bench-bake [--device auto|lavapipe|gpu|NAME] "
-                                 "[--repeat N] [--profile] [--no-cpu]\n");
+                                 "[--repeat N] [--profile] [--no-cpu] [--job-steps N]\n");
             return false;
         }
     }
@@ -66,6 +75,43 @@ double randomPlacementCv(const TamSpec& spec, const StrokeProfile& profile) {
     random.candidates = random.candidatesDark = 1;
     auto tam = bakeCpu(random, profile);
     return tam ? measureQuality(*tam).meanUniformityCv : 0.0;
+}
+
+/// The default spec as a job advanced `steps` slots per frame: one submission per frame, the
+/// CPU polling (never waiting) between frames, as a viewer's frame loop would.
+bool runScheduledJob(GpuBaker& baker, uint32_t steps) {
+    const TamSpec spec;
+    auto profile = resolveProfile(spec);
+    if (!profile)
+        return false;
+    const auto start = std::chrono::steady_clock::now();
+    auto job = baker.begin(spec, *profile);
+    if (!job) {
+        std::fprintf(stderr, "hatch-bench-bake: error: %s\n", job.error().message.c_str());
+        return false;
+    }
+    uint32_t frames = 0;
+    while (!job->done()) {
+        auto p = job->advance({steps});
+        if (!p) {
+            std::fprintf(stderr, "hatch-bench-bake: error: %s\n", p.error().message.c_str());
+            return false;
+        }
+        ++frames;
+        if (!job->done()) {
+            if (auto w = job->wait(); !w) // stands in for the rest of a frame
+                return false;
+        }
+    }
+    auto tam = job->finish();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const BakeTimings t = job->timings();
+    std::printf("\nscheduled job, default spec: %u step slots per frame, %u frames (advance "
+                "calls), %u submissions, %u steps, %.3f s in all, %.2f ms per frame%s\n",
+                steps, frames, t.submissions, t.steps, seconds, 1e3 * seconds / frames,
+                tam ? "" : " (FAILED)");
+    return tam.ok();
 }
 
 } // namespace
@@ -100,8 +146,9 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "hatch-bench-bake: error: %s\n", profile.error().message.c_str());
             return 1;
         }
-        double best = 1e30;
-        Tam gpuTam;
+        // GPU and CPU bakes alternate, so both see the same machine load.
+        double best = 1e30, cpuSeconds = 1e30;
+        Tam gpuTam, cpuTam;
         for (uint32_t r = 0; r < options.repeat; ++r) {
             auto tam = baker->bake(c.spec, *profile);
             if (!tam) {
@@ -110,41 +157,48 @@ int main(int argc, char** argv) {
             }
             best = std::min(best, tam->bakeSeconds);
             gpuTam = std::move(*tam);
-        }
-        const BakeTimings counts = baker->lastTimings();
-        double cpuSeconds = 0;
-        const char* equal = "-";
-        if (options.cpu) {
-            auto cpuTam = bakeCpu(c.spec, *profile);
-            if (!cpuTam) {
-                std::fprintf(stderr, "hatch-bench-bake: error: %s\n",
-                             cpuTam.error().message.c_str());
+            if (!options.cpu)
+                continue;
+            auto cpu = bakeCpu(c.spec, *profile);
+            if (!cpu) {
+                std::fprintf(stderr, "hatch-bench-bake: error: %s\n", cpu.error().message.c_str());
                 return 1;
             }
-            cpuSeconds = cpuTam->bakeSeconds;
-            equal =
-                cpuTam->texels == gpuTam.texels && cpuTam->strokes == gpuTam.strokes ? "yes" : "NO";
+            cpuSeconds = std::min(cpuSeconds, cpu->bakeSeconds);
+            cpuTam = std::move(*cpu);
         }
+        const BakeTimings counts = baker->lastTimings();
+        const char* equal = "-";
+        if (options.cpu)
+            equal =
+                cpuTam.texels == gpuTam.texels && cpuTam.strokes == gpuTam.strokes ? "yes" : "NO";
+        else
+            cpuSeconds = 0;
         const TamQuality q = measureQuality(gpuTam);
         const double randomCv = randomPlacementCv(c.spec, *profile);
         std::printf("%-40s %9.3f %9.3f %6s %8zu %8.4f %9.4f %8.3f %7.2fx %7.3f\n", c.name, best,
                     cpuSeconds, equal, gpuTam.strokes.size(), q.maxErrorLarge, q.maxErrorSmall,
                     q.meanUniformityCv, randomCv > 0 ? q.meanUniformityCv / randomCv : 0.0,
                     q.meanLevelCoherence);
-        std::printf("%-40s steps %u, submissions %u\n", "", counts.steps, counts.submissions);
+        std::printf("%-40s mode: blocking bake() (GPU-driven job, own submissions); steps %u, "
+                    "slots recorded %u, queue submissions %u; gpu/cpu %.2fx\n",
+                    "", counts.steps, counts.slots, counts.submissions,
+                    cpuSeconds > 0 ? best / cpuSeconds : 0.0);
         if (options.profile) {
             GpuBakeOptions bo;
             bo.profile = true;
             auto tam = baker->bake(c.spec, *profile, {}, bo);
             if (tam) {
                 const BakeTimings& t = baker->lastTimings();
-                std::printf("%-40s profiled run %.3f s: pyramid %.3f, score %.3f, select %.3f, "
-                            "draw %.3f s (timestamps slow CPU drivers down)\n",
-                            "", tam->bakeSeconds, t.pyramidSeconds, t.scoreSeconds, t.selectSeconds,
-                            t.drawSeconds);
+                std::printf("%-40s profiled run %.3f s: control %.3f, pyramid %.3f, score %.3f, "
+                            "select %.3f, draw %.3f s (timestamps slow CPU drivers down)\n",
+                            "", tam->bakeSeconds, t.controlSeconds, t.pyramidSeconds,
+                            t.scoreSeconds, t.selectSeconds, t.drawSeconds);
             }
         }
     }
+    if (options.jobSteps > 0 && !runScheduledJob(*baker, options.jobSteps))
+        return 1;
     std::printf("\nmaxErr64 / maxErr<64: worst |measured - target| tone of cells >= 64 px / "
                 "smaller cells\nunifCV: mean coefficient of variation of local darkness "
                 "(sigma = size/16, cells >= 64 px lighter than 0.5)\nvsRandom: unifCV relative "
