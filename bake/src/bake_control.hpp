@@ -15,6 +15,12 @@ struct uvec4 {
 
 static_assert(offsetof(BakeControl, templates) % 16 == 0, "std430: uvec4 members align to 16");
 static_assert(offsetof(BakeControl, args) % 16 == 0, "std430: uvec4 members align to 16");
+// hatchLoadParams / hatchLoadState (bake_bindings.glsl) read these word layouts.
+static_assert(offsetof(CellParams, seedLo) == 192 && offsetof(CellParams, layerAngle) == 256 &&
+                  sizeof(CellParams) == 288,
+              "CellParams must match its std430 layout");
+static_assert(offsetof(CellState, step) == 64 && sizeof(CellState) == 112,
+              "CellState must match its std430 layout");
 static_assert(sizeof(BakeControl) == 896, "BakeControl must match its std430 layout");
 
 /// Byte offset of the dynamic part (from `started` on), which every bake starts at zero.

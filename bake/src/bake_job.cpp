@@ -50,7 +50,7 @@ Result<void> BakeJob::Impl::useMode(Mode wanted) {
         }
     } else {
         for (Piece& p : ring) {
-            auto event = JobEvent::create(d, *ctx().job);
+            auto event = createJobEvent(d, *ctx().job);
             if (!event)
                 return event.error();
             p.event = std::move(*event);

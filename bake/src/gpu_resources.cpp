@@ -24,6 +24,21 @@
 
 namespace hatch::bake::detail {
 
+namespace {
+
+/// Bindings 7, 8 and 13…16 are texel buffers (see bake_bindings.glsl), the rest storage
+/// buffers.
+bool isTexelBinding(uint32_t binding) {
+    return binding == 7 || binding == 8 || binding >= 13;
+}
+
+VkDescriptorType descriptorType(uint32_t binding) {
+    return isTexelBinding(binding) ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
+                                   : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
+} // namespace
+
 Result<GpuContext> GpuContext::create(const DeviceHandles& handles) {
     auto dispatch = vk::loadDispatch(handles);
     if (!dispatch)
@@ -55,6 +70,7 @@ Result<GpuContext> GpuContext::create(const DeviceHandles& handles) {
     ctx.maxSubgroupSize =
         std::clamp(std::max(props13.maxSubgroupSize, subgroup.subgroupSize), 1u, 64u);
     ctx.deviceName = props.properties.deviceName;
+    ctx.maxTexelBufferElements = props.properties.limits.maxTexelBufferElements;
     // A CPU device pays a fixed cost per workgroup: give each invocation several texels.
     ctx.itemsPerInvocation =
         props.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? kCpuItemsPerInvocation : 1;
@@ -76,7 +92,7 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
     std::array<VkDescriptorSetLayoutBinding, kBindingCount> bindings{};
     for (uint32_t i = 0; i < kBindingCount; ++i) {
         bindings[i].binding = i;
-        bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        bindings[i].descriptorType = descriptorType(i);
         bindings[i].descriptorCount = 1;
         bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
     }
@@ -122,6 +138,7 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
 namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                        VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
@@ -223,11 +240,32 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
     b.cellTable = std::move(*cellTable);
 
     const vk::DeviceRef& d = ctx.device;
-    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount};
+    if (pyramid > ctx.maxTexelBufferElements || images > ctx.maxTexelBufferElements)
+        return makeError("the device's texel buffers are too small for a " +
+                         std::to_string(spec.finestSize) + " px bake");
+    struct View {
+        JobBufferView* out;
+        const vk::Buffer* buffer;
+        VkFormat format;
+    };
+    for (const View& v : {View{&b.trigView, &b.trig, VK_FORMAT_R32_SINT},
+                          View{&b.profileView, &b.profile, VK_FORMAT_R32_UINT},
+                          View{&b.imagesView, &b.images, VK_FORMAT_R32_UINT},
+                          View{&b.pyramidView, &b.pyramid, VK_FORMAT_R32_UINT},
+                          View{&b.paramsView, &b.params, VK_FORMAT_R32_UINT},
+                          View{&b.stateView, &b.state, VK_FORMAT_R32_UINT}}) {
+        auto view = createTexelView(d, *ctx.job, v.buffer->get(), v.format);
+        if (!view)
+            return view.error();
+        *v.out = std::move(*view);
+    }
+    const VkDescriptorPoolSize poolSizes[2] = {
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindingCount - 6},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 6}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
+    poolInfo.poolSizeCount = 2;
+    poolInfo.pPoolSizes = poolSizes;
     VkDescriptorPool pool = VK_NULL_HANDLE;
     if (VkResult r = d.fn->vkCreateDescriptorPool(d.device, &poolInfo, d.allocator, &pool);
         r != VK_SUCCESS)
@@ -241,19 +279,26 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
     if (VkResult r = d.fn->vkAllocateDescriptorSets(d.device, &alloc, &b.set); r != VK_SUCCESS)
         return vk::vkError("vkAllocateDescriptorSets", r);
     const vk::Buffer* bound[kBindingCount] = {
-        &b.params,  &b.state,   &b.images,    &b.pyramid,     &b.layout,
-        &b.scores,  &b.strokes, &b.trig,      &b.profile,     &b.cellTable,
-        &b.control, &b.cellResults, &b.texels};
+        &b.params,  &b.state,       &b.images, &b.pyramid, &b.layout,  &b.scores,  &b.strokes,
+        nullptr,    nullptr,        &b.cellTable,          &b.control, &b.cellResults,
+        &b.texels,  nullptr,        nullptr,   nullptr,    nullptr};
+    const VkBufferView views[kBindingCount] = {
+        {}, {}, {}, {}, {}, {}, {}, b.trigView.get(), b.profileView.get(), {}, {}, {}, {},
+        b.imagesView.get(), b.pyramidView.get(), b.paramsView.get(), b.stateView.get()};
     std::array<VkDescriptorBufferInfo, kBindingCount> infos{};
     std::array<VkWriteDescriptorSet, kBindingCount> writes{};
     for (uint32_t i = 0; i < kBindingCount; ++i) {
-        infos[i] = {bound[i]->get(), 0, VK_WHOLE_SIZE};
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[i].dstSet = b.set;
         writes[i].dstBinding = i;
         writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        writes[i].pBufferInfo = &infos[i];
+        writes[i].descriptorType = descriptorType(i);
+        if (isTexelBinding(i)) {
+            writes[i].pTexelBufferView = &views[i];
+        } else {
+            infos[i] = {bound[i]->get(), 0, VK_WHOLE_SIZE};
+            writes[i].pBufferInfo = &infos[i];
+        }
     }
     d.fn->vkUpdateDescriptorSets(d.device, kBindingCount, writes.data(), 0, nullptr);
     return b;

@@ -17,7 +17,7 @@
 namespace hatch::bake::detail {
 
 inline constexpr uint32_t kPyramidSlots = 12; // HATCH_PYRAMID_SLOTS in bake_bindings.glsl
-inline constexpr uint32_t kBindingCount = 13;
+inline constexpr uint32_t kBindingCount = 17;
 inline constexpr uint32_t kCpuItemsPerInvocation = 16;
 
 struct GpuContext {
@@ -30,6 +30,7 @@ struct GpuContext {
     double timestampPeriodNs = 0;    ///< 0 when the queue cannot write timestamps
     uint32_t itemsPerInvocation = 1; ///< texels per invocation in flat pyramid passes
     uint32_t maxSubgroupSize = 1;    ///< candidates per 64-wide score workgroup = 64 / this
+    uint32_t maxTexelBufferElements = 0;
     std::string deviceName;
 
     static Result<GpuContext> create(const DeviceHandles& handles);
@@ -75,6 +76,7 @@ struct GpuBakeBuffers {
     vk::Buffer control;     // device BakeControl (also the indirect dispatch arguments)
     vk::Buffer cellResults; // device uvec4 per cell: added, steps, strokes in total
     vk::Buffer texels;      // device 8-bit TAM texels, Tam::texels layout, padded to words
+    JobBufferView trigView, profileView, imagesView, pyramidView, paramsView, stateView; // reads
     vk::Unique<VkDescriptorPool> pool;
     VkDescriptorSet set = VK_NULL_HANDLE;
     BakeControl controlInit{}; // the static part, uploaded by recordClear

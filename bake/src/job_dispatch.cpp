@@ -13,23 +13,27 @@ Result<JobDispatch> loadJobDispatch(const vk::Dispatch& fn, VkDevice device) {
     return out;
 }
 
-Result<JobEvent> JobEvent::create(const vk::DeviceRef& device, const JobDispatch& fn) {
+Result<JobEvent> createJobEvent(const vk::DeviceRef& device, const JobDispatch& fn) {
     VkEventCreateInfo info{VK_STRUCTURE_TYPE_EVENT_CREATE_INFO};
     VkEvent event = VK_NULL_HANDLE;
     if (VkResult r = fn.vkCreateEvent(device.device, &info, device.allocator, &event);
         r != VK_SUCCESS)
         return vk::vkError("vkCreateEvent", r);
-    JobEvent e;
-    e.device_ = device;
-    e.fn_ = &fn;
-    e.event_ = event;
-    return e;
+    return JobEvent(device, fn.vkDestroyEvent, event);
 }
 
-void JobEvent::reset() {
-    if (event_ != VK_NULL_HANDLE)
-        fn_->vkDestroyEvent(device_.device, event_, device_.allocator);
-    event_ = VK_NULL_HANDLE;
+Result<JobBufferView> createTexelView(const vk::DeviceRef& device, const JobDispatch& fn,
+                                      VkBuffer buffer, VkFormat format) {
+    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    info.buffer = buffer;
+    info.format = format;
+    info.offset = 0;
+    info.range = VK_WHOLE_SIZE;
+    VkBufferView view = VK_NULL_HANDLE;
+    if (VkResult r = fn.vkCreateBufferView(device.device, &info, device.allocator, &view);
+        r != VK_SUCCESS)
+        return vk::vkError("vkCreateBufferView", r);
+    return JobBufferView(device, fn.vkDestroyBufferView, view);
 }
 
 } // namespace hatch::bake::detail

@@ -7,7 +7,7 @@
 // not a test.
 //
 //   hatch-bench-bake [--device auto|lavapipe|gpu|NAME] [--repeat N] [--profile] [--no-cpu]
-//                    [--job-steps N]
+//                    [--job-steps N] [--case default|small]
 #include "hatch/bake/baker.hpp"
 #include "hatch/bake/gpu_baker.hpp"
 #include "hatch/bake/metrics.hpp"
@@ -31,6 +31,7 @@ struct Options {
     bool profile = false;
     bool cpu = true;
     uint32_t jobSteps = 0; ///< 0: no scheduled-job run
+    std::string only;      ///< run only the case whose name starts with this
 };
 
 struct Case {
@@ -58,11 +59,13 @@ bool parse(int argc, char** argv, Options& o) {
             o.profile = true;
         else if (a == "--no-cpu")
             o.cpu = false;
+        else if (a == "--case" && i + 1 < argc)
+            o.only = argv[++i];
         else if (a == "--job-steps" && i + 1 < argc)
             o.jobSteps = uint32_t(std::max(1, std::atoi(argv[++i])));
         else {
             std::fprintf(stderr, "usage: hatch-bench-bake [--device auto|lavapipe|gpu|NAME] "
-                                 "[--repeat N] [--profile] [--no-cpu] [--job-steps N]\n");
+                                 "[--repeat N] [--profile] [--no-cpu] [--job-steps N] [--case default|small]\n");
             return false;
         }
     }
@@ -141,6 +144,8 @@ int main(int argc, char** argv) {
     std::printf("%-40s %9s %9s %6s %8s %8s %8s %8s %8s %7s\n", "spec", "gpu s", "cpu s", "equal",
                 "strokes", "maxErr64", "maxErr<64", "unifCV", "vsRandom", "coher.");
     for (const Case& c : cases()) {
+        if (!std::string(c.name).starts_with(options.only))
+            continue;
         auto profile = resolveProfile(c.spec);
         if (!profile) {
             std::fprintf(stderr, "hatch-bench-bake: error: %s\n", profile.error().message.c_str());

@@ -1,13 +1,23 @@
 // Resources shared by every bake pass. Include from each .comp after #version.
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 
-layout(std430, set = 0, binding = 7) restrict readonly buffer TrigTable { int trigTable[]; };
-layout(std430, set = 0, binding = 8) restrict readonly buffer ProfileTable { uint profileTable[]; };
+// Read-only data is read through texel buffers: on CPU devices (lavapipe) a texel fetch is a
+// vector gather, while a storage-buffer load runs a branchy loop over the lanes. The same
+// buffers are written as storage buffers (bindings 2 and 3); barriers order the two.
+layout(set = 0, binding = 7) uniform isamplerBuffer trigTex;
+layout(set = 0, binding = 8) uniform usamplerBuffer profileTex;
+layout(set = 0, binding = 13) uniform usamplerBuffer pixelsTex;
+layout(set = 0, binding = 14) uniform usamplerBuffer pyramidTex;
 
 #define HATCH_TABLES_PARAM
 #define HATCH_TABLES_ARG
-#define HATCH_TRIG(i) trigTable[i]
-#define HATCH_PROFILE(i) profileTable[i]
+#define HATCH_TRIG(i) texelFetch(trigTex, int(i)).r
+#define HATCH_PROFILE(i) texelFetch(profileTex, int(i)).r
+layout(set = 0, binding = 15) uniform usamplerBuffer paramsTex; // words of `params`
+layout(set = 0, binding = 16) uniform usamplerBuffer stateTex;  // words of `state`
+// A pixel word (darkness | weight) and a pyramid word, as they were before this dispatch.
+#define HATCH_PIXEL(i) texelFetch(pixelsTex, int(i)).r
+#define HATCH_PYRAMID(i) texelFetch(pyramidTex, int(i)).r
 #include "tam_math.h"
 
 #define HATCH_PYRAMID_SLOTS 12
@@ -40,6 +50,61 @@ layout(std430, set = 0, binding = 10) buffer Control { BakeControl ctl; };
 layout(std430, set = 0, binding = 11) restrict buffer CellResults { uvec4 cellResults[]; };
 // The TAM's 8-bit texels, laid out like the KTX2 level data (Tam::texels), 4 per word.
 layout(std430, set = 0, binding = 12) restrict buffer Texels { uint texelWords[]; };
+
+uint64_t hatchWord64(usamplerBuffer words, int at) {
+    return uint64_t(texelFetch(words, at).r) | (uint64_t(texelFetch(words, at + 1).r) << 32);
+}
+
+// The current cell's parameters and state as they were before this dispatch, read through
+// texel buffers (std430 word layout of CellParams / CellState). For passes that read them in
+// every invocation: a storage-buffer load of a struct costs a loop over lanes per word on
+// lavapipe.
+CellParams hatchLoadParams() {
+    CellParams p;
+    for (int l = 0; l < HATCH_MAX_LEVELS; ++l) {
+        p.stopAt[l] = hatchWord64(paramsTex, 2 * l);
+        p.nearAt[l] = hatchWord64(paramsTex, 16 + 2 * l);
+        p.rejectAbove[l] = hatchWord64(paramsTex, 32 + 2 * l);
+    }
+    p.seedLo = texelFetch(paramsTex, 48).r;
+    p.seedHi = texelFetch(paramsTex, 49).r;
+    p.tone = texelFetch(paramsTex, 50).r;
+    p.level = texelFetch(paramsTex, 51).r;
+    p.levelCount = texelFetch(paramsTex, 52).r;
+    p.coarsestLog = texelFetch(paramsTex, 53).r;
+    p.candidateCount = texelFetch(paramsTex, 54).r;
+    p.layerMask = texelFetch(paramsTex, 55).r;
+    p.measure = texelFetch(paramsTex, 56).r;
+    p.lenMinQ16 = texelFetch(paramsTex, 57).r;
+    p.lenMaxQ16 = texelFetch(paramsTex, 58).r;
+    p.jitterSteps = texelFetch(paramsTex, 59).r;
+    p.halfWidthQ8 = int(texelFetch(paramsTex, 60).r);
+    p.stipple = texelFetch(paramsTex, 61).r;
+    p.maxSteps = texelFetch(paramsTex, 62).r;
+    p.pad0 = 0u;
+    for (int k = 0; k < HATCH_MAX_LAYERS; ++k)
+        p.layerAngle[k] = texelFetch(paramsTex, 64 + k).r;
+    return p;
+}
+
+CellState hatchLoadState() {
+    CellState st;
+    for (int l = 0; l < HATCH_MAX_LEVELS; ++l)
+        st.measureSum[l] = hatchWord64(stateTex, 2 * l);
+    st.step = texelFetch(stateTex, 16).r;
+    st.failedRun = texelFetch(stateTex, 17).r;
+    st.done = texelFetch(stateTex, 18).r;
+    st.added = texelFetch(stateTex, 19).r;
+    st.strokeCount = texelFetch(stateTex, 20).r;
+    st.hasStroke = texelFetch(stateTex, 21).r;
+    st.selCenterX = texelFetch(stateTex, 22).r;
+    st.selCenterY = texelFetch(stateTex, 23).r;
+    st.selLength = texelFetch(stateTex, 24).r;
+    st.selAngle = texelFetch(stateTex, 25).r;
+    st.pad0 = 0u;
+    st.pad1 = 0u;
+    return st;
+}
 
 // stage: pyramid stage k; items: work items per invocation in flat passes (1 on GPUs; more on
 // CPU devices, where each workgroup has a fixed cost).
@@ -77,8 +142,8 @@ uint hatchPassItemsLog(uint pass, uint k, uint sizeLog) {
 // R_k texel of level l (R_0 is the whiteness of the current image, computed on the fly).
 uint hatchReduced(uint l, uint k, uint idx) {
     if (k == 0u)
-        return hatchWhiteness(pixels[imageOffset[l] + idx] >> 16);
-    return pyramid[reduceOffset[l * HATCH_PYRAMID_SLOTS + k] + idx];
+        return hatchWhiteness(HATCH_PIXEL(imageOffset[l] + idx) >> 16);
+    return HATCH_PYRAMID(reduceOffset[l * HATCH_PYRAMID_SLOTS + k] + idx);
 }
 
 // The coarse taps of fine coordinate x for EXPAND: x even → x/2-1, x/2, x/2+1 with weights

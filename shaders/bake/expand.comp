@@ -26,10 +26,10 @@ void main() {
         uint sum = 0u;
         for (int j = 0; j < 3; ++j) {
             uint row = coarse + (uint(ay[j]) << coarseLog);
-            sum += uint(wy[j]) * (uint(wx[0]) * pyramid[row + uint(ax[0])] +
-                                  uint(wx[1]) * pyramid[row + uint(ax[1])] +
-                                  uint(wx[2]) * pyramid[row + uint(ax[2])]);
+            sum += uint(wy[j]) * (uint(wx[0]) * HATCH_PYRAMID(row + uint(ax[0])) +
+                                  uint(wx[1]) * HATCH_PYRAMID(row + uint(ax[1])) +
+                                  uint(wx[2]) * HATCH_PYRAMID(row + uint(ax[2])));
         }
-        pyramid[dst + g] = pyramid[r + g] + ((sum + 32u) >> 6);
+        pyramid[dst + g] = HATCH_PYRAMID(r + g) + ((sum + 32u) >> 6);
     }
 }

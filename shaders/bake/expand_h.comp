@@ -23,8 +23,8 @@ void main() {
         uint row = coarse + ((g >> fineLog) << coarseLog);
         ivec3 ax, wx;
         hatchExpandTaps(x, mask, ax, wx);
-        pyramid[tmp + g] = uint(wx[0]) * pyramid[row + uint(ax[0])] +
-                           uint(wx[1]) * pyramid[row + uint(ax[1])] +
-                           uint(wx[2]) * pyramid[row + uint(ax[2])];
+        pyramid[tmp + g] = uint(wx[0]) * HATCH_PYRAMID(row + uint(ax[0])) +
+                           uint(wx[1]) * HATCH_PYRAMID(row + uint(ax[1])) +
+                           uint(wx[2]) * HATCH_PYRAMID(row + uint(ax[2]));
     }
 }

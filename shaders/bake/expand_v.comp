@@ -24,15 +24,15 @@ void main() {
         uint x = g & ((1u << fineLog) - 1u);
         ivec3 ay, wy;
         hatchExpandTaps(int(g >> fineLog), mask, ay, wy);
-        uint sum = uint(wy[0]) * pyramid[tmp + (uint(ay[0]) << fineLog) + x] +
-                   uint(wy[1]) * pyramid[tmp + (uint(ay[1]) << fineLog) + x] +
-                   uint(wy[2]) * pyramid[tmp + (uint(ay[2]) << fineLog) + x];
+        uint sum = uint(wy[0]) * HATCH_PYRAMID(tmp + (uint(ay[0]) << fineLog) + x) +
+                   uint(wy[1]) * HATCH_PYRAMID(tmp + (uint(ay[1]) << fineLog) + x) +
+                   uint(wy[2]) * HATCH_PYRAMID(tmp + (uint(ay[2]) << fineLog) + x);
         uint e = (sum + 32u) >> 6;
         if (toImage) {
-            uint word = pixels[img + g];
+            uint word = HATCH_PIXEL(img + g);
             pixels[img + g] = (word & 0xffff0000u) | (hatchWhiteness(word >> 16) + e);
         } else {
-            pyramid[dst + g] = pyramid[r + g] + e;
+            pyramid[dst + g] = HATCH_PYRAMID(r + g) + e;
         }
     }
 }

@@ -24,7 +24,7 @@ void main() {
             uint row = src + (uint((2 * y + j) & mask) << srcLog);
             uint rowSum = 0u;
             for (int t = -2; t <= 2; ++t)
-                rowSum += uint(hatchBinomial(t)) * pyramid[row + uint((2 * x + t) & mask)];
+                rowSum += uint(hatchBinomial(t)) * HATCH_PYRAMID(row + uint((2 * x + t) & mask));
             sum += uint(hatchBinomial(j)) * rowSum;
         }
         pyramid[dst + g] = (sum + 128u) >> 8;

@@ -22,8 +22,8 @@ void main() {
         uint row = src + ((g >> dstLog) << srcLog);
         uint sum = 0u;
         for (int t = -2; t <= 2; ++t) {
-            uint v = fromImage ? pixels[row + uint((2 * x + t) & mask)]
-                               : pyramid[row + uint((2 * x + t) & mask)];
+            uint v = fromImage ? HATCH_PIXEL(row + uint((2 * x + t) & mask))
+                               : HATCH_PYRAMID(row + uint((2 * x + t) & mask));
             sum += uint(hatchBinomial(t)) * (fromImage ? hatchWhiteness(v >> 16) : v);
         }
         pyramid[tmp + g] = sum;

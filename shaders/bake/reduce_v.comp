@@ -21,7 +21,7 @@ void main() {
         int y = int(g >> dstLog);
         uint sum = 0u;
         for (int t = -2; t <= 2; ++t)
-            sum += uint(hatchBinomial(t)) * pyramid[tmp + (uint((2 * y + t) & mask) << dstLog) + x];
+            sum += uint(hatchBinomial(t)) * HATCH_PYRAMID(tmp + (uint((2 * y + t) & mask) << dstLog) + x);
         pyramid[dst + g] = (sum + 128u) >> 8;
     }
 }

@@ -30,7 +30,7 @@ void column(Footprint f, int c, uint img, uint sizeLog, uint measure, int da, in
         if (cov == 0)
             continue;
         hatchPixel(f, major, first + j, px, py);
-        uint word = pixels[img + hatchWrapIndex(px, py, sizeLog)];
+        uint word = HATCH_PIXEL(img + hatchWrapIndex(px, py, sizeLog));
         uint d = word >> 16;
         added += hatchMeasureGain(measure, d, hatchInk(d, cov));
         score += (word & 0xffffu) * uint(cov);
@@ -49,7 +49,7 @@ void overlapColumn(Footprint f, int c, uint img, uint sizeLog, uint measure, ino
         int cov = hatchColumnCoverage(f, c, px, py);
         if (cov == 0)
             continue;
-        uint word = pixels[img + hatchWrapIndex(px, py, sizeLog)];
+        uint word = HATCH_PIXEL(img + hatchWrapIndex(px, py, sizeLog));
         uint d = word >> 16;
         added += hatchMeasureGain(measure, d, hatchInk(d, cov));
         score += (word & 0xffffu) * uint(cov);
@@ -58,12 +58,13 @@ void overlapColumn(Footprint f, int c, uint img, uint sizeLog, uint measure, ino
 
 void main() {
     uint cand = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID;
-    if (state.done != 0u || cand >= params.candidateCount)
+    CellState st = hatchLoadState();
+    CellParams p = hatchLoadParams();
+    if (st.done != 0u || cand >= p.candidateCount)
         return;
     uint lane = gl_SubgroupInvocationID;
     uint lanes = gl_SubgroupSize;
-    CellParams p = params;
-    StrokeSpec s = hatchCandidate(p, state.step, cand);
+    StrokeSpec s = hatchCandidate(p, st.step, cand);
     CandidateScore result;
     for (uint l = 0u; l < uint(HATCH_MAX_LEVELS); ++l)
         result.measureAdded[l] = uint64_t(0);
@@ -86,6 +87,6 @@ void main() {
     }
     if (lane != 0u)
         return;
-    result.goodness = hatchGoodness(p, state, total, result.measureAdded[p.level], s.len);
+    result.goodness = hatchGoodness(p, st, total, result.measureAdded[p.level], s.len);
     scores[cand] = result;
 }

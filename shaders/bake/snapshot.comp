@@ -26,8 +26,8 @@ void main() {
         uint n = 1u << (2u * sizeLogOf[l]);
         uint mip = levels - 1u - l;
         uint src = imageOffset[l] + at;
-        uint word = intensity(pixels[src]) | (intensity(pixels[src + 1u]) << 8) |
-                    (intensity(pixels[src + 2u]) << 16) | (intensity(pixels[src + 3u]) << 24);
+        uint word = intensity(HATCH_PIXEL(src)) | (intensity(HATCH_PIXEL(src + 1u)) << 8) |
+                    (intensity(HATCH_PIXEL(src + 2u)) << 16) | (intensity(HATCH_PIXEL(src + 3u)) << 24);
         texelWords[(ctl.mipByteOffset[mip] + n * tone + at) >> 2] = word;
     }
 }
