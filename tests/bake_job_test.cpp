@@ -259,8 +259,8 @@ TEST_F(BakeJobTest, HostCommandBufferModeWithTheHostsOwnSubmit) {
     vk::MemoryContext memory;
     memory.device = {handles.device, &host.fn(), nullptr};
     host.fn().vkGetPhysicalDeviceMemoryProperties(handles.physicalDevice, &memory.memory);
-    auto readback = vk::Buffer::create(memory, tam->texels.size(),
-                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback);
+    auto readback = vk::Buffer::create(memory, tam->texels.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                       vk::MemoryUse::Readback);
     ASSERT_TRUE(readback.ok()) << readback.error().message;
     VkCommandBuffer cmd = host.begin();
     VkImageMemoryBarrier2 toCopy{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
@@ -309,12 +309,15 @@ TEST_F(BakeJobTest, EveryStyleBakesInAtMostTenSubmissions) {
         EXPECT_LE(t.submissions, 10u);
         EXPECT_GE(t.submissions, 2u) << "the steps and the read-back";
         EXPECT_GE(t.slots, t.steps);
-        EXPECT_EQ(t.steps, tam->strokes.size() + [&] {
-            uint32_t rejected = 0;
-            for (const CellReport& c : tam->report)
-                rejected += c.steps - c.added;
-            return rejected;
-        }()) << "steps run = strokes + rejected steps";
+        EXPECT_EQ(
+            t.steps, tam->strokes.size() +
+                         [&] {
+                             uint32_t rejected = 0;
+                             for (const CellReport& c : tam->report)
+                                 rejected += c.steps - c.added;
+                             return rejected;
+                         }())
+            << "steps run = strokes + rejected steps";
     }
 }
 

@@ -263,8 +263,7 @@ Result<BakeProgress> BakeJob::record(VkCommandBuffer cmd, const BakeBudget& budg
     if (!index)
         return j.progress();
     const VkDevice device = j.ctx().device.device;
-    if (VkResult r = j.ctx().job->vkResetEvent(device, j.ring[*index].event.get());
-        r != VK_SUCCESS)
+    if (VkResult r = j.ctx().job->vkResetEvent(device, j.ring[*index].event.get()); r != VK_SUCCESS)
         return vk::vkError("vkResetEvent", r);
     if (auto r = j.recordPiece(cmd, *index, budget.steps); !r)
         return r.error();

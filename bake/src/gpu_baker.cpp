@@ -82,8 +82,8 @@ Result<Tam> GpuBaker::bake(const TamSpec& spec, const StrokeProfile& profile,
     uint32_t cellsReported = 0;
     while (!job->done()) {
         if (job->idle()) {
-            auto p = job->advance({BakeSchedule(spec).nextSlots(job->progress().cellsDone,
-                                                                job->timings().steps)});
+            auto p = job->advance(
+                {BakeSchedule(spec).nextSlots(job->progress().cellsDone, job->timings().steps)});
             if (!p)
                 return p.error();
         }

@@ -85,7 +85,8 @@ void BakeJob::Impl::recordPublish(VkCommandBuffer cmd) {
     }
     const ReadbackLayout layout = readbackLayout(buffers, publishedStrokes);
     copyBuffer(fn, cmd, buffers.texels, readback, layout.texels, buffers.texels.size());
-    copyBuffer(fn, cmd, buffers.cellResults, readback, layout.cells, VkDeviceSize(buffers.cellCount) * 16);
+    copyBuffer(fn, cmd, buffers.cellResults, readback, layout.cells,
+               VkDeviceSize(buffers.cellCount) * 16);
     if (publishedStrokes > 0) {
         VkBufferCopy region{0, layout.strokes, VkDeviceSize(publishedStrokes) * 16};
         fn.vkCmdCopyBuffer(cmd, buffers.strokes.get(), readback.get(), 1, &region);
@@ -161,8 +162,8 @@ Result<void> BakeJob::Impl::assembleResult() {
         auto impl = std::make_unique<TamImage::Impl>();
         impl->image = std::move(*image);
         image.reset();
-        finishedImage.emplace(std::move(impl), spec.finestSize, result->mipCount,
-                              spec.toneCount, state);
+        finishedImage.emplace(std::move(impl), spec.finestSize, result->mipCount, spec.toneCount,
+                              state);
     }
     return {};
 }

@@ -137,10 +137,9 @@ Result<GpuPipelines> GpuPipelines::create(const GpuContext& ctx) {
 
 namespace {
 
-constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                        VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-                                        VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+constexpr VkBufferUsageFlags kStorage =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+    VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
 template <class T> Result<vk::Buffer> uploadBuffer(const GpuContext& ctx, std::span<const T> data) {
     auto b = vk::Buffer::create(ctx.memory, std::max<VkDeviceSize>(data.size_bytes(), 16), kStorage,
@@ -279,12 +278,26 @@ Result<GpuBakeBuffers> GpuBakeBuffers::create(const GpuContext& ctx, const GpuPi
     if (VkResult r = d.fn->vkAllocateDescriptorSets(d.device, &alloc, &b.set); r != VK_SUCCESS)
         return vk::vkError("vkAllocateDescriptorSets", r);
     const vk::Buffer* bound[kBindingCount] = {
-        &b.params,  &b.state,       &b.images, &b.pyramid, &b.layout,  &b.scores,  &b.strokes,
-        nullptr,    nullptr,        &b.cellTable,          &b.control, &b.cellResults,
-        &b.texels,  nullptr,        nullptr,   nullptr,    nullptr};
-    const VkBufferView views[kBindingCount] = {
-        {}, {}, {}, {}, {}, {}, {}, b.trigView.get(), b.profileView.get(), {}, {}, {}, {},
-        b.imagesView.get(), b.pyramidView.get(), b.paramsView.get(), b.stateView.get()};
+        &b.params,  &b.state, &b.images, &b.pyramid,   &b.layout,  &b.scores,
+        &b.strokes, nullptr,  nullptr,   &b.cellTable, &b.control, &b.cellResults,
+        &b.texels,  nullptr,  nullptr,   nullptr,      nullptr};
+    const VkBufferView views[kBindingCount] = {{},
+                                               {},
+                                               {},
+                                               {},
+                                               {},
+                                               {},
+                                               {},
+                                               b.trigView.get(),
+                                               b.profileView.get(),
+                                               {},
+                                               {},
+                                               {},
+                                               {},
+                                               b.imagesView.get(),
+                                               b.pyramidView.get(),
+                                               b.paramsView.get(),
+                                               b.stateView.get()};
     std::array<VkDescriptorBufferInfo, kBindingCount> infos{};
     std::array<VkWriteDescriptorSet, kBindingCount> writes{};
     for (uint32_t i = 0; i < kBindingCount; ++i) {

@@ -1,12 +1,12 @@
 // Vulkan objects of the GPU baker: the device context, the pipelines, and one bake's buffers.
 #pragma once
 
+#include "bake_control.hpp"
 #include "hatch/bake/tam_spec.hpp"
 #include "hatch/device.hpp"
 #include "hatch/vk/buffer.hpp"
 #include "hatch/vk/compute_pipeline.hpp"
 #include "hatch/vk/one_shot.hpp"
-#include "bake_control.hpp"
 #include "job_dispatch.hpp"
 #include "tam_math.hpp"
 
@@ -39,8 +39,8 @@ struct GpuContext {
 struct GpuPipelines {
     vk::Unique<VkDescriptorSetLayout> setLayout;
     vk::Unique<VkPipelineLayout> layout;
-    vk::ComputePipeline control, snapshot, smallMips, reduceH, reduceV, reduce, pyramidSmall, expand, expandH, expandV,
-        score, select, draw;
+    vk::ComputePipeline control, snapshot, smallMips, reduceH, reduceV, reduce, pyramidSmall,
+        expand, expandH, expandV, score, select, draw;
 
     static Result<GpuPipelines> create(const GpuContext& ctx);
 };
@@ -63,14 +63,14 @@ struct BakeStatus {
 
 /// One bake's device buffers. Created by GpuBaker::begin, destroyed with the job.
 struct GpuBakeBuffers {
-    vk::Buffer params;      // device CellParams of the current cell (control.comp copies it)
-    vk::Buffer state;       // device CellState
-    vk::Buffer images;      // device darkness, all levels
-    vk::Buffer pyramid;     // device pyramids and weight maps
-    vk::Buffer layout;      // host-visible LevelLayout
-    vk::Buffer scores;      // device CandidateScore per candidate
-    vk::Buffer strokes;     // device uvec4 per stroke
-    vk::Buffer trig;        // host-visible tables
+    vk::Buffer params;  // device CellParams of the current cell (control.comp copies it)
+    vk::Buffer state;   // device CellState
+    vk::Buffer images;  // device darkness, all levels
+    vk::Buffer pyramid; // device pyramids and weight maps
+    vk::Buffer layout;  // host-visible LevelLayout
+    vk::Buffer scores;  // device CandidateScore per candidate
+    vk::Buffer strokes; // device uvec4 per stroke
+    vk::Buffer trig;    // host-visible tables
     vk::Buffer profile;
     vk::Buffer cellTable;   // host-visible CellParams of every cell, tone-major
     vk::Buffer control;     // device BakeControl (also the indirect dispatch arguments)

@@ -55,11 +55,15 @@ std::vector<SlotDispatch> slotDispatches(const GpuContext& ctx, const GpuPipelin
     pass(pl.expandH, 0, PyramidPass::ExpandH);
     pass(pl.expandV, 0, PyramidPass::ExpandV);
     // 64-invocation workgroups hold 64 / subgroupSize candidates (one per subgroup).
-    out.push_back(
-        {&pl.score, 0, {64 / ctx.maxSubgroupSize, 1, 1, HATCH_GROUPS_X_CANDIDATES}, BakePass::Score});
+    out.push_back({&pl.score,
+                   0,
+                   {64 / ctx.maxSubgroupSize, 1, 1, HATCH_GROUPS_X_CANDIDATES},
+                   BakePass::Score});
     out.push_back({&pl.select, 0, {1, 1, 1, 0}, BakePass::Select});
-    out.push_back(
-        {&pl.draw, 0, {groups(spec.finestSize, 64), 1, 1, HATCH_GROUPS_Y_RECEIVING}, BakePass::Draw});
+    out.push_back({&pl.draw,
+                   0,
+                   {groups(spec.finestSize, 64), 1, 1, HATCH_GROUPS_Y_RECEIVING},
+                   BakePass::Draw});
     return out;
 }
 
@@ -76,8 +80,7 @@ void bakeBarrier(const vk::Dispatch& fn, VkCommandBuffer cmd) {
         VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT;
     barrier.srcAccessMask = VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT;
     barrier.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
-                           VK_PIPELINE_STAGE_2_TRANSFER_BIT |
-                           VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT;
+                           VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT;
     barrier.dstAccessMask = VK_ACCESS_2_SHADER_READ_BIT | VK_ACCESS_2_SHADER_WRITE_BIT |
                             VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT |
                             VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT;

@@ -3,8 +3,8 @@
 // vkGetDeviceProcAddr, and move-only owners of events and buffer views.
 #pragma once
 
-#include "hatch/vk/dispatch.hpp"
 #include "hatch/vk/device_ref.hpp"
+#include "hatch/vk/dispatch.hpp"
 
 #include <utility>
 

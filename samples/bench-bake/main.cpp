@@ -64,8 +64,10 @@ bool parse(int argc, char** argv, Options& o) {
         else if (a == "--job-steps" && i + 1 < argc)
             o.jobSteps = uint32_t(std::max(1, std::atoi(argv[++i])));
         else {
-            std::fprintf(stderr, "usage: hatch-bench-bake [--device auto|lavapipe|gpu|NAME] "
-                                 "[--repeat N] [--profile] [--no-cpu] [--job-steps N] [--case default|small]\n");
+            std::fprintf(
+                stderr,
+                "usage: hatch-bench-bake [--device auto|lavapipe|gpu|NAME] "
+                "[--repeat N] [--profile] [--no-cpu] [--job-steps N] [--case default|small]\n");
             return false;
         }
     }

@@ -8,8 +8,8 @@
 #ifndef HATCH_BAKE_CONTROL_H
 #define HATCH_BAKE_CONTROL_H
 
-#define HATCH_MAX_DISPATCHES 24 // indirect dispatches per step slot (snapshot + step passes)
-#define HATCH_MAX_MIPS 12       // full mip chain of a 1024 px TAM
+#define HATCH_MAX_DISPATCHES 24    // indirect dispatches per step slot (snapshot + step passes)
+#define HATCH_MAX_MIPS 12          // full mip chain of a 1024 px TAM
 #define HATCH_DISPATCH_SNAPSHOT 0u // slot 0: the column snapshot; 1.. are the step passes
 
 // Template flags: which group count a dispatch takes from the current cell.
@@ -31,14 +31,14 @@ struct BakeControl {
     uint pad2[4];
     uvec4 templates[HATCH_MAX_DISPATCHES]; // x, y, z, HATCH_GROUPS_* flags
     // ---- dynamic, written by control.comp ----
-    uint started;     // the first cell has begun
-    uint finished;    // every cell is done (or the bake stopped on overflow)
-    uint cell;        // the cell being filled
-    uint snapshotted; // tones [0, snapshotted) are in the texel buffer
+    uint started;      // the first cell has begun
+    uint finished;     // every cell is done (or the bake stopped on overflow)
+    uint cell;         // the cell being filled
+    uint snapshotted;  // tones [0, snapshotted) are in the texel buffer
     uint snapshotFrom; // this slot's snapshot: tones [snapshotFrom, snapshotTo)
     uint snapshotTo;
-    uint overflow;    // the stroke buffer would have overflowed
-    uint activeSlots; // slots that ran a step
+    uint overflow;                    // the stroke buffer would have overflowed
+    uint activeSlots;                 // slots that ran a step
     uvec4 args[HATCH_MAX_DISPATCHES]; // VkDispatchIndirectCommand (x, y, z) at 16-byte stride
 };
 

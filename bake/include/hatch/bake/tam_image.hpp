@@ -19,9 +19,9 @@ namespace hatch::bake {
 /// dstQueueFamily) on the using queue.
 struct TamImageState {
     VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_COPY_BIT;  ///< last write's stage
-    VkAccessFlags2 access = VK_ACCESS_2_TRANSFER_WRITE_BIT;      ///< last write's access
-    uint32_t queueFamily = VK_QUEUE_FAMILY_IGNORED;              ///< family that wrote it
+    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_COPY_BIT; ///< last write's stage
+    VkAccessFlags2 access = VK_ACCESS_2_TRANSFER_WRITE_BIT;     ///< last write's access
+    uint32_t queueFamily = VK_QUEUE_FAMILY_IGNORED;             ///< family that wrote it
     uint32_t dstQueueFamily = VK_QUEUE_FAMILY_IGNORED; ///< released to (IGNORED: no transfer)
 };
 
@@ -40,8 +40,8 @@ public:
     VkImage image() const;
     VkImageView view() const; ///< VK_IMAGE_VIEW_TYPE_2D_ARRAY of all levels and layers
     VkFormat format() const { return VK_FORMAT_R8_UNORM; }
-    uint32_t size() const { return size_; }          ///< width and height of mip 0
-    uint32_t mipCount() const { return mipCount_; }  ///< full chain to 1×1
+    uint32_t size() const { return size_; }         ///< width and height of mip 0
+    uint32_t mipCount() const { return mipCount_; } ///< full chain to 1×1
     uint32_t layerCount() const { return layers_; } ///< tones
     const TamImageState& state() const { return state_; }
     explicit operator bool() const { return static_cast<bool>(impl_); }
