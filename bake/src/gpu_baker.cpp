@@ -79,11 +79,13 @@ Result<Tam> GpuBaker::bake(const TamSpec& spec, const StrokeProfile& profile,
     auto job = begin(spec, profile, jobOptions);
     if (!job)
         return job.error();
+    // One piece in flight at a time, sized from the spec and then from what the GPU did.
+    const BakeSchedule schedule(spec);
     uint32_t cellsReported = 0;
     while (!job->done()) {
         if (job->idle()) {
-            auto p = job->advance(
-                {BakeSchedule(spec).nextSlots(job->progress().cellsDone, job->timings().steps)});
+            auto p =
+                job->advance({schedule.nextSlots(job->progress().cellsDone, job->timings().steps)});
             if (!p)
                 return p.error();
         }
