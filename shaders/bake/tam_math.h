@@ -116,7 +116,18 @@ HFN int hatchAbs(int v) {
     return v < 0 ? -v : v;
 }
 
-// Integer square root (floor), bit by bit.
+// Integer square root (floor). C++: bit by bit. GLSL: the float square root, corrected to
+// the exact floor (both give the same integer; the float form has no data-dependent loop,
+// which SIMD devices would otherwise run for every lane while any lane needs it). For every
+// n below 2^31 the float result is within one of the floor, and r² and (r + 1)² fit a uint.
+#ifndef __cplusplus
+HFN uint hatchIsqrt(uint n) {
+    uint r = uint(sqrt(float(n)));
+    r = r * r > n ? r - 1u : r;
+    r = (r + 1u) * (r + 1u) <= n ? r + 1u : r;
+    return r;
+}
+#else
 HFN uint hatchIsqrt(uint n) {
     uint r = 0u;
     uint bit = 1u << 30;
@@ -133,6 +144,7 @@ HFN uint hatchIsqrt(uint n) {
     }
     return r;
 }
+#endif
 
 // ---- candidate generation ----
 struct StrokeSpec {
