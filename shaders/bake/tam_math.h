@@ -146,6 +146,24 @@ HFN uint hatchIsqrt(uint n) {
 }
 #endif
 
+// Floor of a / b for 0 <= a < 2^31 - 64 and b >= 1. C++: plain division. GLSL: from the float
+// quotient, corrected twice with exact (wrapping) integer remainders, so it equals the
+// integer quotient exactly; SIMD devices without vector integer division otherwise divide
+// lane by lane.
+#ifndef __cplusplus
+HFN int hatchDiv(int a, int b) {
+    float fb = float(b);
+    int q = int(float(a) / fb);
+    q += int(floor(float(a - q * b) / fb));
+    int r = a - q * b;
+    return q + (r < 0 ? -1 : (r >= b ? 1 : 0));
+}
+#else
+HFN int hatchDiv(int a, int b) {
+    return a / b;
+}
+#endif
+
 // ---- candidate generation ----
 struct StrokeSpec {
     uint centerX; // Q16
@@ -234,11 +252,11 @@ HFN Footprint hatchFootprint(HATCH_TABLES_PARAM StrokeSpec st, int halfWidthQ8, 
     // Centre line: minor = minorCentre + (major - majorCentre) * slope.
     int sMinor = f.xMajor != 0 ? f.s : f.c;
     int sMajor = f.xMajor != 0 ? f.c : f.s;
-    int slopeAbs = (hatchAbs(sMinor) << 12) / hatchMax(hatchAbs(sMajor), 1);
+    int slopeAbs = hatchDiv(hatchAbs(sMinor) << 12, hatchMax(hatchAbs(sMajor), 1));
     f.slopeQ12 = ((sMinor < 0) != (sMajor < 0)) ? -slopeAbs : slopeAbs;
-    f.bandQ8 = ((reach << 12) / hatchMax(major, 1)) + 64; // + slope rounding (< 32)
-    f.uScale = ((HATCH_PROFILE_W - 1) * 256 * 65536) / hatchMax(2 * f.halfLen, 1);
-    f.vScale = ((HATCH_PROFILE_H - 1) * 256 * 65536) / hatchMax(2 * f.radius, 1);
+    f.bandQ8 = hatchDiv(reach << 12, hatchMax(major, 1)) + 64; // + slope rounding (< 32)
+    f.uScale = hatchDiv((HATCH_PROFILE_W - 1) * 256 * 65536, hatchMax(2 * f.halfLen, 1));
+    f.vScale = hatchDiv((HATCH_PROFILE_H - 1) * 256 * 65536, hatchMax(2 * f.radius, 1));
     return f;
 }
 
