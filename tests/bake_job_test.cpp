@@ -321,6 +321,24 @@ TEST_F(BakeJobTest, EveryStyleBakesInAtMostTenSubmissions) {
     }
 }
 
+TEST_F(BakeJobTest, BakeWithAProgressCallbackReportsAsItGoes) {
+    const TamSpec spec = test::smallSpec(HatchStyle::Cross90);
+    std::vector<BakeProgress> reports;
+    auto tam =
+        baker().bake(spec, profileOf(spec), [&](const BakeProgress& p) { reports.push_back(p); });
+    ASSERT_TRUE(tam.ok()) << tam.error().message;
+    const BakeTimings t = baker().lastTimings();
+    EXPECT_LE(t.submissions, 10u);
+    ASSERT_GE(reports.size(), 3u) << "progress should come in several pieces";
+    for (size_t i = 1; i < reports.size(); ++i) {
+        EXPECT_GT(reports[i].cellsDone, reports[i - 1].cellsDone);
+        EXPECT_GE(reports[i].fraction, reports[i - 1].fraction);
+    }
+    EXPECT_EQ(reports.back().cellsDone, spec.toneCount * spec.levelCount);
+    EXPECT_EQ(reports.back().cellsTotal, spec.toneCount * spec.levelCount);
+    EXPECT_TRUE(serialize(*tam) == blockingBake(spec)) << "the callback changed the bake";
+}
+
 TEST_F(BakeJobTest, CancelMidwayLeavesNothingBehind) {
     AllocationCounter counter;
     DeviceHandles handles = sync().handles();

@@ -71,6 +71,14 @@ Result<BakeJob> GpuBaker::begin(const TamSpec& spec, const StrokeProfile& profil
     return BakeJob(std::move(impl));
 }
 
+namespace {
+
+/// With a progress callback, bake() splits the estimated work into this many pieces (two in
+/// flight, so the GPU never waits for the CPU), and reports after each.
+constexpr uint32_t kProgressPieces = 6;
+
+} // namespace
+
 Result<Tam> GpuBaker::bake(const TamSpec& spec, const StrokeProfile& profile,
                            const ProgressCallback& progress, const GpuBakeOptions& options) {
     timings_ = {};
@@ -79,15 +87,26 @@ Result<Tam> GpuBaker::bake(const TamSpec& spec, const StrokeProfile& profile,
     auto job = begin(spec, profile, jobOptions);
     if (!job)
         return job.error();
-    // One piece in flight at a time, sized from the spec and then from what the GPU did.
+    // Pieces sized from the spec's estimate, then from what the GPU did so far: one piece of
+    // everything without a callback, kProgressPieces with one. A piece past the estimate
+    // goes alone, so the submissions stay few (at most 10 for every spec tried).
     const BakeSchedule schedule(spec);
+    const uint32_t split = progress ? kProgressPieces : 1;
+    const uint32_t pieceSlots = schedule.nextSlots(0, 0) / split + 1;
+    uint32_t splitPieces = 0;
     uint32_t cellsReported = 0;
     while (!job->done()) {
-        if (job->idle()) {
-            auto p =
-                job->advance({schedule.nextSlots(job->progress().cellsDone, job->timings().steps)});
+        const bool splitting = splitPieces < split;
+        if (splitting || job->idle()) {
+            const uint32_t before = job->timings().pieces;
+            const uint32_t slots =
+                splitting ? pieceSlots
+                          : schedule.nextSlots(job->progress().cellsDone, job->timings().steps);
+            auto p = job->advance({slots});
             if (!p)
                 return p.error();
+            if (splitting && job->timings().pieces > before && ++splitPieces == 1 && split > 1)
+                continue; // a second piece in flight before the first wait
         }
         if (auto w = job->wait(); !w)
             return w.error();
