@@ -7,7 +7,7 @@
 // not a test.
 //
 //   hatch-bench-bake [--device auto|lavapipe|gpu|NAME] [--repeat N] [--profile] [--no-cpu]
-//                    [--job-steps N] [--case default|small]
+//                    [--job-steps N] [--case default|small] [--progress]
 #include "hatch/bake/baker.hpp"
 #include "hatch/bake/gpu_baker.hpp"
 #include "hatch/bake/metrics.hpp"
@@ -32,6 +32,7 @@ struct Options {
     bool cpu = true;
     uint32_t jobSteps = 0; ///< 0: no scheduled-job run
     std::string only;      ///< run only the case whose name starts with this
+    bool progress = false; ///< pass a progress callback to bake() (as hatch-bake does)
 };
 
 struct Case {
@@ -59,15 +60,16 @@ bool parse(int argc, char** argv, Options& o) {
             o.profile = true;
         else if (a == "--no-cpu")
             o.cpu = false;
+        else if (a == "--progress")
+            o.progress = true;
         else if (a == "--case" && i + 1 < argc)
             o.only = argv[++i];
         else if (a == "--job-steps" && i + 1 < argc)
             o.jobSteps = uint32_t(std::max(1, std::atoi(argv[++i])));
         else {
-            std::fprintf(
-                stderr,
-                "usage: hatch-bench-bake [--device auto|lavapipe|gpu|NAME] "
-                "[--repeat N] [--profile] [--no-cpu] [--job-steps N] [--case default|small]\n");
+            std::fprintf(stderr, "usage: hatch-bench-bake [--device auto|lavapipe|gpu|NAME] "
+                                 "[--repeat N] [--profile] [--no-cpu] [--job-steps N] [--case "
+                                 "default|small] [--progress]\n");
             return false;
         }
     }
@@ -156,8 +158,14 @@ int main(int argc, char** argv) {
         // GPU and CPU bakes alternate, so both see the same machine load.
         double best = 1e30, cpuSeconds = 1e30;
         Tam gpuTam, cpuTam;
+        uint32_t progressReports = 0;
         for (uint32_t r = 0; r < options.repeat; ++r) {
-            auto tam = baker->bake(c.spec, *profile);
+            uint32_t reports = 0;
+            ProgressCallback onProgress;
+            if (options.progress)
+                onProgress = [&](const BakeProgress&) { ++reports; };
+            auto tam = baker->bake(c.spec, *profile, onProgress);
+            progressReports = reports;
             if (!tam) {
                 std::fprintf(stderr, "hatch-bench-bake: error: %s\n", tam.error().message.c_str());
                 return 1;
@@ -191,6 +199,9 @@ int main(int argc, char** argv) {
                     "slots recorded %u, queue submissions %u; gpu/cpu %.2fx\n",
                     "", counts.steps, counts.slots, counts.submissions,
                     cpuSeconds > 0 ? best / cpuSeconds : 0.0);
+        if (options.progress)
+            std::printf("%-40s with a progress callback: %u progress reports\n", "",
+                        progressReports);
         if (options.profile) {
             GpuBakeOptions bo;
             bo.profile = true;
