@@ -28,7 +28,8 @@
 //    read-back (and the image copy with keepImage); once that has run, done() is true.
 //
 // Cost: one slot is about 18 small commands; slots recorded past the end run no shader work.
-// The default spec (16 tones, 256…16 px, 1000 candidates) takes about 550 steps.
+// The default spec (16 tones, 256…16 px, 1000 candidates) takes 511 steps.
+// GpuBakeOptions::profile times passes in own-submission mode only.
 //
 // Thread safety: a BakeJob is not internally synchronised. Call its members from one thread
 // at a time (any thread). advance(), wait(), finish() and cancel() (own-submission mode)
