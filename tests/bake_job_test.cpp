@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
@@ -49,47 +50,70 @@ std::string serialize(const Tam& tam) {
     return out;
 }
 
-/// Counts the host allocations Vulkan makes through these callbacks.
+/// Counts the host allocations Vulkan makes through these callbacks. Each block keeps its
+/// base pointer and size just before the pointer handed out, for realloc and free.
 struct AllocationCounter {
     std::atomic<int64_t> live{0};
     VkAllocationCallbacks callbacks{};
+
+    struct Header {
+        void* base;
+        size_t size;
+    };
+
+    static void* allocate(size_t size, size_t alignment) {
+        const size_t align = std::max<size_t>(alignment, alignof(Header));
+        const size_t offset = (sizeof(Header) + align - 1) / align * align;
+        const size_t total = (offset + size + align - 1) / align * align;
+        auto* base = static_cast<char*>(std::aligned_alloc(align, total));
+        if (base == nullptr)
+            return nullptr;
+        char* user = base + offset;
+        const Header header{base, size};
+        std::memcpy(user - sizeof(Header), &header, sizeof(Header));
+        return user;
+    }
+    static Header headerOf(void* p) {
+        Header h{};
+        std::memcpy(&h, static_cast<char*>(p) - sizeof(Header), sizeof(Header));
+        return h;
+    }
 
     AllocationCounter() {
         callbacks.pUserData = this;
         callbacks.pfnAllocation = [](void* user, size_t size, size_t alignment,
                                      VkSystemAllocationScope) -> void* {
-            void* p = std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+            void* p = allocate(size, alignment);
             if (p != nullptr)
                 ++static_cast<AllocationCounter*>(user)->live;
             return p;
         };
         callbacks.pfnReallocation = [](void* user, void* old, size_t size, size_t alignment,
                                        VkSystemAllocationScope) -> void* {
-            // No in-place growth for aligned blocks: copy what the caller can have written.
-            // Vulkan implementations that reallocate pass sizes they track; lavapipe does not
-            // reallocate through these callbacks in the objects used here.
+            auto* self = static_cast<AllocationCounter*>(user);
+            if (old == nullptr) {
+                void* p = allocate(size, alignment);
+                if (p != nullptr)
+                    ++self->live;
+                return p;
+            }
+            const Header h = headerOf(old);
             if (size == 0) {
-                if (old != nullptr) {
-                    std::free(old);
-                    --static_cast<AllocationCounter*>(user)->live;
-                }
+                std::free(h.base);
+                --self->live;
                 return nullptr;
             }
-            void* p = std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+            void* p = allocate(size, alignment);
             if (p == nullptr)
                 return nullptr;
-            if (old != nullptr) {
-                std::memcpy(p, old, size);
-                std::free(old);
-            } else {
-                ++static_cast<AllocationCounter*>(user)->live;
-            }
+            std::memcpy(p, old, std::min(size, h.size));
+            std::free(h.base);
             return p;
         };
         callbacks.pfnFree = [](void* user, void* p) {
             if (p == nullptr)
                 return;
-            std::free(p);
+            std::free(headerOf(p).base);
             --static_cast<AllocationCounter*>(user)->live;
         };
     }
