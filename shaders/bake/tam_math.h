@@ -116,7 +116,18 @@ HFN int hatchAbs(int v) {
     return v < 0 ? -v : v;
 }
 
-// Integer square root (floor), bit by bit.
+// Integer square root (floor). C++: bit by bit. GLSL: the float square root, corrected to
+// the exact floor (both give the same integer; the float form has no data-dependent loop,
+// which SIMD devices would otherwise run for every lane while any lane needs it). For every
+// n below 2^31 the float result is within one of the floor, and r² and (r + 1)² fit a uint.
+#ifndef __cplusplus
+HFN uint hatchIsqrt(uint n) {
+    uint r = uint(sqrt(float(n)));
+    r = r * r > n ? r - 1u : r;
+    r = (r + 1u) * (r + 1u) <= n ? r + 1u : r;
+    return r;
+}
+#else
 HFN uint hatchIsqrt(uint n) {
     uint r = 0u;
     uint bit = 1u << 30;
@@ -133,6 +144,25 @@ HFN uint hatchIsqrt(uint n) {
     }
     return r;
 }
+#endif
+
+// Floor of a / b for 0 <= a < 2^31 - 64 and b >= 1. C++: plain division. GLSL: from the float
+// quotient, corrected twice with exact (wrapping) integer remainders, so it equals the
+// integer quotient exactly; SIMD devices without vector integer division otherwise divide
+// lane by lane.
+#ifndef __cplusplus
+HFN int hatchDiv(int a, int b) {
+    float fb = float(b);
+    int q = int(float(a) / fb);
+    q += int(floor(float(a - q * b) / fb));
+    int r = a - q * b;
+    return q + (r < 0 ? -1 : (r >= b ? 1 : 0));
+}
+#else
+HFN int hatchDiv(int a, int b) {
+    return a / b;
+}
+#endif
 
 // ---- candidate generation ----
 struct StrokeSpec {
@@ -222,11 +252,11 @@ HFN Footprint hatchFootprint(HATCH_TABLES_PARAM StrokeSpec st, int halfWidthQ8, 
     // Centre line: minor = minorCentre + (major - majorCentre) * slope.
     int sMinor = f.xMajor != 0 ? f.s : f.c;
     int sMajor = f.xMajor != 0 ? f.c : f.s;
-    int slopeAbs = (hatchAbs(sMinor) << 12) / hatchMax(hatchAbs(sMajor), 1);
+    int slopeAbs = hatchDiv(hatchAbs(sMinor) << 12, hatchMax(hatchAbs(sMajor), 1));
     f.slopeQ12 = ((sMinor < 0) != (sMajor < 0)) ? -slopeAbs : slopeAbs;
-    f.bandQ8 = ((reach << 12) / hatchMax(major, 1)) + 64; // + slope rounding (< 32)
-    f.uScale = ((HATCH_PROFILE_W - 1) * 256 * 65536) / hatchMax(2 * f.halfLen, 1);
-    f.vScale = ((HATCH_PROFILE_H - 1) * 256 * 65536) / hatchMax(2 * f.radius, 1);
+    f.bandQ8 = hatchDiv(reach << 12, hatchMax(major, 1)) + 64; // + slope rounding (< 32)
+    f.uScale = hatchDiv((HATCH_PROFILE_W - 1) * 256 * 65536, hatchMax(2 * f.halfLen, 1));
+    f.vScale = hatchDiv((HATCH_PROFILE_H - 1) * 256 * 65536, hatchMax(2 * f.radius, 1));
     return f;
 }
 
