@@ -2,7 +2,9 @@
 // leaves it): compute passes in the caller's command buffer build the renderer's images, and
 // the frames equal, pixel for pixel, those of the same TAM uploaded from the CPU, with and
 // without the box-filtered mips, under validation.
+#include "hatch/bake/bake_job.hpp"
 #include "hatch/bake/baker.hpp"
+#include "hatch/bake/gpu_baker.hpp"
 #include "hatch/vk/buffer.hpp"
 #include "hatch/vk/image.hpp"
 #include "hatch/vk/one_shot.hpp"
@@ -128,6 +130,48 @@ TEST_F(TamFromImageTest, EqualsTheCpuUploadPixelForPixel) {
         EXPECT_EQ(frameWith(fromImage, m, [](VkCommandBuffer) {}), fromCpu) << "box " << boxCell;
         EXPECT_EQ(frameWith(*replaced, m, [](VkCommandBuffer) {}), fromCpu) << "box " << boxCell;
     }
+}
+
+// A GPU bake's image straight into a TAM handle: the bake job keeps its TAM on the device, and
+// the renderer packs it in the frame's command buffer; the frame equals one drawn with the same
+// bake uploaded from the CPU.
+TEST_F(TamFromImageTest, BakeJobImageGoesStraightIntoATamHandle) {
+    auto sphere = renderer_->uploadMesh(makeSphere(32, 16));
+    ASSERT_TRUE(sphere.ok());
+    sphere_ = *sphere;
+    auto baker = bake::GpuBaker::create(context().handles());
+    ASSERT_TRUE(baker.ok()) << baker.error().message;
+    bake::TamSpec spec = test::smallSpec(bake::HatchStyle::Cross45);
+    spec.candidates = spec.candidatesDark = 16;
+    bake::GpuBakeOptions options;
+    options.keepImage = true;
+    auto job = baker->begin(spec, bake::builtinPenProfile(), options);
+    ASSERT_TRUE(job.ok()) << job.error().message;
+    auto tam = job->finish(); // own submissions, to the end
+    ASSERT_TRUE(tam.ok()) << tam.error().message;
+    auto image = job->takeImage();
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    TamImageSource source;
+    source.view = image->view();
+    source.size = image->size();
+    source.layers = image->layerCount();
+    source.mipLevels = image->mipCount();
+    source.layout = image->state().layout;
+    source.stage = image->state().stage;
+    source.access = image->state().access;
+
+    auto fromCpu = renderer_->createTam(bake::toTamTexture(*tam));
+    ASSERT_TRUE(fromCpu.ok());
+    const Material m = material();
+    const auto expected = frameWith(*fromCpu, m, [](VkCommandBuffer) {});
+    TamId fromGpu = ~0u;
+    frameWith(*fromCpu, m, [&](VkCommandBuffer cmd) {
+        auto created = renderer_->createTam(cmd, source);
+        ASSERT_TRUE(created.ok()) << created.error().message;
+        fromGpu = *created;
+    });
+    ASSERT_NE(fromGpu, ~0u);
+    EXPECT_EQ(frameWith(fromGpu, m, [](VkCommandBuffer) {}), expected);
 }
 
 TEST_F(TamFromImageTest, BadSourcesAreErrors) {
