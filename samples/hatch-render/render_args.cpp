@@ -1,5 +1,6 @@
 // parseCommandLine: flags to RenderOptions. The arguments are split into (name, value) pairs
 // first, then applied in order; the checks that involve several flags come last.
+#include "object_materials.hpp"
 #include "render_flags.hpp"
 #include "render_options.hpp"
 
@@ -65,6 +66,21 @@ std::optional<RenderFailure> checkModelClip(const RenderOptions& options) {
     return std::nullopt;
 }
 
+/// What the renderer would refuse in a material, refused here as bad input before any work:
+/// a specular lookup without a specular strength draws everything at the darkest tone.
+std::optional<RenderFailure> checkMaterials(const RenderOptions& options) {
+    auto materials = objectMaterials(options, 0, std::vector<TamId>(options.tams.size(), 0));
+    if (auto* failure = std::get_if<RenderFailure>(&materials))
+        return *failure;
+    const auto& list = std::get<std::vector<Material>>(materials);
+    for (size_t i = 0; i < list.size(); ++i)
+        if (list[i].lookup == LookupSource::Specular && list[i].specularStrength == 0.0f)
+            return badInput(options.objects[i].origin +
+                            ": --lookup specular with --specular 0 would draw every pixel at "
+                            "the darkest tone; give a specular strength above 0");
+    return std::nullopt;
+}
+
 /// The checks that involve more than one flag.
 std::optional<RenderFailure> checkCombination(RenderOptions& options) {
     if (!options.tamPath.empty() && options.specFlagsGiven)
@@ -87,6 +103,8 @@ std::optional<RenderFailure> checkCombination(RenderOptions& options) {
         knot.origin = "--mesh";
         options.objects.push_back(knot);
     }
+    if (auto failure = checkMaterials(options))
+        return *failure;
     return checkModelClip(options);
 }
 
