@@ -1,0 +1,132 @@
+#include "control_panel.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hatch::viewer {
+
+namespace {
+
+/// A combo over an enum whose values are 0 … N-1 in the order of `names`.
+template <class Enum, size_t N>
+bool enumCombo(const char* label, Enum& value, const char* const (&names)[N]) {
+    int index = int(value);
+    const bool changed = ImGui::Combo(label, &index, names, int(N));
+    if (changed)
+        value = Enum(index);
+    return changed;
+}
+
+void materialFields(Material& material, float& tiling, const ViewerScene& scene) {
+    static constexpr const char* kLookup[] = {"diffuse", "specular", "diffuse + specular"};
+    static constexpr const char* kCombine[] = {"max", "sum"};
+    static constexpr const char* kTone[] = {"per vertex (Praun)", "per fragment", "filtered",
+                                            "interpolated lookup"};
+    ImGui::Checkbox("hatching", &material.hatching);
+    if (scene.tams.size() > 1) {
+        int current = 0;
+        for (size_t i = 0; i < scene.tams.size(); ++i)
+            if (scene.tams[i].id == material.tam)
+                current = int(i);
+        if (ImGui::BeginCombo("TAM", scene.tams[size_t(current)].name.c_str())) {
+            for (size_t i = 0; i < scene.tams.size(); ++i)
+                if (ImGui::Selectable(scene.tams[i].name.c_str(), int(i) == current))
+                    material.tam = scene.tams[i].id;
+            ImGui::EndCombo();
+        }
+    }
+    enumCombo("lookup", material.lookup, kLookup);
+    if (material.lookup == LookupSource::Specular)
+        material.specularStrength = std::max(material.specularStrength, 0.01f);
+    enumCombo("combine", material.combine, kCombine);
+    enumCombo("tone", material.tone, kTone);
+    ImGui::ColorEdit3("ink", material.hatchForeground);
+    ImGui::ColorEdit3("paper", material.hatchBackground);
+    ImGui::SliderFloat("tiling", &tiling, 0.125f, 32.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("outline", &material.outlineWidth, 0.0f, 8.0f, "%.1f px");
+    ImGui::ColorEdit3("outline colour", material.outlineColor);
+    ImGui::Checkbox("show object colour", &material.showObjectColor);
+    ImGui::Checkbox("show light colours", &material.showLightColors);
+    ImGui::Checkbox("object colour in lookup", &material.objectColorInLookup);
+    ImGui::SliderFloat("spec index", &material.specularIndex, 1.0f, 256.0f, "%.0f",
+                       ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("LOD bias", &material.lodBias, -2.0f, 2.0f, "%.2f");
+}
+
+void lightFields(Light& light) {
+    static constexpr const char* kTypes[] = {"directional", "point", "spot"};
+    ImGui::Text("type: %s", kTypes[std::min<size_t>(size_t(light.type), 2)]);
+    if (light.type == LightType::Point) {
+        ImGui::DragFloat3("position", light.position, 0.05f);
+    } else {
+        float direction[3] = {light.direction[0], light.direction[1], light.direction[2]};
+        if (ImGui::SliderFloat3("direction", direction, -1.0f, 1.0f, "%.2f")) {
+            const float length =
+                std::sqrt(direction[0] * direction[0] + direction[1] * direction[1] +
+                          direction[2] * direction[2]);
+            if (length > 1e-3f)
+                for (int i = 0; i < 3; ++i)
+                    light.direction[i] = direction[i] / length;
+        }
+    }
+    ImGui::SliderFloat("intensity", &light.intensity, 0.0f, 4.0f, "%.2f");
+    ImGui::ColorEdit3("colour", light.color);
+}
+
+} // namespace
+
+void drawControlPanel(ViewerControls& controls, const ViewerScene& scene) {
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    const float width = std::min(320.0f, viewport->Size.x * 0.45f);
+    ImGui::SetNextWindowPos(ImVec2(viewport->Size.x - width, 0.0f), ImGuiCond_Once);
+    ImGui::SetNextWindowSize(ImVec2(width, viewport->Size.y), ImGuiCond_Once);
+    if (!ImGui::Begin("hatch")) {
+        ImGui::End();
+        return;
+    }
+    ImGui::TextUnformatted("F1 hides the UI; drag to orbit, scroll to zoom");
+    if (ImGui::CollapsingHeader("object", ImGuiTreeNodeFlags_DefaultOpen)) {
+        int& selected = controls.selectedObject;
+        selected = std::clamp(selected, 0, int(controls.materials.size()) - 1);
+        if (ImGui::BeginCombo("object", scene.objectNames[size_t(selected)].c_str())) {
+            for (size_t i = 0; i < scene.objectNames.size(); ++i)
+                if (ImGui::Selectable(scene.objectNames[i].c_str(), int(i) == selected))
+                    selected = int(i);
+            ImGui::EndCombo();
+        }
+        materialFields(controls.materials[size_t(selected)], controls.tiling[size_t(selected)],
+                       scene);
+    }
+    if (ImGui::CollapsingHeader("light 1", ImGuiTreeNodeFlags_DefaultOpen) &&
+        !controls.lights.empty())
+        lightFields(controls.lights.front());
+    if (ImGui::CollapsingHeader("ambient and background")) {
+        ImGui::SliderFloat("ambient", &controls.ambientStrength, 0.0f, 1.0f, "%.2f");
+        ImGui::ColorEdit3("ambient colour", controls.ambientColor);
+        ImGui::ColorEdit3("background", controls.background);
+    }
+    ImGui::End();
+}
+
+void drawFrameTimes(const FrameTimes& times, const std::string& device) {
+    ImGui::SetNextWindowPos(ImVec2(4.0f, 4.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.6f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                                   ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoNav;
+    if (ImGui::Begin("frame times", nullptr, flags)) {
+        ImGui::Text("%.1f fps  %.2f ms", times.frameMs > 0 ? 1000.0 / times.frameMs : 0.0,
+                    times.frameMs);
+        ImGui::Text("CPU %.2f ms", times.cpuMs);
+        if (times.gpuKnown)
+            ImGui::Text("GPU %.2f ms", times.gpuMs);
+        else
+            ImGui::TextUnformatted("GPU n/a");
+        ImGui::TextUnformatted(device.c_str());
+    }
+    ImGui::End();
+}
+
+} // namespace hatch::viewer

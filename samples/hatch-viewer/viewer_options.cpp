@@ -1,0 +1,147 @@
+// parseViewerArgs: the viewer's own flags are taken out, hatch-render's that make no sense in a
+// window are refused, and the rest goes to hatch-render's parser unchanged.
+#include "viewer_options.hpp"
+
+#include "render_flags.hpp"
+#include "value_parse.hpp"
+
+#include "hatch/bake/spec_text.hpp"
+#include "hatch/samples/flag_split.hpp"
+#include "hatch/samples/usage.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <vector>
+
+namespace hatch::viewer {
+
+namespace {
+
+using samples::badInput;
+using samples::FlagValue;
+
+constexpr uint32_t kMaxFrames = 1000000;
+
+struct OwnFlag {
+    const char* name;
+    const char* hint; ///< empty: a switch
+    const char* help;
+};
+
+constexpr std::array<OwnFlag, 3> kOwnFlags = {{
+    {"frames", "N",
+     "render N frames without waiting for input, then exit (non-interactive runs and tests)"},
+    {"screenshot", "FILE.png", "with --frames: write the last frame (as presented) to FILE.png"},
+    {"hide-ui", "", "start with the control panel and the frame-time overlay hidden (key: F1)"},
+}};
+
+/// hatch-render's flags that have no meaning in the viewer (yet).
+constexpr std::array<const char*, 6> kRefused = {"out",         "orbit", "zoom",
+                                                 "light-orbit", "fps",   "msaa"};
+
+const OwnFlag* ownFlag(std::string_view name) {
+    for (const OwnFlag& flag : kOwnFlags)
+        if (name == flag.name)
+            return &flag;
+    return nullptr;
+}
+
+bool isSpecKey(std::string_view name) {
+    const auto& fields = bake::specFields();
+    return std::any_of(fields.begin(), fields.end(),
+                       [&](const bake::SpecField& f) { return f.key == name; });
+}
+
+std::optional<bool> takesValue(std::string_view name) {
+    if (const OwnFlag* flag = ownFlag(name))
+        return std::string_view(flag->hint).size() > 0;
+    if (isSpecKey(name))
+        return true;
+    if (const render_cli::RenderFlag* flag = render_cli::findFlag(name))
+        return !flag->valueHint.empty();
+    return std::nullopt;
+}
+
+} // namespace
+
+std::variant<ViewerOptions, samples::Failure>
+parseViewerArgs(std::span<const std::string_view> args) {
+    auto split = samples::splitFlags(args, takesValue);
+    if (auto* failure = std::get_if<samples::Failure>(&split))
+        return *failure;
+    const auto& flags = std::get<std::vector<FlagValue>>(split);
+    ViewerOptions options;
+    if (const auto meta = samples::metaCommand(flags); meta != samples::MetaCommand::None) {
+        options.command =
+            meta == samples::MetaCommand::Help ? ViewerCommand::Help : ViewerCommand::Version;
+        return options;
+    }
+
+    std::vector<std::string> rest;
+    for (const FlagValue& flag : flags) {
+        if (flag.name == "frames") {
+            auto frames = render_cli::parseCount(flag.value, 1, kMaxFrames);
+            if (!frames)
+                return badInput("--frames " + samples::quoted(flag.value) + ": " +
+                                frames.error().message);
+            options.frames = *frames;
+        } else if (flag.name == "screenshot") {
+            if (flag.value.empty())
+                return badInput("--screenshot: expected a .png path");
+            options.screenshot = flag.value;
+        } else if (flag.name == "hide-ui") {
+            options.hideUi = true;
+        } else if (std::find(kRefused.begin(), kRefused.end(), flag.name) != kRefused.end()) {
+            return badInput("--" + flag.name + " is a hatch-render flag that hatch-viewer does " +
+                            "not take");
+        } else {
+            rest.push_back(
+                "--" + flag.name +
+                (takesValue(flag.name).value_or(false) ? "=" + flag.value : std::string()));
+        }
+    }
+    if (!options.screenshot.empty() && options.frames == 0)
+        return badInput("--screenshot needs --frames N (the screenshot is of the last frame)");
+
+    const std::vector<std::string_view> views(rest.begin(), rest.end());
+    auto parsed = render_cli::parseCommandLine(views);
+    if (auto* failure = std::get_if<samples::Failure>(&parsed))
+        return *failure;
+    options.scene = std::get<render_cli::ParsedCommandLine>(parsed).options;
+    if (options.scene.device == "auto")
+        if (const char* device = std::getenv("HATCH_DEVICE"); device && *device)
+            options.scene.device = device;
+    return options;
+}
+
+std::string viewerUsage() {
+    std::string text =
+        "usage: hatch-viewer [--scene FILE.json] [--mesh NAME | --model FILE]\n"
+        "                    [--tam FILE.ktx2 | --<spec key> VALUE ...] [OPTIONS]\n"
+        "\n"
+        "Shows meshes, models and scene files hatched with a Tonal Art Map in a window, with a\n"
+        "control panel for each object's material and the first light. Drag with the left\n"
+        "mouse button to orbit, scroll to zoom. It reads the same flags and scene files as\n"
+        "hatch-render; --width and --height set the window size.\n";
+    std::vector<samples::UsageLine> own;
+    for (const OwnFlag& flag : kOwnFlags)
+        own.push_back({samples::flagColumn(flag.name, flag.hint), flag.help});
+    text += samples::usageSection("Viewer", own);
+    for (const render_cli::FlagSection& section : render_cli::flagSections()) {
+        std::vector<samples::UsageLine> lines;
+        for (const render_cli::RenderFlag& flag : section.flags)
+            if (!ownFlag(flag.name) &&
+                std::find(kRefused.begin(), kRefused.end(), flag.name) == kRefused.end())
+                lines.push_back({samples::flagColumn(flag.name, flag.valueHint), flag.help});
+        if (!lines.empty())
+            text += samples::usageSection(section.title + " (as in hatch-render)", lines);
+    }
+    text += "\nTAM spec flags (for the TAM baked when there is no --tam): as in hatch-render "
+            "--help.\n"
+            "\nExit status: 0 success, 1 runtime failure (no display or device, bake, Vulkan or "
+            "validation\nerror, screenshot not written), 2 bad input (flags, values, files).\n";
+    return text;
+}
+
+} // namespace hatch::viewer

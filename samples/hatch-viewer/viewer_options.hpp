@@ -1,0 +1,35 @@
+// The parsed command line of hatch-viewer: the scene (hatch-render's scene, mesh, model, TAM,
+// camera, light and shading flags, parsed by hatch-render's own parser, so a scene file means
+// the same in both programs) and the viewer's own flags for non-interactive runs.
+#pragma once
+
+#include "render_options.hpp"
+
+#include "hatch/samples/failure.hpp"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+
+namespace hatch::viewer {
+
+enum class ViewerCommand { View, Help, Version };
+
+struct ViewerOptions {
+    ViewerCommand command = ViewerCommand::View;
+    render_cli::RenderOptions scene;
+    /// 0: interactive, until the window closes; N: render N frames and exit.
+    uint32_t frames = 0;
+    std::string screenshot; ///< with frames: the PNG of the last frame
+    bool hideUi = false;    ///< start with the control panel and overlay hidden
+};
+
+std::variant<ViewerOptions, samples::Failure>
+parseViewerArgs(std::span<const std::string_view> args);
+
+/// The --help text.
+std::string viewerUsage();
+
+} // namespace hatch::viewer
