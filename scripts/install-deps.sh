@@ -8,6 +8,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libopenimageio-dev libgtest-dev clang-format
   libassimp-dev nlohmann-json3-dev libglm-dev
+  libglfw3-dev libimgui-dev xvfb xauth
 )
 
 missing=()

@@ -88,3 +88,15 @@ hatch_doc_snippets(TARGET doc_snippets
   DOCS ${PROJECT_SOURCE_DIR}/docs/embedding.md ${PROJECT_SOURCE_DIR}/docs/rendering.md)
 add_test(NAME Docs.CodeBlocksCompile
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc_snippets)
+
+# hatch-viewer end to end under xvfb-run (skipped where xvfb-run or the viewer is missing).
+if(TARGET viewer_test)
+  if(NOT TARGET PkgConfig::OIIO)
+    pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  endif()
+  target_link_libraries(viewer_test PRIVATE PkgConfig::OIIO)
+  if(TARGET hatch-viewer)
+    add_dependencies(viewer_test hatch-viewer)
+    target_compile_definitions(viewer_test PRIVATE HATCH_VIEWER_EXE="$<TARGET_FILE:hatch-viewer>")
+  endif()
+endif()
