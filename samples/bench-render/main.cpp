@@ -118,7 +118,10 @@ int main(int argc, char** argv) {
     auto uploaded = render_cli::uploadScene(*renderer, sceneContent);
     if (auto* failure = std::get_if<render_cli::RenderFailure>(&uploaded))
         return fail(failure->message);
-    const std::vector<DrawItem> items = std::get<std::vector<DrawItem>>(uploaded);
+    // Every mode draws every object with its one material (the scene's shading, switched).
+    std::vector<DrawItem> items = std::get<std::vector<DrawItem>>(uploaded);
+    for (DrawItem& item : items)
+        item.material = 0;
     // The skinned mode draws the same meshes bound to a bending chain of joints.
     constexpr uint32_t kChainJoints = 8;
     const std::vector<float> chain = bench::chainPalette(kChainJoints, 4.0f);
@@ -211,13 +214,15 @@ int main(int argc, char** argv) {
             frame.lights = view.lights;
             frame.frameIndex = uint64_t(f) * modeCount + m; // one view per frame
             const auto start = std::chrono::steady_clock::now();
+            Result<void> drawn;
             auto pixels = target->render([&](VkCommandBuffer cmd) {
                 timer->begin(cmd);
-                const auto& drawn = modes[m].skinned ? skinnedItems : items;
-                if (auto r = renderer->draw(cmd, target->target(), frame, drawn); !r)
-                    std::fprintf(stderr, "hatch-bench-render: %s\n", r.error().message.c_str());
+                drawn = renderer->draw(cmd, target->target(), frame,
+                                       modes[m].skinned ? skinnedItems : items);
                 timer->end(cmd);
             });
+            if (!drawn) // a mode that draws nothing must not be timed
+                return fail(std::string(modes[m].name) + ": " + drawn.error().message);
             const double ms =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
