@@ -1,12 +1,14 @@
-// writeFileAtomically / readFile on top of stdio and std::filesystem.
+// writeFileAtomically (a FileSet of one file) and readFile (regular files only, capped).
 #include "hatch/bake/atomic_file.hpp"
 
-#include <atomic>
+#include "hatch/bake/file_set.hpp"
+
+#include <algorithm>
 #include <cerrno>
-#include <cstdio>
-#include <filesystem>
 #include <system_error>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace hatch::bake {
@@ -17,43 +19,13 @@ std::string reason(int error) {
     return std::generic_category().message(error);
 }
 
-std::string temporaryPath(const std::string& path) {
-    static std::atomic<uint64_t> counter{0};
-    return path + ".tmp-" + std::to_string(static_cast<long>(::getpid())) + "-" +
-           std::to_string(counter.fetch_add(1));
-}
-
-/// Writes and closes; returns errno of the first failure, 0 on success.
-int writeAll(const std::string& path, std::span<const uint8_t> bytes) {
-    errno = 0;
-    std::FILE* file = std::fopen(path.c_str(), "wb");
-    if (!file)
-        return errno ? errno : EIO;
-    int error = 0;
-    if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file) != bytes.size())
-        error = errno ? errno : EIO;
-    if (std::fclose(file) != 0 && error == 0)
-        error = errno ? errno : EIO;
-    return error;
-}
-
 } // namespace
 
 Result<void> writeFileAtomically(const std::string& path, std::span<const uint8_t> bytes) {
-    const std::string temporary = temporaryPath(path);
-    if (const int error = writeAll(temporary, bytes); error != 0) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        return makeError("cannot write '" + path + "': " + reason(error));
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        return makeError("cannot write '" + path + "': " + ec.message());
-    }
-    return {};
+    FileSet set(false);
+    if (auto added = set.add(path, std::vector<uint8_t>(bytes.begin(), bytes.end())); !added)
+        return added;
+    return set.commit();
 }
 
 Result<void> writeFileAtomically(const std::string& path, std::string_view text) {
@@ -61,20 +33,62 @@ Result<void> writeFileAtomically(const std::string& path, std::string_view text)
         path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
-Result<std::vector<uint8_t>> readFile(const std::string& path) {
-    errno = 0;
-    std::FILE* file = std::fopen(path.c_str(), "rb");
-    if (!file)
-        return makeError("cannot read '" + path + "': " + reason(errno ? errno : EIO));
-    std::vector<uint8_t> bytes;
-    uint8_t chunk[65536];
-    size_t n = 0;
-    while ((n = std::fread(chunk, 1, sizeof chunk, file)) > 0)
-        bytes.insert(bytes.end(), chunk, chunk + n);
-    const int error = std::ferror(file) ? (errno ? errno : EIO) : 0;
-    std::fclose(file);
-    if (error != 0)
-        return makeError("cannot read '" + path + "': " + reason(error));
+Result<uint64_t> regularFileSize(const std::string& path, uint64_t maxBytes) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0)
+        return makeError("cannot read '" + path + "': " + reason(errno));
+    if (S_ISDIR(st.st_mode))
+        return makeError("cannot read '" + path + "': it is a directory");
+    if (!S_ISREG(st.st_mode))
+        return makeError("cannot read '" + path + "': not a regular file");
+    if (uint64_t(st.st_size) > maxBytes)
+        return makeError("cannot read '" + path + "': " + std::to_string(st.st_size) +
+                         " bytes is more than the limit of " + std::to_string(maxBytes));
+    return uint64_t(st.st_size);
+}
+
+Result<std::vector<uint8_t>> readFile(const std::string& path, uint64_t maxBytes) {
+    const auto fail = [&](const std::string& why) {
+        return makeError("cannot read '" + path + "': " + why);
+    };
+    // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused just below).
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0)
+        return fail(reason(errno));
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0)
+        return fail(reason(errno));
+    if (S_ISDIR(st.st_mode))
+        return fail("it is a directory");
+    if (!S_ISREG(st.st_mode))
+        return fail("not a regular file");
+    if (uint64_t(st.st_size) > maxBytes)
+        return fail(std::to_string(st.st_size) + " bytes is more than the limit of " +
+                    std::to_string(maxBytes));
+    std::vector<uint8_t> bytes(size_t(st.st_size));
+    size_t done = 0;
+    for (;;) {
+        if (done == bytes.size()) {
+            // The file may have grown since fstat: read on, one byte past the limit at most.
+            if (bytes.size() > maxBytes)
+                return fail("more than the limit of " + std::to_string(maxBytes) + " bytes");
+            bytes.resize(std::min<uint64_t>(maxBytes + 1, bytes.size() + 65536));
+        }
+        const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            return fail(reason(errno));
+        }
+        if (n == 0)
+            break;
+        done += size_t(n);
+    }
+    bytes.resize(done);
     return bytes;
 }
 

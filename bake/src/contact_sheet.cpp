@@ -1,6 +1,7 @@
 #include "hatch/bake/contact_sheet.hpp"
 
 #include "hatch/bake/atomic_file.hpp"
+#include "hatch/bake/file_set.hpp"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -69,10 +70,13 @@ std::string oneLine(std::string text) {
 }
 
 /// The PNG file's bytes, encoded in memory; errors name `path`.
-Result<std::vector<uint8_t>> encodePng(const Image8& image, const std::string& path) {
+Result<std::vector<uint8_t>> encodePngFor(const Image8& image, const std::string& path) {
     const auto fail = [&](const std::string& why) {
         return makeError("cannot write PNG '" + path + "': " + oneLine(why));
     };
+    if (image.width == 0 || image.height == 0 || image.channels < 1 || image.channels > 4 ||
+        image.pixels.size() != size_t(image.width) * image.height * image.channels)
+        return fail("image is empty or malformed");
     auto out = OIIO::ImageOutput::create("png");
     if (!out)
         return fail(OIIO::geterror());
@@ -139,33 +143,49 @@ Image8 makeContactSheet(const Tam& tam, const ContactSheetOptions& options) {
     return sheet;
 }
 
+Result<std::vector<uint8_t>> encodePng(const Image8& image, const std::string& path) {
+    return encodePngFor(image, path);
+}
+
 Result<void> writePng(const Image8& image, const std::string& path) {
-    if (image.width == 0 || image.height == 0 || image.channels < 1 || image.channels > 4 ||
-        image.pixels.size() != size_t(image.width) * image.height * image.channels)
-        return makeError("cannot write PNG '" + path + "': image is empty or malformed");
-    auto bytes = encodePng(image, path);
+    auto bytes = encodePngFor(image, path);
     if (!bytes)
         return bytes.error();
     return writeFileAtomically(path, std::span<const uint8_t>(bytes.value()));
 }
 
-Result<void> writeCellPngs(const Tam& tam, const std::string& directory) {
-    std::error_code ec;
-    if (!fs::is_directory(directory, ec))
-        return makeError("cannot write cell PNGs: '" + directory + "' is not a directory");
+Result<std::vector<NamedBytes>> encodeCellPngs(const Tam& tam) {
     if (!tamMatchesSpec(tam))
         return makeError("cannot write cell PNGs: the TAM's texels do not match its spec");
+    std::vector<NamedBytes> cells;
     for (uint32_t tone = 0; tone < tam.toneCount; ++tone)
         for (uint32_t level = 0; level < tam.spec.levelCount; ++level) {
             const uint32_t mip = tam.mipOfLevel(level);
             const uint32_t size = tam.mipSize(mip);
             const auto cell = tam.image(tone, mip);
             const Image8 image{size, size, 1, {cell.begin(), cell.end()}};
-            const auto path = (fs::path(directory) / cellFileName(tone, level, size)).string();
-            if (auto written = writePng(image, path); !written)
-                return written;
+            const std::string name = cellFileName(tone, level, size);
+            auto bytes = encodePngFor(image, name);
+            if (!bytes)
+                return bytes.error();
+            cells.push_back({name, std::move(*bytes)});
         }
-    return {};
+    return cells;
+}
+
+Result<void> writeCellPngs(const Tam& tam, const std::string& directory) {
+    std::error_code ec;
+    if (!fs::is_directory(directory, ec))
+        return makeError("cannot write cell PNGs: '" + directory + "' is not a directory");
+    auto cells = encodeCellPngs(tam);
+    if (!cells)
+        return cells.error();
+    FileSet set(false);
+    for (NamedBytes& cell : *cells)
+        if (auto added = set.add((fs::path(directory) / cell.name).string(), std::move(cell.bytes));
+            !added)
+            return added;
+    return set.commit();
 }
 
 } // namespace hatch::bake

@@ -147,9 +147,13 @@ Result<std::vector<std::vector<uint8_t>>> readLevels(std::span<const uint8_t> b,
         const uint64_t w = std::max(1u, h.width >> m);
         const uint64_t hh = std::max(1u, h.height >> m);
         const auto expected = multiply(w * hh, uint64_t(std::max(1u, h.layers)) * bytesPerTexel);
-        if (!expected || length != *expected || uncompressed != length)
+        if (!expected || length != *expected)
             return makeError(name + " has " + std::to_string(length) + " bytes, expected " +
                              (expected ? std::to_string(*expected) : std::string("too many")));
+        if (uncompressed != length)
+            return makeError(name + " has an uncompressed length of " +
+                             std::to_string(uncompressed) + " bytes, expected its byte length " +
+                             std::to_string(length));
         if (!fits(offset, length, b.size()))
             return makeError(name + " (offset " + std::to_string(offset) + ", " +
                              std::to_string(length) + " bytes) lies outside the file of " +
@@ -160,6 +164,32 @@ Result<std::vector<std::vector<uint8_t>>> readLevels(std::span<const uint8_t> b,
         levels.emplace_back(data.begin(), data.end());
     }
     return levels;
+}
+
+/// A byte range of the file and what it holds, for the overlap check.
+struct Region {
+    uint64_t offset, length;
+    std::string what;
+};
+
+/// No level overlaps another level, the header and level index, the DFD or the key/value
+/// data (which the checks above have already placed inside the file).
+Result<void> checkNoOverlap(std::span<const uint8_t> b, const Header& h, uint32_t levelCount) {
+    std::vector<Region> regions = {
+        {0, kHeaderSize + uint64_t(kLevelEntrySize) * levelCount, "the header and level index"},
+        {h.dfdOffset, h.dfdLength, "the data format descriptor"},
+        {h.kvdOffset, h.kvdLength, "the key/value data"}};
+    for (uint32_t m = 0; m < levelCount; ++m) {
+        const size_t entry = kHeaderSize + kLevelEntrySize * m;
+        regions.push_back({u64At(b, entry), u64At(b, entry + 8), "level " + std::to_string(m)});
+    }
+    std::erase_if(regions, [](const Region& r) { return r.length == 0; });
+    std::sort(regions.begin(), regions.end(),
+              [](const Region& a, const Region& c) { return a.offset < c.offset; });
+    for (size_t i = 1; i < regions.size(); ++i)
+        if (regions[i].offset < regions[i - 1].offset + regions[i - 1].length)
+            return makeError(regions[i].what + " overlaps " + regions[i - 1].what);
+    return {};
 }
 
 } // namespace
@@ -185,6 +215,8 @@ Result<Ktx2Image> decodeKtx2(std::span<const uint8_t> bytes) {
     auto levels = readLevels(bytes, h, levelCount, *bytesPerTexel);
     if (!levels)
         return levels.error();
+    if (auto separate = checkNoOverlap(bytes, h, levelCount); !separate)
+        return separate.error();
 
     Ktx2Image image;
     image.vkFormat = h.vkFormat;
@@ -198,7 +230,7 @@ Result<Ktx2Image> decodeKtx2(std::span<const uint8_t> bytes) {
 }
 
 Result<Ktx2Image> readKtx2(const std::string& path) {
-    auto bytes = readFile(path);
+    auto bytes = readFile(path, kMaxKtx2Bytes);
     if (!bytes)
         return bytes.error();
     auto image = decodeKtx2(*bytes);

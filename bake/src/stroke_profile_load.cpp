@@ -1,6 +1,8 @@
 // loadStrokeProfile: a user's stroke image (dark = ink) read with OpenImageIO.
 #include "hatch/bake/stroke_profile.hpp"
 
+#include "hatch/bake/atomic_file.hpp"
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -12,6 +14,8 @@ namespace hatch::bake {
 namespace {
 
 constexpr int kMaxChannels = 16;
+/// More than any kMaxProfileSide² image needs, even uncompressed with 16 float channels.
+constexpr uint64_t kMaxProfileFileBytes = uint64_t(64) << 20;
 
 std::string oneLine(std::string text) {
     std::replace(text.begin(), text.end(), '\n', ' ');
@@ -57,6 +61,9 @@ double inkOf(const float* px, const ChannelRoles& roles) {
 }
 
 Result<StrokeProfile> readProfile(const std::string& path) {
+    // Checked before OpenImageIO opens it: a FIFO would block it, /dev/zero feed it forever.
+    if (auto size = regularFileSize(path, kMaxProfileFileBytes); !size)
+        return profileError(path, size.error().message);
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1); // colour as stored, not premultiplied
     auto in = OIIO::ImageInput::open(path, &config);

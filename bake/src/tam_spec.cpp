@@ -68,8 +68,10 @@ std::string validate(const TamSpec& s) {
     if (s.finestSize < kMinFinestSize || s.finestSize > kMaxFinestSize)
         return "finest size " + std::to_string(s.finestSize) + " is out of range " +
                std::to_string(kMinFinestSize) + ".." + std::to_string(kMaxFinestSize);
-    if (s.levelCount < 1 || (s.finestSize >> (s.levelCount - 1)) < kMinLevelSize ||
-        s.levelCount > 32)
+    // The range of the count is checked before it is used as a shift (a shift by 32 or more
+    // is undefined).
+    if (s.levelCount < 1 || s.levelCount > 32 ||
+        (s.finestSize >> (s.levelCount - 1)) < kMinLevelSize)
         return "level count " + std::to_string(s.levelCount) + " makes the coarsest level " +
                "smaller than " + std::to_string(kMinLevelSize) + " px for finest size " +
                std::to_string(s.finestSize);

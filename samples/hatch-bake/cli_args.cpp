@@ -9,6 +9,7 @@
 #include "hatch/bake/spec_text.hpp"
 #include "hatch/samples/flag_split.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 #include <vector>
@@ -36,18 +37,36 @@ std::optional<bool> takesValue(std::string_view name) {
     return std::nullopt;
 }
 
+/// A spec text file is small; a KTX2 file (whose spec is re-baked) may be a large TAM.
+constexpr uint64_t kMaxSpecTextBytes = uint64_t(1) << 20;
+
+bool startsWithKtx2Identifier(std::span<const uint8_t> bytes) {
+    return bytes.size() >= bake::kKtx2Identifier.size() &&
+           std::equal(bake::kKtx2Identifier.begin(), bake::kKtx2Identifier.end(), bytes.begin());
+}
+
 std::optional<CliFailure> loadSpecFile(const std::string& path, bake::TamSpec& spec) {
-    auto bytes = bake::readFile(path);
+    auto bytes = bake::readFile(path, bake::kMaxKtx2Bytes);
     if (!bytes)
         return badInput("--spec: " + bytes.error().message);
-    std::string text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
+    std::string text;
     // A baked TAM carries its spec: --spec tam.ktx2 re-bakes it.
-    if (auto ktx = bake::decodeKtx2(*bytes); ktx) {
+    if (startsWithKtx2Identifier(*bytes)) {
+        auto ktx = bake::decodeKtx2(*bytes);
+        if (!ktx)
+            return badInput("--spec " + quoted(path) +
+                            ": not a valid KTX2 file: " + ktx.error().message);
         auto recorded = bake::ktx2Value(*ktx, bake::kKtx2SpecKey);
         if (!recorded)
             return badInput("--spec " + quoted(path) + ": the KTX2 file has no " +
                             std::string(bake::kKtx2SpecKey) + " entry");
         text = *recorded;
+    } else if (bytes->size() > kMaxSpecTextBytes) {
+        return badInput("--spec " + quoted(path) + ": a spec text file of " +
+                        std::to_string(bytes->size()) + " bytes is larger than the limit of " +
+                        std::to_string(kMaxSpecTextBytes));
+    } else {
+        text.assign(reinterpret_cast<const char*>(bytes->data()), bytes->size());
     }
     auto parsed = bake::specFromText(text);
     if (!parsed)

@@ -32,7 +32,7 @@ std::variant<bake::StrokeProfile, CliFailure> checkInputs(const CliOptions& opti
     auto profile = bake::resolveProfile(options.spec);
     if (!profile)
         return badInput(profile.error().message);
-    if (auto failure = prepareOutputDirectory(paths, options.cells))
+    if (auto failure = checkOutputPaths(paths, options.cells))
         return *failure;
     return std::move(*profile);
 }
@@ -63,7 +63,7 @@ int bakeAndWrite(const CliOptions& options) {
     if (auto* failure = std::get_if<CliFailure>(&written))
         return fail(*failure);
     printSummary(tam, std::get<std::vector<std::string>>(written));
-    return std::fflush(stdout) == 0 ? kExitOk : kExitRuntimeError;
+    return kExitOk; // runMain checks that stdout was written
 }
 
 int run(const std::vector<std::string_view>& args) {

@@ -1,57 +1,14 @@
-// outputPaths and prepareOutputDirectory: every output location is checked before baking.
+// outputPaths and checkOutputPaths: every output location is checked before baking, and
+// nothing is created.
 #include "output_files.hpp"
 
-#include <cerrno>
-#include <filesystem>
-#include <system_error>
+#include "hatch/samples/output_check.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
+#include <filesystem>
 
 namespace fs = std::filesystem;
 
 namespace hatch::cli {
-
-namespace {
-
-std::optional<CliFailure> createDirectory(const std::string& directory) {
-    std::error_code ec;
-    const fs::file_status status = fs::status(directory, ec);
-    if (fs::exists(status)) {
-        if (!fs::is_directory(status))
-            return badInput("output directory " + quoted(directory) + " is not a directory");
-        return std::nullopt;
-    }
-    ec.clear();
-    fs::create_directories(directory, ec);
-    if (ec)
-        return badInput("cannot create output directory " + quoted(directory) + ": " +
-                        ec.message());
-    return std::nullopt;
-}
-
-/// Creates and removes a file in the directory: the only sure test of writability.
-std::optional<CliFailure> probeWritable(const std::string& directory) {
-    const std::string probe =
-        (fs::path(directory) / (".hatch-bake-probe-" + std::to_string(::getpid()))).string();
-    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-    if (fd < 0)
-        return badInput("cannot write to output directory " + quoted(directory) + ": " +
-                        std::generic_category().message(errno));
-    ::close(fd);
-    ::unlink(probe.c_str());
-    return std::nullopt;
-}
-
-/// A file output is replaceable unless a directory sits at its path.
-std::optional<CliFailure> checkFileSlot(const std::string& path) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec))
-        return badInput("output path " + quoted(path) + " is a directory");
-    return std::nullopt;
-}
-
-} // namespace
 
 OutputPaths outputPaths(const CliOptions& options) {
     const fs::path dir(options.outDir);
@@ -62,19 +19,20 @@ OutputPaths outputPaths(const CliOptions& options) {
             in("_report.txt"), in("_report.json"), in("_cells")};
 }
 
-std::optional<CliFailure> prepareOutputDirectory(const OutputPaths& paths, bool cells) {
-    if (auto failure = createDirectory(paths.directory))
-        return failure;
-    if (auto failure = probeWritable(paths.directory))
+std::optional<CliFailure> checkOutputPaths(const OutputPaths& paths, bool cells) {
+    if (auto failure = samples::checkOutputFolder(paths.directory))
         return failure;
     for (const std::string* file :
          {&paths.ktx2, &paths.sheet, &paths.reportText, &paths.reportJson})
-        if (auto failure = checkFileSlot(*file))
+        if (auto failure = samples::checkOutputFile(*file))
             return failure;
+    if (!cells)
+        return std::nullopt;
     std::error_code ec;
-    if (cells && fs::exists(paths.cellsDir, ec) && !fs::is_directory(paths.cellsDir, ec))
+    if (fs::exists(paths.cellsDir, ec) && !fs::is_directory(paths.cellsDir, ec))
         return badInput("cell directory " + quoted(paths.cellsDir) + " is not a directory");
-    return std::nullopt;
+    // The longest cell name: "tone63_level9_1024.png".
+    return samples::checkOutputFile((fs::path(paths.cellsDir) / "tone00_level0_0000.png").string());
 }
 
 } // namespace hatch::cli

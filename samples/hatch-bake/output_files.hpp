@@ -1,5 +1,5 @@
 // The files hatch-bake writes: their paths, the up-front check of the output directory, and
-// the writing itself (each file atomically, only after a successful bake).
+// the writing itself (all of them together or none, only after a successful bake).
 #pragma once
 
 #include "cli_failure.hpp"
@@ -25,13 +25,14 @@ struct OutputPaths {
 
 OutputPaths outputPaths(const CliOptions& options);
 
-/// Creates the output directory if missing and proves it writable by creating and removing
-/// a probe file. Fails (bad input) when the directory cannot be created or written, or when
-/// an output path is taken by something that cannot be replaced.
-std::optional<CliFailure> prepareOutputDirectory(const OutputPaths& paths, bool cells);
+/// Checks, creating nothing, that the output directory exists or can be created in a writable
+/// directory of an ordinary file system, that every name fits NAME_MAX and PATH_MAX and that
+/// no output path is taken by a directory. Fails with bad input.
+std::optional<CliFailure> checkOutputPaths(const OutputPaths& paths, bool cells);
 
-/// Writes the KTX2, the contact sheet, both reports and (with --cells) the cell PNGs.
-/// Returns what was written, in order, for the "wrote ..." lines.
+/// Writes the KTX2, the contact sheet, both reports and (with --cells) the cell PNGs as one
+/// FileSet: the missing folders are created now, and on a failure every earlier file is left
+/// as it was. Returns what was written, in order, for the "wrote ..." lines.
 std::variant<std::vector<std::string>, CliFailure>
 writeOutputs(const bake::Tam& tam, const CliOptions& options, const OutputPaths& paths);
 

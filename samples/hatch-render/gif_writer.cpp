@@ -1,25 +1,25 @@
-// writeGif: OpenImageIO's GIF writer, one subimage per frame.
+// encodeGif: OpenImageIO's GIF writer into memory, one subimage per frame.
 #include "gif_writer.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-#include <filesystem>
 #include <memory>
-#include <system_error>
-
-#include <unistd.h>
 
 namespace hatch::render_cli {
 
 namespace {
 
-Result<void> writeFrames(const std::string& path, const std::vector<bake::Image8>& frames,
-                         uint32_t framesPerSecond) {
+Result<void> writeFrames(OIIO::Filesystem::IOProxy& sink, const std::string& path,
+                         const std::vector<bake::Image8>& frames, uint32_t framesPerSecond) {
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("frames.gif");
     if (!out)
         return makeError("no GIF writer in OpenImageIO: " + OIIO::geterror());
-    if (!out->supports("multiimage") || !out->supports("appendsubimage"))
-        return makeError("OpenImageIO's GIF writer cannot write animations");
+    if (!out->supports("multiimage") || !out->supports("appendsubimage") ||
+        !out->supports("ioproxy"))
+        return makeError("OpenImageIO's GIF writer cannot write animations into memory");
+    if (!out->set_ioproxy(&sink))
+        return makeError("cannot write '" + path + "': " + out->geterror());
 
     OIIO::ImageSpec spec(int(frames[0].width), int(frames[0].height), 3, OIIO::TypeDesc::UINT8);
     const int rate[2] = {int(framesPerSecond), 1};
@@ -40,8 +40,9 @@ Result<void> writeFrames(const std::string& path, const std::vector<bake::Image8
 
 } // namespace
 
-Result<void> writeGif(const std::string& path, const std::vector<bake::Image8>& frames,
-                      uint32_t framesPerSecond) {
+Result<std::vector<uint8_t>> encodeGif(const std::string& path,
+                                       const std::vector<bake::Image8>& frames,
+                                       uint32_t framesPerSecond) {
     if (frames.empty())
         return makeError("no frames for '" + path + "'");
     for (const bake::Image8& frame : frames)
@@ -49,18 +50,11 @@ Result<void> writeGif(const std::string& path, const std::vector<bake::Image8>& 
             frame.height != frames[0].height ||
             frame.pixels.size() != size_t(frame.width) * frame.height * 3)
             return makeError("the frames for '" + path + "' are not RGB images of one size");
-
-    const std::string temporary = path + ".tmp-" + std::to_string(long(::getpid()));
-    Result<void> written = writeFrames(temporary, frames, framesPerSecond);
-    std::error_code ec;
-    if (written)
-        std::filesystem::rename(temporary, path, ec);
-    if (!written || ec) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        return written ? makeError("cannot rename to '" + path + "': " + ec.message()) : written;
-    }
-    return {};
+    std::vector<uint8_t> bytes;
+    OIIO::Filesystem::IOVecOutput sink(bytes);
+    if (auto written = writeFrames(sink, path, frames, framesPerSecond); !written)
+        return written.error();
+    return bytes;
 }
 
 } // namespace hatch::render_cli

@@ -1,4 +1,4 @@
-// An animated GIF of RGB frames, written with OpenImageIO.
+// An animated GIF of RGB frames, encoded with OpenImageIO.
 #pragma once
 
 #include "hatch/bake/contact_sheet.hpp"
@@ -10,10 +10,10 @@
 
 namespace hatch::render_cli {
 
-/// Writes `frames` (all RGB and the same size) as one looping GIF at `framesPerSecond`,
-/// atomically: into a temporary file beside `path`, renamed over it. On error nothing is left
-/// at `path` or beside it.
-Result<void> writeGif(const std::string& path, const std::vector<bake::Image8>& frames,
-                      uint32_t framesPerSecond);
+/// The bytes of one looping GIF of `frames` (all RGB and the same size) at
+/// `framesPerSecond`, encoded in memory; errors name `path`, where it is to be written.
+Result<std::vector<uint8_t>> encodeGif(const std::string& path,
+                                       const std::vector<bake::Image8>& frames,
+                                       uint32_t framesPerSecond);
 
 } // namespace hatch::render_cli

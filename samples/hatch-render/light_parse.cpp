@@ -18,16 +18,17 @@ Result<void> setDirection(std::string_view text, Light& light) {
     auto xyz = parseNumbers(text, 3);
     if (!xyz)
         return makeError("direction: " + xyz.error().message);
-    const float length = std::hypot((*xyz)[0], (*xyz)[1], (*xyz)[2]);
-    if (!(length > 1e-6f))
+    // In double: the length of (3e38, 3e38, 3e38) overflows a float.
+    const double length = std::hypot(double((*xyz)[0]), double((*xyz)[1]), double((*xyz)[2]));
+    if (!(length > 1e-6))
         return makeError("direction: must not be zero");
     for (int i = 0; i < 3; ++i)
-        light.direction[i] = (*xyz)[size_t(i)] / length;
+        light.direction[i] = float(double((*xyz)[size_t(i)]) / length);
     return {};
 }
 
 Result<void> setPosition(std::string_view text, Light& light) {
-    auto xyz = parseNumbers(text, 3);
+    auto xyz = parseNumbers(text, 3, kCoordinateRange);
     if (!xyz)
         return makeError("position: " + xyz.error().message);
     for (int i = 0; i < 3; ++i)
@@ -36,7 +37,7 @@ Result<void> setPosition(std::string_view text, Light& light) {
 }
 
 Result<void> setIntensity(std::string_view text, Light& light) {
-    auto intensity = parseNumber(text, {0.0f, kUnbounded});
+    auto intensity = parseNumber(text, {0.0f, kMaxCoordinate});
     if (!intensity)
         return makeError("intensity: " + intensity.error().message);
     light.intensity = *intensity;
@@ -53,7 +54,7 @@ Result<void> setColor(std::string_view text, Light& light) {
 }
 
 Result<void> setAttenuation(std::string_view text, Light& light) {
-    auto values = parseNumbers(text, 2, {0.0f, kUnbounded});
+    auto values = parseNumbers(text, 2, {0.0f, kMaxCoordinate});
     if (!values)
         return makeError("START,RANGE: " + values.error().message);
     if (!((*values)[1] > (*values)[0]))

@@ -76,7 +76,7 @@ int renderAndWrite(const RenderOptions& options) {
     if (auto* failure = std::get_if<RenderFailure>(&written))
         return fail(*failure);
     printSummary(frames, options, content, std::get<std::vector<std::string>>(written));
-    return std::fflush(stdout) == 0 ? kExitOk : kExitRuntimeError;
+    return kExitOk; // runMain checks that stdout was written
 }
 
 int run(const std::vector<std::string_view>& args) {

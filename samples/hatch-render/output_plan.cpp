@@ -1,13 +1,11 @@
 // planOutputs: output paths from --out and --frames, and the up-front directory checks.
 #include "output_plan.hpp"
 
+#include "hatch/samples/output_check.hpp"
+
 #include <cctype>
-#include <cerrno>
 #include <cstdio>
 #include <filesystem>
-#include <system_error>
-
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -28,40 +26,6 @@ std::string numbered(const fs::path& stem, uint32_t frame) {
     return stem.string() + suffix;
 }
 
-/// The directory exists and is writable, or can be created: its nearest existing ancestor is
-/// a writable directory.
-std::optional<RenderFailure> checkDirectory(const fs::path& directory) {
-    fs::path existing = directory;
-    std::error_code ec;
-    while (!fs::exists(fs::symlink_status(existing, ec))) {
-        if (!existing.has_parent_path() || existing.parent_path() == existing) {
-            existing = existing.is_absolute() ? existing.root_path() : fs::path(".");
-            break;
-        }
-        existing = existing.parent_path();
-    }
-    const fs::file_status status = fs::status(existing, ec);
-    if (!fs::exists(status))
-        return badInput("cannot create output directory " + quoted(directory.string()));
-    if (!fs::is_directory(status))
-        return badInput(existing == directory
-                            ? "output directory " + quoted(directory.string()) +
-                                  " is not a directory"
-                            : "cannot create output directory " + quoted(directory.string()) +
-                                  ": " + quoted(existing.string()) + " is not a directory");
-    if (::access(existing.c_str(), W_OK | X_OK) != 0)
-        return badInput("cannot write to output directory " + quoted(existing.string()) + ": " +
-                        std::generic_category().message(errno));
-    return std::nullopt;
-}
-
-std::optional<RenderFailure> checkFileSlot(const std::string& path) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec))
-        return badInput("output path " + quoted(path) + " is a directory");
-    return std::nullopt;
-}
-
 } // namespace
 
 std::variant<OutputPlan, RenderFailure> planOutputs(const RenderOptions& options) {
@@ -70,7 +34,7 @@ std::variant<OutputPlan, RenderFailure> planOutputs(const RenderOptions& options
         return badInput("--out " + quoted(options.out) + ": expected a file name ending in .png");
     OutputPlan plan;
     plan.directory = out.has_parent_path() ? out.parent_path().string() : std::string(".");
-    if (auto failure = checkDirectory(plan.directory))
+    if (auto failure = samples::checkOutputFolder(plan.directory))
         return *failure;
 
     const fs::path stem = out.parent_path() / out.stem();
@@ -84,10 +48,10 @@ std::variant<OutputPlan, RenderFailure> planOutputs(const RenderOptions& options
         plan.gif = stem.string() + ".gif";
 
     for (const std::string& path : plan.pngs)
-        if (auto failure = checkFileSlot(path))
+        if (auto failure = samples::checkOutputFile(path))
             return *failure;
     if (!plan.gif.empty())
-        if (auto failure = checkFileSlot(plan.gif))
+        if (auto failure = samples::checkOutputFile(plan.gif))
             return *failure;
     return plan;
 }

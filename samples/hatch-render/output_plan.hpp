@@ -20,12 +20,14 @@ struct OutputPlan {
 };
 
 /// The output paths of `options`. Fails (bad input) when --out is not a .png path, when its
-/// directory cannot be created or written, or when a directory sits at an output path.
+/// directory cannot be created or written or is on a kernel file system, when a name is
+/// longer than NAME_MAX or a path than PATH_MAX, or when a directory sits at an output path.
 /// Creates nothing.
 std::variant<OutputPlan, RenderFailure> planOutputs(const RenderOptions& options);
 
-/// Creates the directory if missing and writes every PNG and the GIF, each atomically. On a
-/// failure removes what it wrote (and the directories it created). Returns the paths written.
+/// Writes every PNG and the GIF as one FileSet (hatch/bake/file_set.hpp): the directory is
+/// created now if missing, and on a failure every earlier file is left byte-identical and
+/// nothing new is left behind. Returns the paths written.
 std::variant<std::vector<std::string>, RenderFailure>
 writeOutputs(const OutputPlan& plan, const std::vector<bake::Image8>& frames,
              uint32_t framesPerSecond);

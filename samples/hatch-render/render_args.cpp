@@ -2,6 +2,7 @@
 // first, then applied in order; the checks that involve several flags come last.
 #include "render_flags.hpp"
 #include "render_options.hpp"
+#include "sandbox_check.hpp"
 
 #include "hatch/bake/spec_text.hpp"
 #include "hatch/samples/flag_split.hpp"
@@ -87,7 +88,9 @@ std::optional<RenderFailure> checkCombination(RenderOptions& options) {
         knot.origin = "--mesh";
         options.objects.push_back(knot);
     }
-    return checkModelClip(options);
+    if (auto failure = checkModelClip(options))
+        return failure;
+    return checkSandbox(options);
 }
 
 } // namespace

@@ -104,6 +104,12 @@ std::vector<RenderFlag> outputFlags() {
          "with --frames: FILE_0000.png, FILE_0001.png, ... and, for more than one frame, the "
          "animated FILE.gif",
          nonEmptyText(&RenderOptions::out, "a .png file")},
+        {"base-dir", "DIR",
+         "sandbox for scene files from elsewhere: every file read or written (TAM, stroke "
+         "image, models and the files they name, textures, output) must lie under DIR, after "
+         "'..' and symlinks are resolved; models only in the formats the import pre-scan "
+         "checks (docs/security.md)",
+         nonEmptyText(&RenderOptions::baseDir, "a folder")},
         {"device", "auto|lavapipe|gpu|NAME",
          "Vulkan device; NAME is a substring of the device name; HATCH_DEVICE overrides auto "
          "(default: auto)",

@@ -118,6 +118,9 @@ struct RenderOptions {
     bool validation = false;     ///< any validation message fails the run
     std::string out = "out/render.png";
     std::string scenePath; ///< the --scene file, for messages
+    /// --base-dir: not empty, every file read or written (the TAM, the stroke image, models
+    /// and the files they name, textures, the output) must lie under this folder.
+    std::string baseDir;
     ValueSources sources;
 };
 

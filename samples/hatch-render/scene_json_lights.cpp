@@ -10,17 +10,18 @@ namespace hatch::render_cli {
 
 namespace {
 
-const NumberRange kNonNegative{0.0f, kUnbounded};
+const NumberRange kNonNegative{0.0f, kMaxCoordinate};
 
 Result<void> readDirection(const Json& value, const std::string& path, Light& light) {
     auto xyz = numbersAt<3>(value, path);
     if (!xyz)
         return xyz.error();
-    const float length = std::hypot((*xyz)[0], (*xyz)[1], (*xyz)[2]);
-    if (!(length > 1e-6f))
+    // In double: the length of (3e38, 3e38, 3e38) overflows a float.
+    const double length = std::hypot(double((*xyz)[0]), double((*xyz)[1]), double((*xyz)[2]));
+    if (!(length > 1e-6))
         return errorAt(path, "must not be zero");
     for (size_t i = 0; i < 3; ++i)
-        light.direction[i] = (*xyz)[i] / length;
+        light.direction[i] = float(double((*xyz)[i]) / length);
     return {};
 }
 
@@ -107,7 +108,7 @@ Result<Light> readLight(const Json& value, const std::string& path) {
             !read)
             return read.error();
     if (value.contains("position")) {
-        auto xyz = numbersAt<3>(value["position"], childPath(path, "position"));
+        auto xyz = numbersAt<3>(value["position"], childPath(path, "position"), kCoordinateRange);
         if (!xyz)
             return xyz.error();
         for (size_t i = 0; i < 3; ++i)

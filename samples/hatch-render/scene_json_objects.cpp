@@ -12,20 +12,20 @@ namespace {
 constexpr uint32_t kMaxSegments = 2048;
 constexpr uint32_t kMaxPlaneSegments = 1024;
 constexpr uint32_t kMaxTubeSegments = 256;
-const NumberRange kPositive{0.0f, kUnbounded, true};
+const NumberRange kPositive{0.0f, kMaxCoordinate, true};
 
 Result<Transform> readTransform(const Json& value, const std::string& path) {
     if (auto checked = checkObject(value, path, {"translate", "rotate", "scale"}); !checked)
         return checked.error();
     Transform transform;
     if (value.contains("translate")) {
-        auto translate = numbersAt<3>(value["translate"], childPath(path, "translate"));
+        auto translate = numbersAt<3>(value["translate"], childPath(path, "translate"), kCoordinateRange);
         if (!translate)
             return translate.error();
         transform.translate = *translate;
     }
     if (value.contains("rotate")) {
-        auto rotate = numbersAt<3>(value["rotate"], childPath(path, "rotate"));
+        auto rotate = numbersAt<3>(value["rotate"], childPath(path, "rotate"), kCoordinateRange);
         if (!rotate)
             return rotate.error();
         transform.rotateDegrees = *rotate;

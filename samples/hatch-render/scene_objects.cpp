@@ -95,9 +95,10 @@ public:
 
         std::optional<size_t> fileTexture;
         if (object.texture == ObjectTexture::File) {
-            auto texture = assets::loadTexture(object.texturePath);
+            auto texture = assets::loadTexture(object.texturePath, limitsLeft());
             if (!texture)
                 return badInput(object.origin + ": " + texture.error().message);
+            spendTextureBytes(texture->rgba.size());
             fileTexture = content_.textures.size();
             content_.textures.push_back(std::move(*texture));
         }
@@ -107,9 +108,11 @@ public:
                            model, color, tiling};
             return push(std::move(draw), object);
         }
-        auto loaded = assets::loadModel(object.modelPath);
+        auto loaded = assets::loadModel(object.modelPath, limitsLeft());
         if (!loaded)
             return badInput(object.origin + ": " + loaded.error().message);
+        for (const assets::Texture& texture : loaded->textures)
+            spendTextureBytes(texture.rgba.size());
         auto clip = clipOf(object, loaded->skeleton);
         if (auto* failure = std::get_if<RenderFailure>(&clip))
             return *failure;
@@ -142,6 +145,17 @@ public:
     std::variant<SceneContent, RenderFailure> finish() { return std::move(content_); }
 
 private:
+    /// One texture budget for the whole scene: what the objects so far have not used.
+    assets::LoadLimits limitsLeft() const {
+        assets::LoadLimits limits;
+        limits.maxTextureBytes = textureBytesLeft_;
+        limits.baseDir = options_.baseDir;
+        return limits;
+    }
+    void spendTextureBytes(uint64_t bytes) {
+        textureBytesLeft_ -= std::min(textureBytesLeft_, bytes);
+    }
+
     /// The clip the model object plays: --animation, else its own; none: the rest pose.
     std::variant<std::optional<size_t>, RenderFailure> clipOf(const SceneObject& object,
                                                               const assets::Skeleton& skeleton) {
@@ -167,6 +181,7 @@ private:
 
     const RenderOptions& options_;
     SceneContent content_;
+    uint64_t textureBytesLeft_ = assets::LoadLimits{}.maxTextureBytes;
 };
 
 } // namespace

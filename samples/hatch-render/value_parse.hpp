@@ -28,6 +28,11 @@ struct NumberRange {
     std::string describe() const;
 };
 
+/// Positions and translations: far beyond any scene's size, and small enough that the
+/// renderer's float arithmetic (squares, products with matrices) cannot overflow.
+inline constexpr float kMaxCoordinate = 1e6f;
+inline constexpr NumberRange kCoordinateRange{-kMaxCoordinate, kMaxCoordinate};
+
 /// A finite number in `range`.
 Result<float> parseNumber(std::string_view text, const NumberRange& range = {});
 

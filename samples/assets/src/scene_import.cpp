@@ -1,8 +1,14 @@
 // importScene: file checks, then assimp with a fixed set of post-processing steps.
 #include "scene_import.hpp"
 
+#include "checked_io.hpp"
+#include "mapped_file.hpp"
+#include "model_prescan.hpp"
+
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
+
+#include "hatch/assets/confine.hpp"
 
 #include <system_error>
 
@@ -49,9 +55,26 @@ Result<ImportedScene> importScene(const fs::path& path, const LoadLimits& limits
         return modelError(path, std::to_string(bytes) + " bytes is larger than the limit of " +
                                     std::to_string(limits.maxFileBytes));
 
+    if (!limits.baseDir.empty() && !pathIsUnder(limits.baseDir, path))
+        return modelError(path, "outside the base folder " + limits.baseDir.string());
+
+    // Limits that assimp itself does not keep (depth, claimed counts), checked first.
+    {
+        auto mapped = MappedFile::open(path.string());
+        if (!mapped)
+            return modelError(path, mapped.error().message);
+        const PrescanFormat format = prescanFormat(path, mapped->bytes());
+        if (format == PrescanFormat::Unknown && !limits.baseDir.empty())
+            return modelError(path, "with a base folder only glTF, Collada, .x, OBJ, PLY and STL "
+                                    "files are read");
+        if (auto scanned = prescanModel(format, mapped->bytes()); !scanned)
+            return modelError(path, "cannot read the model: " + scanned.error().message);
+    }
+
     // No logger is attached: assimp's default logger is the silent NullLogger.
     ImportedScene imported{std::make_unique<Assimp::Importer>(), nullptr};
     imported.importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+    imported.importer->SetIOHandler(new CheckedIOSystem(limits.baseDir)); // the importer owns it
     try {
         imported.scene = imported.importer->ReadFile(path.string(), kPostProcess);
     } catch (const std::exception& e) {

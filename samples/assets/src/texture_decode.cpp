@@ -22,15 +22,22 @@ std::string oneLine(std::string text) {
     return text;
 }
 
-Result<void> checkSize(int64_t width, int64_t height, const std::string& source,
-                       const TextureBudget& budget) {
+/// More than any real texture has (RGBA plus a few extras); a header may claim 1024.
+constexpr int kMaxChannels = 16;
+/// Files bigger than this are not textures (the model file limit is larger).
+constexpr uint64_t kMaxImageFileBytes = uint64_t(512) << 20;
+
+/// `bytesPerPixel`: what decoding takes at its peak, per pixel (the decoded channels and the
+/// RGBA copy).
+Result<void> checkSize(int64_t width, int64_t height, uint64_t bytesPerPixel,
+                       const std::string& source, const TextureBudget& budget) {
     if (width <= 0 || height <= 0)
         return textureError(source, "the image is empty");
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     if (width > int64_t(budget.maxSide) || height > int64_t(budget.maxSide))
         return textureError(source, size + " is larger than the limit of " +
                                         std::to_string(budget.maxSide) + " pixels a side");
-    if (uint64_t(width) * uint64_t(height) * 4 > budget.bytesLeft)
+    if (uint64_t(width) * uint64_t(height) * bytesPerPixel > budget.bytesLeft)
         return textureError(source, size + " exceeds what is left of the texture memory limit");
     return {};
 }
@@ -61,7 +68,12 @@ Result<Texture> readOpened(OIIO::ImageInput& in, const std::string& source,
         return textureError(source, "volume images are not textures");
     if (spec.nchannels <= 0)
         return textureError(source, "the image has no channels");
-    if (auto checked = checkSize(spec.width, spec.height, source, budget); !checked)
+    if (spec.nchannels > kMaxChannels)
+        return textureError(source, std::to_string(spec.nchannels) + " channels are more than " +
+                                        std::to_string(kMaxChannels));
+    if (auto checked =
+            checkSize(spec.width, spec.height, uint64_t(spec.nchannels) + 4, source, budget);
+        !checked)
         return checked.error();
     const auto width = uint32_t(spec.width);
     const auto height = uint32_t(spec.height);
@@ -106,6 +118,9 @@ Result<Texture> decodeImageFile(const std::filesystem::path& path, const Texture
     if (!std::filesystem::is_regular_file(path, ec))
         return textureError(source, std::filesystem::exists(path, ec) ? "not a regular file"
                                                                       : "no such file");
+    if (std::filesystem::file_size(path, ec) > kMaxImageFileBytes)
+        return textureError(source, "larger than " + std::to_string(kMaxImageFileBytes >> 20) +
+                                        " MiB");
     try {
         const OIIO::ImageSpec config = readConfig();
         std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(source, &config);
@@ -149,7 +164,7 @@ Result<Texture> decodeEmbedded(const aiTexture& texture, const std::string& sour
         return decodeImageBytes(std::span(bytes, texture.mWidth), texture.achFormatHint, source,
                                 budget);
     }
-    if (auto checked = checkSize(texture.mWidth, texture.mHeight, source, budget); !checked)
+    if (auto checked = checkSize(texture.mWidth, texture.mHeight, 4, source, budget); !checked)
         return checked.error();
     const size_t count = size_t(texture.mWidth) * texture.mHeight;
     Texture out{texture.mWidth, texture.mHeight, std::vector<uint8_t>(count * 4), source};

@@ -17,7 +17,7 @@ namespace hatch::assets {
 /// What one more texture may still take.
 struct TextureBudget {
     uint32_t maxSide = 0;
-    uint64_t bytesLeft = 0; ///< RGBA8 bytes
+    uint64_t bytesLeft = 0; ///< bytes: RGBA8, and while decoding the file's channels too
 };
 
 /// Decodes the image file at `path`. Errors name the file.

@@ -3,6 +3,8 @@
 
 #include "texture_decode.hpp"
 
+#include "hatch/assets/confine.hpp"
+
 #include <algorithm>
 
 namespace fs = std::filesystem;
@@ -41,7 +43,7 @@ std::string percentDecoded(const std::string& text) {
 
 TextureSet::TextureSet(const aiScene& scene, fs::path modelPath, const LoadLimits& limits)
     : scene_(scene), modelPath_(std::move(modelPath)), maxSide_(limits.maxTextureSide),
-      bytesLeft_(limits.maxTextureBytes) {}
+      bytesLeft_(limits.maxTextureBytes), baseDir_(limits.baseDir) {}
 
 Result<uint32_t> TextureSet::indexOf(const std::string& reference) {
     if (auto found = indices_.find(reference); found != indices_.end())
@@ -79,6 +81,11 @@ Result<Texture> TextureSet::decode(const std::string& reference) {
         if (fs::exists(decoded, ec))
             file = decoded;
     }
+    if (!baseDir_.empty() && !pathIsUnder(baseDir_, file))
+        return makeError(std::string("texture '")
+                             .append(reference)
+                             .append("': outside the base folder ")
+                             .append(baseDir_.string()));
     return decodeImageFile(file, budget);
 }
 

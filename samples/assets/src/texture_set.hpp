@@ -31,6 +31,7 @@ private:
     std::filesystem::path modelPath_;
     uint32_t maxSide_;
     uint64_t bytesLeft_;
+    std::filesystem::path baseDir_; ///< empty: anywhere
     std::map<std::string, uint32_t> indices_;
     std::vector<Texture> textures_;
 };

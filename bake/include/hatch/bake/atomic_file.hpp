@@ -12,15 +12,27 @@
 
 namespace hatch::bake {
 
-/// Writes `bytes` to "<path>.tmp-<pid>-<counter>" in the same directory, then renames it over
-/// `path`. On failure the temporary file is removed and the error names the path and the
-/// reason. Not fsync'ed: atomic against readers and crashes of this process, not power loss.
+/// Writes `bytes` to an unpredictable temporary file in the same directory (O_EXCL |
+/// O_NOFOLLOW, see file_set.hpp), then renames it over `path`. The directory must exist. On
+/// failure the temporary file is removed and the error names the path and the reason. Not
+/// fsync'ed: atomic against readers and crashes of this process, not power loss.
 Result<void> writeFileAtomically(const std::string& path, std::span<const uint8_t> bytes);
 
 /// The same for text.
 Result<void> writeFileAtomically(const std::string& path, std::string_view text);
 
-/// The whole content of a file.
-Result<std::vector<uint8_t>> readFile(const std::string& path);
+/// The size of a regular file of at most `maxBytes` bytes, for readers that open the file by
+/// name themselves (image and model libraries): a FIFO, a device, a socket or a directory is
+/// an error, found without opening it for reading, and so is a larger file.
+Result<uint64_t> regularFileSize(const std::string& path, uint64_t maxBytes);
+
+/// What readFile reads at most unless told otherwise.
+inline constexpr uint64_t kDefaultMaxReadBytes = uint64_t(1) << 30;
+
+/// The whole content of a regular file of at most `maxBytes` bytes. A FIFO, a device, a
+/// socket or a directory is refused without reading (a FIFO is not waited on), and so is a
+/// larger file, before any byte is read.
+Result<std::vector<uint8_t>> readFile(const std::string& path,
+                                      uint64_t maxBytes = kDefaultMaxReadBytes);
 
 } // namespace hatch::bake

@@ -50,13 +50,25 @@ SheetRect contactSheetSize(const TamSpec& spec, const ContactSheetOptions& optio
 /// Tam's texels do not match its spec.
 Image8 makeContactSheet(const Tam& tam, const ContactSheetOptions& options = {});
 
+/// The bytes of a PNG file of the image (1..4 channels), encoded in memory; errors name `path`.
+Result<std::vector<uint8_t>> encodePng(const Image8& image, const std::string& path);
+
+/// A file's name and content.
+struct NamedBytes {
+    std::string name;
+    std::vector<uint8_t> bytes;
+};
+
+/// Every TAM cell as a PNG named tone{TT}_level{L}_{size}.png, e.g. "tone03_level1_32.png".
+Result<std::vector<NamedBytes>> encodeCellPngs(const Tam& tam);
+
 /// Writes a PNG (1..4 channels: grey, grey+alpha, RGB, RGBA) atomically: encoded in memory,
 /// then written with writeFileAtomically (a temporary file beside `path`, renamed over it).
 /// On error nothing is left at `path` or beside it.
 Result<void> writePng(const Image8& image, const std::string& path);
 
-/// Writes every TAM cell to `directory` (which must exist) as
-/// tone{TT}_level{L}_{size}.png, e.g. "tone03_level1_32.png"; each file atomically.
+/// Writes every TAM cell (encodeCellPngs) to `directory`, which must exist; all of them or
+/// none (a FileSet).
 Result<void> writeCellPngs(const Tam& tam, const std::string& directory);
 
 } // namespace hatch::bake

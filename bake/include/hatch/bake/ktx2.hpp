@@ -44,11 +44,16 @@ struct Ktx2Image {
     std::vector<std::vector<uint8_t>> levels;
 };
 
+/// The largest file readKtx2 reads: more than the largest TAM a valid spec makes.
+inline constexpr uint64_t kMaxKtx2Bytes = uint64_t(256) << 20;
+
 /// Parses and checks a KTX 2.0 file: identifier, sizes, every offset and length within the
-/// file, level byte lengths against the DFD's bytes per texel. Never reads out of bounds.
+/// file, level byte lengths against the DFD's bytes per texel, and no level overlapping
+/// another level, the header, the level index, the DFD or the key/value data. Never reads out
+/// of bounds.
 Result<Ktx2Image> decodeKtx2(std::span<const uint8_t> bytes);
 
-/// readFile + decodeKtx2; errors name the path.
+/// readFile (regular files of at most kMaxKtx2Bytes) + decodeKtx2; errors name the path.
 Result<Ktx2Image> readKtx2(const std::string& path);
 
 /// The value of a key/value entry, if present.

@@ -82,7 +82,14 @@ struct LoadLimits {
     uint64_t maxVertices = 16u << 20; ///< over all parts
     uint64_t maxTriangles = 16u << 20;
     uint32_t maxTextureSide = 16384;
-    uint64_t maxTextureBytes = uint64_t(1) << 30; ///< RGBA8 over all textures
+    /// Over all textures: their RGBA8 bytes, and while one decodes, its decoded channels too
+    /// (a header claiming many channels counts them all). A caller loading several models
+    /// and textures for one scene passes what is left of one budget (see hatch-render).
+    uint64_t maxTextureBytes = uint64_t(1) << 30;
+    /// Not empty: the model and every file it names (textures, buffers, material libraries)
+    /// must lie under this folder (pathIsUnder, hatch/assets/confine.hpp), and only formats
+    /// the import pre-scan knows (glTF, Collada, .x, OBJ, PLY, STL) are read.
+    std::filesystem::path baseDir;
 };
 
 /// Loads the model at `path`. Every failure is an Error whose message starts with the path:

@@ -25,7 +25,8 @@ inline Failure runtimeError(std::string message) {
     return {kExitRuntimeError, std::move(message)};
 }
 
-/// `text` in single quotes, for error messages.
+/// `text` in single quotes, for error messages: escaped and cut to kMaxQuotedBytes
+/// (message_text.hpp).
 std::string quoted(std::string_view text);
 
 /// The exact match for a std::string, so an unqualified call does not pick std::quoted (ADL).
