@@ -2,11 +2,13 @@
 #include "hatch/bake/stroke_profile.hpp"
 
 #include "hatch/bake/atomic_file.hpp"
+#include "hatch/bake/png_read.hpp"
 
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <vector>
 
@@ -60,10 +62,64 @@ double inkOf(const float* px, const ChannelRoles& roles) {
     return ink > 0 ? std::min(ink, 1.0) : 0.0; // also maps NaN to 0
 }
 
+/// The ink of every pixel, from samples in 0..1, and the check that there is some.
+Result<StrokeProfile> profileFrom(const std::string& path, uint32_t width, uint32_t height,
+                                  const std::vector<float>& pixels, const ChannelRoles& roles,
+                                  size_t channels) {
+    StrokeProfile profile{width, height, std::vector<uint8_t>(size_t(width) * height)};
+    bool anyInk = false;
+    for (size_t i = 0; i < profile.darkness.size(); ++i) {
+        const auto d =
+            static_cast<uint8_t>(std::lround(255.0 * inkOf(&pixels[i * channels], roles)));
+        profile.darkness[i] = d;
+        anyInk = anyInk || d > 0;
+    }
+    if (!anyInk)
+        return profileError(path, "the image has no ink (every pixel is white or transparent)");
+    return profile;
+}
+
+/// A PNG through libpng (decodePng), which reports errors to us instead of stderr.
+Result<StrokeProfile> readPngProfile(const std::string& path, std::span<const uint8_t> bytes) {
+    bool refused = false;
+    const auto check = [&](uint32_t width, uint32_t height, uint32_t) -> Result<void> {
+        refused = width > kMaxProfileSide || height > kMaxProfileSide;
+        if (refused)
+            return profileError(path, std::to_string(width) + "x" + std::to_string(height) +
+                                          " is larger than " + std::to_string(kMaxProfileSide) +
+                                          "x" + std::to_string(kMaxProfileSide));
+        return {};
+    };
+    auto png = decodePng(bytes, check, false);
+    if (!png && refused)
+        return png.error();
+    if (!png)
+        return profileError(path, "cannot read pixels: " + png.error().message);
+    const size_t channels = png->channels;
+    const size_t count = size_t(png->width) * png->height * channels;
+    std::vector<float> pixels(count);
+    const bool wide = png->bitDepth == 16;
+    for (size_t i = 0; i < count; ++i) {
+        uint16_t wideSample = 0;
+        if (wide)
+            std::memcpy(&wideSample, &png->samples[i * 2], 2);
+        pixels[i] = wide ? float(wideSample) / 65535.0f : float(png->samples[i]) / 255.0f;
+    }
+    ChannelRoles roles;
+    roles.alpha = png->alphaChannel;
+    for (int c = 0; c < int(channels); ++c)
+        if (c != roles.alpha)
+            roles.colour.push_back(c);
+    return profileFrom(path, png->width, png->height, pixels, roles, channels);
+}
+
 Result<StrokeProfile> readProfile(const std::string& path) {
-    // Checked before OpenImageIO opens it: a FIFO would block it, /dev/zero feed it forever.
-    if (auto size = regularFileSize(path, kMaxProfileFileBytes); !size)
-        return profileError(path, size.error().message);
+    // Checked before any decoder opens it: a FIFO would block it, /dev/zero feed it forever.
+    auto bytes = readFile(path, kMaxProfileFileBytes);
+    if (!bytes)
+        return profileError(path, bytes.error().message);
+    if (isPng(*bytes))
+        return readPngProfile(path, *bytes);
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1); // colour as stored, not premultiplied
     auto in = OIIO::ImageInput::open(path, &config);
@@ -87,18 +143,7 @@ Result<StrokeProfile> readProfile(const std::string& path) {
         return profileError(path, "cannot read pixels: " + oneLine(in->geterror()));
     in->close();
 
-    const ChannelRoles roles = channelRoles(spec);
-    StrokeProfile profile{width, height, std::vector<uint8_t>(size_t(width) * height)};
-    bool anyInk = false;
-    for (size_t i = 0; i < profile.darkness.size(); ++i) {
-        const auto d =
-            static_cast<uint8_t>(std::lround(255.0 * inkOf(&pixels[i * channels], roles)));
-        profile.darkness[i] = d;
-        anyInk = anyInk || d > 0;
-    }
-    if (!anyInk)
-        return profileError(path, "the image has no ink (every pixel is white or transparent)");
-    return profile;
+    return profileFrom(path, width, height, pixels, channelRoles(spec), channels);
 }
 
 } // namespace

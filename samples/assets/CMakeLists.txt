@@ -9,6 +9,6 @@ file(GLOB HATCH_ASSETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 add_library(hatch_assets STATIC ${HATCH_ASSETS_SOURCES})
 target_include_directories(hatch_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(hatch_assets PUBLIC hatch::hatch PRIVATE assimp::assimp PkgConfig::OIIO
+target_link_libraries(hatch_assets PUBLIC hatch::hatch PRIVATE hatch::bake assimp::assimp PkgConfig::OIIO
                                            nlohmann_json::nlohmann_json)
 hatch_warnings(hatch_assets)

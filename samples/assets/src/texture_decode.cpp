@@ -1,6 +1,9 @@
 // decodeImageFile / decodeImageBytes / decodeEmbedded.
 #include "texture_decode.hpp"
 
+#include "hatch/bake/atomic_file.hpp"
+#include "hatch/bake/png_read.hpp"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -85,6 +88,24 @@ Result<Texture> readOpened(OIIO::ImageInput& in, const std::string& source,
     return Texture{width, height, toRgba(pixels, count, channels), source};
 }
 
+/// A PNG through libpng (bake::decodePng), which reports errors to us instead of stderr.
+Result<Texture> decodePngTexture(std::span<const uint8_t> bytes, const std::string& source,
+                                 const TextureBudget& budget) {
+    bool refused = false;
+    const auto check = [&](uint32_t width, uint32_t height, uint32_t channels) -> Result<void> {
+        auto checked = checkSize(width, height, uint64_t(channels) + 4, source, budget);
+        refused = !checked;
+        return checked;
+    };
+    auto png = bake::decodePng(bytes, check, true);
+    if (!png && refused)
+        return png.error();
+    if (!png)
+        return textureError(source, std::string("cannot decode: ").append(png.error().message));
+    const size_t count = size_t(png->width) * png->height;
+    return Texture{png->width, png->height, toRgba(png->samples, count, png->channels), source};
+}
+
 OIIO::ImageSpec readConfig() {
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1); // colours as stored, not premultiplied
@@ -122,6 +143,10 @@ Result<Texture> decodeImageFile(const std::filesystem::path& path, const Texture
         return textureError(source, "larger than " + std::to_string(kMaxImageFileBytes >> 20) +
                                         " MiB");
     try {
+        if (auto bytes = bake::readFile(source, kMaxImageFileBytes); !bytes)
+            return textureError(source, bytes.error().message);
+        else if (bake::isPng(*bytes))
+            return decodePngTexture(*bytes, source, budget);
         const OIIO::ImageSpec config = readConfig();
         std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(source, &config);
         if (!in)
@@ -137,6 +162,8 @@ Result<Texture> decodeImageBytes(std::span<const uint8_t> bytes, std::string_vie
                                  const std::string& source, const TextureBudget& budget) {
     if (bytes.empty())
         return textureError(source, "no image data");
+    if (bake::isPng(bytes))
+        return decodePngTexture(bytes, source, budget);
     try {
         OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
         const OIIO::ImageSpec config = readConfig();
