@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
@@ -19,13 +22,27 @@ namespace hatch::test {
 
 namespace {
 
-/// Reads both pipes to their end without letting either fill up.
-void drain(int outFd, int errFd, RunResult& result) {
+/// Reads both pipes to their end without letting either fill up; kills the child at the
+/// deadline. A negative descriptor is skipped.
+void drain(int outFd, int errFd, pid_t child, double timeoutSeconds, RunResult& result) {
     pollfd fds[2] = {{outFd, POLLIN, 0}, {errFd, POLLIN, 0}};
     std::string* sinks[2] = {&result.out, &result.err};
-    int open = 2;
+    int open = (outFd >= 0) + (errFd >= 0);
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::milliseconds(int64_t(timeoutSeconds * 1000));
     while (open > 0) {
-        if (::poll(fds, 2, -1) < 0)
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              deadline - std::chrono::steady_clock::now())
+                              .count();
+        if (left <= 0) {
+            ::kill(child, SIGKILL);
+            result.timedOut = true;
+            for (pollfd& fd : fds)
+                if (fd.fd >= 0)
+                    ::close(fd.fd);
+            break;
+        }
+        if (::poll(fds, 2, int(std::min<int64_t>(left, 1000))) < 0)
             break;
         for (int i = 0; i < 2; ++i) {
             if (fds[i].fd < 0 || fds[i].revents == 0)
@@ -45,7 +62,8 @@ void drain(int outFd, int errFd, RunResult& result) {
 
 } // namespace
 
-RunResult runProgram(const std::string& path, const std::vector<std::string>& args) {
+RunResult runProgram(const std::string& path, const std::vector<std::string>& args,
+                     const RunOptions& options) {
     RunResult result;
     int outPipe[2];
     int errPipe[2];
@@ -55,7 +73,17 @@ RunResult runProgram(const std::string& path, const std::vector<std::string>& ar
     }
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, outPipe[1], STDOUT_FILENO);
+    switch (options.stdoutMode) {
+    case StdoutMode::Pipe:
+        posix_spawn_file_actions_adddup2(&actions, outPipe[1], STDOUT_FILENO);
+        break;
+    case StdoutMode::Closed:
+        posix_spawn_file_actions_addclose(&actions, STDOUT_FILENO);
+        break;
+    case StdoutMode::DevFull:
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/full", O_WRONLY, 0);
+        break;
+    }
     posix_spawn_file_actions_adddup2(&actions, errPipe[1], STDERR_FILENO);
 
     std::vector<std::string> storage = {path};
@@ -76,10 +104,12 @@ RunResult runProgram(const std::string& path, const std::vector<std::string>& ar
         ADD_FAILURE() << "cannot start " << path;
         return result;
     }
-    drain(outPipe[0], errPipe[0], result);
+    drain(outPipe[0], errPipe[0], pid, options.timeoutSeconds, result);
     int status = 0;
     ::waitpid(pid, &status, 0);
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    EXPECT_FALSE(result.timedOut) << path << " ran longer than " << options.timeoutSeconds
+                                  << " s and was killed";
     return result;
 }
 
@@ -121,8 +151,8 @@ std::string hatchRenderBinary() {
     return HATCH_BINARY_DIR "/samples/hatch-render/hatch-render";
 }
 
-RunResult runHatchRender(const std::vector<std::string>& args) {
-    return runProgram(hatchRenderBinary(), args);
+RunResult runHatchRender(const std::vector<std::string>& args, const RunOptions& options) {
+    return runProgram(hatchRenderBinary(), args, options);
 }
 
 void expectBadInput(const RunResult& run, const std::string& program,
