@@ -5,6 +5,7 @@ option(HATCH_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(HATCH_BUILD_SAMPLES "Build the sample programs" ${PROJECT_IS_TOP_LEVEL})
 option(HATCH_INSTALL "Generate install rules" ${PROJECT_IS_TOP_LEVEL})
 option(HATCH_WERROR "Treat compiler warnings as errors" OFF)
+option(HATCH_BUILD_FUZZERS "Build the libFuzzer targets (clang; preset fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -35,6 +36,13 @@ endif()
 if(HATCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(HATCH_BUILD_FUZZERS)
+  if(NOT HATCH_BUILD_SAMPLES)
+    message(FATAL_ERROR "HATCH_BUILD_FUZZERS needs HATCH_BUILD_SAMPLES (the CLI readers)")
+  endif()
+  add_subdirectory(fuzz)
 endif()
 
 if(HATCH_BUILD_SAMPLES) # figure programs for docs/

@@ -7,7 +7,8 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libopenimageio-dev libgtest-dev clang-format
-  libassimp-dev nlohmann-json3-dev libglm-dev
+  libassimp-dev nlohmann-json3-dev libglm-dev libpng-dev
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 
 missing=()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the ci preset (warnings are errors) on lavapipe under the
-# validation layers, then the whole suite again under ASan + UBSan.
+# validation layers, then the whole suite again under ASan + UBSan, then every libFuzzer
+# target for a bounded time (scripts/fuzz.sh; HATCH_SKIP_FUZZ=1 skips it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -22,5 +23,9 @@ if [ "${HATCH_SKIP_ASAN:-0}" != "1" ]; then
   # suppression, tests/lsan.supp, names one leak inside OpenImageIO's PNG reader; full
   # unwinding so that suppressions see the library frames).
   ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0 LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp" ctest --preset asan -j "$jobs" \
-    -R '^(SpecText|Ktx2|AtomicFile|Metrics|ContactSheet|Report(Json|Table)|StrokeProfileLoad|Uniformity|Assets|AssetsSkin|AssetsSkinConvert|SkinValidation|PipelineVariants|LightPacking)\.'
+    -R '^(SpecText|Ktx2|AtomicFile|Metrics|ContactSheet|Report(Json|Table)|StrokeProfileLoad|Uniformity|Assets|AssetsSkin|AssetsSkinConvert|SkinValidation|PipelineVariants|LightPacking|HostileSpec|HostileReaders|HostileKtx2|FileSet|MessageText|HostileModels|HostileTextures)\.'
+fi
+
+if [ "${HATCH_SKIP_FUZZ:-0}" != "1" ]; then
+  bash scripts/fuzz.sh
 fi

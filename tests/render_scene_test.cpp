@@ -325,7 +325,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"negative_scale",
                  R"({"objects": [{"mesh": "sphere"},
                                  {"mesh": "plane", "transform": {"scale": -1}}]})",
-                 "objects[1].transform.scale: expected a number > 0"},
+                 "objects[1].transform.scale: expected a number in (0, 1e+06]"},
         BadScene{"scale_of_two",
                  R"({"objects": [{"mesh": "plane", "transform": {"scale": [1, 2]}}]})",
                  "objects[0].transform.scale: expected an array of 3 numbers"},

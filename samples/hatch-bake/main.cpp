@@ -7,8 +7,10 @@
 
 #include "hatch/bake/report.hpp"
 #include "hatch/samples/main_guard.hpp"
+#include "hatch/samples/message_text.hpp"
 #include "hatch/version.hpp"
 
+#include <climits>
 #include <cstdio>
 #include <string>
 #include <string_view>
@@ -42,7 +44,7 @@ void printSummary(const bake::Tam& tam, const std::vector<std::string>& written)
     std::printf("device: %s\n", tam.device.c_str());
     std::printf("bake time: %.3f s\n", tam.bakeSeconds);
     for (const std::string& path : written)
-        std::printf("wrote %s\n", path.c_str());
+        std::printf("wrote %s\n", samples::escapedText(path, PATH_MAX).c_str());
 }
 
 int bakeAndWrite(const CliOptions& options) {

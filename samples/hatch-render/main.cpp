@@ -9,9 +9,11 @@
 #include "tam_source.hpp"
 
 #include "hatch/samples/main_guard.hpp"
+#include "hatch/samples/message_text.hpp"
 #include "hatch/version.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <numeric>
 #include <string>
@@ -35,7 +37,7 @@ void printSummary(const RenderedFrames& frames, const RenderOptions& options,
                 scene.draws.size() == 1 ? "" : "es", scene.triangles, scene.textures.size(),
                 scene.textures.size() == 1 ? "" : "s", options.lights.size(),
                 options.lights.size() == 1 ? "" : "s");
-    std::string source = options.tamPath;
+    std::string source = samples::escapedText(options.tamPath, PATH_MAX);
     if (frames.bakeSeconds) {
         char baked[64];
         std::snprintf(baked, sizeof baked, "baked in %.3f s", *frames.bakeSeconds);
@@ -50,7 +52,7 @@ void printSummary(const RenderedFrames& frames, const RenderOptions& options,
                 1000.0 * total / double(seconds.size()), seconds.size(),
                 seconds.size() == 1 ? "" : "s", options.width, options.height, 1000.0 * fastest);
     for (const std::string& path : written)
-        std::printf("wrote %s\n", path.c_str());
+        std::printf("wrote %s\n", samples::escapedText(path, PATH_MAX).c_str());
 }
 
 int renderAndWrite(const RenderOptions& options) {

@@ -7,12 +7,11 @@
 #include "render_flags.hpp"
 #include "scene_json_parts.hpp"
 
+#include "hatch/bake/atomic_file.hpp"
 #include "hatch/bake/spec_text.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <span>
-#include <sstream>
 #include <system_error>
 
 namespace fs = std::filesystem;
@@ -242,22 +241,9 @@ private:
     fs::path folder_;
 };
 
-Result<Json> readJson(const std::string& path) {
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (!fs::exists(status))
-        return makeError("no such file");
-    if (!fs::is_regular_file(status))
-        return makeError("not a regular file");
-    if (fs::file_size(path, ec) > kMaxSceneBytes)
-        return makeError("larger than " + std::to_string(kMaxSceneBytes >> 20) + " MiB");
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in && !in.eof())
-        return makeError("cannot read the file");
+Result<Json> parseJson(std::string_view text) {
     try {
-        return Json::parse(text.str());
+        return Json::parse(text.begin(), text.end());
     } catch (const Json::exception& e) {
         // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
         std::string message = e.what();
@@ -269,8 +255,9 @@ Result<Json> readJson(const std::string& path) {
 
 } // namespace
 
-Result<void> applySceneFile(const std::string& path, RenderOptions& options) {
-    auto scene = readJson(path);
+Result<void> applySceneText(std::string_view text, const std::string& path,
+                            RenderOptions& options) {
+    auto scene = parseJson(text);
     if (!scene)
         return scene.error();
     options.scenePath = path;
@@ -280,6 +267,22 @@ Result<void> applySceneFile(const std::string& path, RenderOptions& options) {
     } catch (const Json::exception& e) { // not expected: every access is checked first
         return makeError(std::string("unexpected JSON error: ").append(e.what()));
     }
+}
+
+Result<void> applySceneFile(const std::string& path, RenderOptions& options) {
+    std::error_code ec;
+    if (!fs::exists(fs::status(path, ec)))
+        return makeError("no such file");
+    auto bytes = bake::readFile(path, kMaxSceneBytes);
+    if (!bytes) {
+        // "cannot read 'PATH': WHY": the caller names the path already.
+        const std::string& message = bytes.error().message;
+        const size_t colon = message.find("': ");
+        return makeError(colon == std::string::npos ? message : message.substr(colon + 3));
+    }
+    return applySceneText(
+        std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()), path,
+        options);
 }
 
 } // namespace hatch::render_cli
