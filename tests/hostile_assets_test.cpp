@@ -28,7 +28,8 @@ std::string write(const std::string& dir, const std::string& name, const std::st
 }
 
 /// Loads `path` and expects a quick error containing `part`.
-void expectRefused(const std::string& path, const std::string& part, const LoadLimits& limits = {}) {
+void expectRefused(const std::string& path, const std::string& part,
+                   const LoadLimits& limits = {}) {
     SCOPED_TRACE(path);
     const auto start = std::chrono::steady_clock::now();
     auto model = loadModel(path, limits);
@@ -60,14 +61,14 @@ std::string tiffHeader(uint32_t width, uint32_t height, uint16_t channels) {
         u32(count);
         u32(value);
     };
-    entry(256, 4, 1, width);       // ImageWidth
-    entry(257, 4, 1, height);      // ImageLength
-    entry(258, 3, 1, 8);           // BitsPerSample (one value for all, as many writers do)
-    entry(259, 3, 1, 1);           // no compression
+    entry(256, 4, 1, width);  // ImageWidth
+    entry(257, 4, 1, height); // ImageLength
+    entry(258, 3, 1, 8);      // BitsPerSample (one value for all, as many writers do)
+    entry(259, 3, 1, 1);      // no compression
     entry(262, 3, 1, channels >= 3 ? 2 : 1);
-    entry(273, 4, 1, 4096);        // StripOffsets: beyond the end
-    entry(277, 3, 1, channels);    // SamplesPerPixel
-    entry(279, 4, 1, 0x7fffffff);  // StripByteCounts
+    entry(273, 4, 1, 4096);       // StripOffsets: beyond the end
+    entry(277, 3, 1, channels);   // SamplesPerPixel
+    entry(279, 4, 1, 0x7fffffff); // StripByteCounts
     u32(0);
     return b;
 }
@@ -90,8 +91,9 @@ TEST(HostileModels, SharedGltfChildrenCannotMultiplyNodes) {
         nodes += "{\"children\": [" + std::to_string(i + 1) + ", " + std::to_string(i + 1) + "]},";
     nodes += "{}";
     expectRefused(write(dir, "dag.gltf", gltfWithNodes(nodes)), "node instances");
-    expectRefused(write(dir, "cycle.gltf", gltfWithNodes(R"({"children": [1]}, {"children": [0]})")),
-                  "cycle");
+    expectRefused(
+        write(dir, "cycle.gltf", gltfWithNodes(R"({"children": [1]}, {"children": [0]})")),
+        "cycle");
 }
 
 TEST(HostileModels, DeepColladaAndDirectXAreRefused) {
@@ -130,8 +132,9 @@ TEST(HostileModels, ClaimedCountsBeyondTheFileAreRefused) {
                         "<?xml version=\"1.0\"?><COLLADA><library_geometries><float_array "
                         "count=\"4000000000\">1 2 3</float_array></library_geometries></COLLADA>"),
                   "count of 4000000000");
-    expectRefused(write(dir, "count.x", "xof 0303txt 0032\nMesh m {\n 3000000000;\n 0.0;0.0;0.0;;\n}\n"),
-                  "count of 3000000000");
+    expectRefused(
+        write(dir, "count.x", "xof 0303txt 0032\nMesh m {\n 3000000000;\n 0.0;0.0;0.0;;\n}\n"),
+        "count of 3000000000");
     std::string stl(84, '\0');
     const uint32_t triangles = 100000000;
     std::memcpy(stl.data() + 80, &triangles, 4);

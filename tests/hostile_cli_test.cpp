@@ -90,8 +90,8 @@ TEST(HostileBake, FifoAndDeviceInputsAreRefusedWithoutReading) {
         SCOPED_TRACE(source);
         expectBadInput(bake({"--spec", source, "--out", dir + "/out"}), "hatch-bake",
                        "not a regular file");
-        expectBadInput(bake(small({"--stroke-image", source, "--out", dir + "/out"})),
-                       "hatch-bake", "not a regular file");
+        expectBadInput(bake(small({"--stroke-image", source, "--out", dir + "/out"})), "hatch-bake",
+                       "not a regular file");
         expectBadInput(render({"--tam", source, "--out", dir + "/out/r.png"}), "hatch-render",
                        "not a regular file");
         expectBadInput(render(small({"--stroke-image", source, "--out", dir + "/out/r.png"})),
@@ -239,8 +239,8 @@ TEST(HostileRender, LightAndCoordinateOverflows) {
 
 TEST(HostileRender, EarlierFramesSurviveARefusedRun) {
     const std::string dir = hatch::test::scratchDir("hostile_frames");
-    const std::vector<std::string> frames = {"--width", "8", "--height", "8", "--frames", "3",
-                                             "--out", dir + "/a.png"};
+    const std::vector<std::string> frames = {"--width",  "8", "--height", "8",
+                                             "--frames", "3", "--out",    dir + "/a.png"};
     ASSERT_EQ(render(small(frames)).exitCode, 0);
     const auto before = snapshot(dir);
     fs::remove(dir + "/a.gif");

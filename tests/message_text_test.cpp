@@ -8,7 +8,8 @@ using hatch::samples::escapedText;
 
 TEST(MessageText, PrintableTextAndUtf8StayAsTheyAre) {
     EXPECT_EQ(escapedText("plain /path/to file.png"), "plain /path/to file.png");
-    EXPECT_EQ(escapedText("45\xc2\xb0 caf\xc3\xa9 \xe2\x9c\x93"), "45\xc2\xb0 caf\xc3\xa9 \xe2\x9c\x93");
+    EXPECT_EQ(escapedText("45\xc2\xb0 caf\xc3\xa9 \xe2\x9c\x93"),
+              "45\xc2\xb0 caf\xc3\xa9 \xe2\x9c\x93");
 }
 
 TEST(MessageText, ControlsEscapesNulAndInvalidUtf8AreEscaped) {
@@ -16,11 +17,11 @@ TEST(MessageText, ControlsEscapesNulAndInvalidUtf8AreEscaped) {
     EXPECT_EQ(escapedText("\x1b[2J\x07\x7f"), "\\x1b[2J\\x07\\x7f");
     EXPECT_EQ(escapedText("line\nnext\r\t"), "line\\nnext\\r\\t");
     EXPECT_EQ(escapedText("\xff\xfe"), "\\xff\\xfe");
-    EXPECT_EQ(escapedText("\xc2\x9b"), "\\xc2\\x9b");         // C1 CSI
-    EXPECT_EQ(escapedText("\xc0\xaf"), "\\xc0\\xaf");         // overlong '/'
+    EXPECT_EQ(escapedText("\xc2\x9b"), "\\xc2\\x9b");          // C1 CSI
+    EXPECT_EQ(escapedText("\xc0\xaf"), "\\xc0\\xaf");          // overlong '/'
     EXPECT_EQ(escapedText("\xed\xa0\x80"), "\\xed\\xa0\\x80"); // a surrogate
     EXPECT_EQ(escapedText("\xe2\x80\xae"), "\\xe2\\x80\\xae"); // right-to-left override
-    EXPECT_EQ(escapedText("\xe2\x9c"), "\\xe2\\x9c");         // cut sequence
+    EXPECT_EQ(escapedText("\xe2\x9c"), "\\xe2\\x9c");          // cut sequence
 }
 
 TEST(MessageText, LongTextIsCutAtACharacterWithItsSize) {

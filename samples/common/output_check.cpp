@@ -95,8 +95,7 @@ std::optional<Failure> checkOutputFolder(const std::string& directory) {
     struct stat st {};
     while (::stat(existing.c_str(), &st) != 0) {
         if (errno != ENOENT)
-            return badInput("cannot use output folder " + quoted(directory) + ": " +
-                            reason(errno));
+            return badInput("cannot use output folder " + quoted(directory) + ": " + reason(errno));
         if (!existing.has_parent_path() || existing.parent_path() == existing) {
             existing = existing.is_absolute() ? existing.root_path() : fs::path(".");
             break;
@@ -112,7 +111,8 @@ std::optional<Failure> checkOutputFolder(const std::string& directory) {
         return badInput("output folder " + quoted(directory) +
                         " is on a kernel file system (/proc, /sys, ...), not for files");
     const std::string probe = (existing / probeName()).string();
-    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+    const int fd =
+        ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
     if (fd < 0)
         return badInput("cannot write to output folder " + quoted(existing.string()) + ": " +
                         reason(errno));

@@ -19,7 +19,8 @@ Result<Transform> readTransform(const Json& value, const std::string& path) {
         return checked.error();
     Transform transform;
     if (value.contains("translate")) {
-        auto translate = numbersAt<3>(value["translate"], childPath(path, "translate"), kCoordinateRange);
+        auto translate =
+            numbersAt<3>(value["translate"], childPath(path, "translate"), kCoordinateRange);
         if (!translate)
             return translate.error();
         transform.translate = *translate;

@@ -10,8 +10,8 @@ namespace {
 /// For other extensions: assimp also picks an importer by content, so the pre-scan does too.
 PrescanFormat sniffed(std::span<const uint8_t> bytes) {
     std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    while (!text.empty() && (text.front() == ' ' || text.front() == '\t' ||
-                             text.front() == '\n' || text.front() == '\r'))
+    while (!text.empty() && (text.front() == ' ' || text.front() == '\t' || text.front() == '\n' ||
+                             text.front() == '\r'))
         text.remove_prefix(1);
     if (text.starts_with("glTF"))
         return PrescanFormat::Glb;

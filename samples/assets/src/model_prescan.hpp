@@ -17,9 +17,9 @@
 namespace hatch::assets {
 
 struct PrescanLimits {
-    uint32_t maxDepth = 1000;          ///< node tree levels; XML elements and .x braces nested
+    uint32_t maxDepth = 1000;              ///< node tree levels; XML elements and .x braces nested
     uint64_t maxNodeInstances = 1'000'000; ///< glTF nodes counted once per path from a root
-    uint64_t maxObjGroups = 10'000;    ///< OBJ "o", "g" and "usemtl" lines
+    uint64_t maxObjGroups = 10'000;        ///< OBJ "o", "g" and "usemtl" lines
 };
 
 /// What the pre-scan knows of a format.

@@ -36,7 +36,8 @@ Result<std::vector<std::vector<size_t>>> childrenOf(const Json& nodes) {
 }
 
 /// Root references: the nodes of every scene, or without scenes every node without a parent.
-Result<std::vector<size_t>> rootsOf(const Json& gltf, const std::vector<std::vector<size_t>>& children) {
+Result<std::vector<size_t>> rootsOf(const Json& gltf,
+                                    const std::vector<std::vector<size_t>>& children) {
     std::vector<size_t> roots;
     if (gltf.contains("scenes") && gltf["scenes"].is_array()) {
         for (const Json& scene : gltf["scenes"]) {

@@ -140,8 +140,8 @@ Result<Texture> decodeImageFile(const std::filesystem::path& path, const Texture
         return textureError(source, std::filesystem::exists(path, ec) ? "not a regular file"
                                                                       : "no such file");
     if (std::filesystem::file_size(path, ec) > kMaxImageFileBytes)
-        return textureError(source, "larger than " + std::to_string(kMaxImageFileBytes >> 20) +
-                                        " MiB");
+        return textureError(source,
+                            "larger than " + std::to_string(kMaxImageFileBytes >> 20) + " MiB");
     try {
         if (auto bytes = bake::readFile(source, kMaxImageFileBytes); !bytes)
             return textureError(source, bytes.error().message);
