@@ -18,8 +18,9 @@ namespace {
 struct ReadState {
     std::span<const uint8_t> bytes;
     size_t at = 0;
-    std::string error; ///< libpng's message
-    std::string limit; ///< ours, when a limit stopped the read
+    std::string error;           ///< libpng's message
+    std::string limit;           ///< ours, when a limit stopped the read
+    std::vector<png_bytep> rows; ///< here, not in readInto: a longjmp skips destructors
 };
 
 [[noreturn]] void onError(png_structp png, png_const_charp message) {
@@ -55,7 +56,8 @@ bool isPng(std::span<const uint8_t> bytes) {
 namespace {
 
 /// Everything that may longjmp, outside decodePng's frame (no local of that frame changes
-/// between setjmp and a longjmp).
+/// between setjmp and a longjmp). No object with a destructor may be alive here when libpng
+/// longjmps: whatever must be freed lives in `state` or `pixels`.
 void readInto(PngRead& read, ReadState& state, PngPixels& pixels, const PngSizeCheck& check,
               bool eightBit) {
     png_set_read_fn(read.png, &state, readBytes);
@@ -78,10 +80,15 @@ void readInto(PngRead& read, ReadState& state, PngPixels& pixels, const PngSizeC
     }
     png_set_interlace_handling(read.png);
     png_read_update_info(read.png, read.info);
-    if (auto checked = check(width, height, png_get_channels(read.png, read.info)); !checked) {
-        state.limit = checked.error().message;
+    bool refused = false;
+    {
+        auto checked = check(width, height, png_get_channels(read.png, read.info));
+        refused = !checked;
+        if (refused)
+            state.limit = checked.error().message;
+    } // destroyed before the longjmp
+    if (refused)
         png_error(read.png, "refused");
-    }
 
     pixels.width = width;
     pixels.height = height;
@@ -91,10 +98,10 @@ void readInto(PngRead& read, ReadState& state, PngPixels& pixels, const PngSizeC
         (pixels.channels == 2 || pixels.channels == 4) ? int(pixels.channels) - 1 : -1;
     const size_t rowBytes = png_get_rowbytes(read.png, read.info);
     pixels.samples.resize(rowBytes * height);
-    std::vector<png_bytep> rows(height);
+    state.rows.resize(height);
     for (png_uint_32 y = 0; y < height; ++y)
-        rows[y] = pixels.samples.data() + rowBytes * y;
-    png_read_image(read.png, rows.data());
+        state.rows[y] = pixels.samples.data() + rowBytes * y;
+    png_read_image(read.png, state.rows.data());
     png_read_end(read.png, nullptr);
 }
 
@@ -104,7 +111,7 @@ Result<PngPixels> decodePng(std::span<const uint8_t> bytes, const PngSizeCheck& 
                             bool eightBit) {
     if (!isPng(bytes))
         return makeError("not a PNG file");
-    ReadState state{bytes, 0, {}, {}};
+    ReadState state{bytes, 0, {}, {}, {}};
     PngRead read;
     read.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, onError, onWarning);
     if (!read.png)
