@@ -20,6 +20,11 @@ public:
     const VkAllocationCallbacks* callbacks() const { return &callbacks_; }
 
     uint64_t allocations() const { return count_; }
+    /// From now on every allocation succeeds (and is still counted).
+    void disarm() {
+        failAt_ = 0;
+        failed_ = false;
+    }
     bool failed() const { return failed_; }
 
 private:
