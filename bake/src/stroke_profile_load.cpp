@@ -116,8 +116,13 @@ Result<StrokeProfile> readPngProfile(const std::string& path, std::span<const ui
 Result<StrokeProfile> readProfile(const std::string& path) {
     // Checked before any decoder opens it: a FIFO would block it, /dev/zero feed it forever.
     auto bytes = readFile(path, kMaxProfileFileBytes);
-    if (!bytes)
-        return profileError(path, bytes.error().message);
+    if (!bytes) {
+        // readFile says "cannot read 'PATH': WHY"; profileError names the path already.
+        const std::string& message = bytes.error().message;
+        const size_t why = message.find("': ");
+        return profileError(
+            path, "cannot open: " + (why == std::string::npos ? message : message.substr(why + 3)));
+    }
     if (isPng(*bytes))
         return readPngProfile(path, *bytes);
     OIIO::ImageSpec config;
