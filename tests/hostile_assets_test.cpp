@@ -141,6 +141,26 @@ TEST(HostileModels, ClaimedCountsBeyondTheFileAreRefused) {
     expectRefused(write(dir, "count.stl", stl), "more than the file holds");
 }
 
+TEST(HostileModels, ColladaAccessorsBeyondTheirArraysAreRefused) {
+    // Found by the hostile campaign: assimp reads an accessor's count x stride values
+    // without checking its array, and crashed on a mutated quad.dae.
+    const std::string dir = hatch::test::scratchDir("hostile_collada_accessor");
+    std::ifstream in(hatch::test::dataDir() + "/models/quad.dae", std::ios::binary);
+    std::string dae(std::istreambuf_iterator<char>(in), {});
+    const std::string normals = R"(count="3">0 0 1</float_array>)";
+    const size_t at = dae.find(normals);
+    ASSERT_NE(at, std::string::npos);
+    std::string empty = dae;
+    empty.replace(at, normals.size(), R"(count="3"></float_array>)");
+    expectRefused(write(dir, "empty.dae", empty), "accessor reads 3 values");
+    std::string garbled = dae;
+    garbled.replace(at, normals.size(), R"(co2222222222>0 0 1</float_array>)");
+    expectRefused(write(dir, "garbled.dae", garbled), "accessor reads 3 values");
+    std::string missing = dae;
+    missing.replace(dae.find("#quad-normals-array"), 19, "#nowhere");
+    expectRefused(write(dir, "missing.dae", missing), "'nowhere'");
+}
+
 TEST(HostileModels, ManyObjObjectsAreRefusedQuickly) {
     const std::string dir = hatch::test::scratchDir("hostile_obj_groups");
     std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";

@@ -27,6 +27,10 @@ TEST(MessageText, ControlsEscapesNulAndInvalidUtf8AreEscaped) {
 TEST(MessageText, LongTextIsCutAtACharacterWithItsSize) {
     EXPECT_EQ(escapedText(std::string(10, 'x'), 4), "xxxx...(10 bytes)");
     EXPECT_EQ(escapedText("ab\xc3\xa9", 3), "ab...(4 bytes)");
+    // The limit is on the escaped text: four bytes a control byte.
+    EXPECT_EQ(escapedText(std::string(5, '\x01'), 8), "\\x01\\x01...(5 bytes)");
+    EXPECT_LT(escapedText(std::string(100000, '\xff')).size(),
+              hatch::samples::kMaxMessageBytes + 32);
     const std::string huge(8u << 20, 'z');
     EXPECT_LT(escapedText(huge).size(), hatch::samples::kMaxMessageBytes + 32);
 }

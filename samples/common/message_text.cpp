@@ -52,7 +52,8 @@ void appendHex(std::string& out, uint8_t byte) {
 std::string escapedText(std::string_view text, size_t maxBytes) {
     std::string out;
     size_t at = 0;
-    while (at < text.size() && at < maxBytes) {
+    // The limit is on what is written: an escaped byte takes four.
+    while (at < text.size() && out.size() < maxBytes) {
         const auto c = static_cast<uint8_t>(text[at]);
         if (c >= 0x20 && c < 0x7F) {
             out.push_back(char(c));
@@ -61,7 +62,7 @@ std::string escapedText(std::string_view text, size_t maxBytes) {
             out += c == '\n' ? "\\n" : c == '\r' ? "\\r" : "\\t";
             ++at;
         } else if (const size_t length = printableUtf8Length(text, at);
-                   length > 0 && at + length <= maxBytes) {
+                   length > 0 && out.size() + length <= maxBytes) {
             out.append(text.substr(at, length));
             at += length;
         } else if (length > 0) {

@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace hatch::assets {
 
@@ -24,6 +28,80 @@ uint64_t leadingNumber(std::string_view text) {
     return value;
 }
 
+/// The value of `name="..."` in a tag's text, if there.
+std::optional<std::string_view> attribute(std::string_view tag, std::string_view name) {
+    for (size_t at = tag.find(name); at != std::string_view::npos; at = tag.find(name, at + 1)) {
+        const bool starts = at > 0 && (tag[at - 1] == ' ' || tag[at - 1] == '\t' ||
+                                       tag[at - 1] == '\n' || tag[at - 1] == '\r');
+        const size_t quote = at + name.size() + 1;
+        if (!starts || quote >= tag.size() || tag[at + name.size()] != '=' || tag[quote] != '"')
+            continue;
+        const size_t end = tag.find('"', quote + 1);
+        if (end == std::string_view::npos)
+            return std::nullopt;
+        return tag.substr(quote + 1, end - quote - 1);
+    }
+    return std::nullopt;
+}
+
+/// Whitespace-separated items in `text`.
+uint64_t itemCount(std::string_view text) {
+    uint64_t items = 0;
+    bool inItem = false;
+    for (char c : text) {
+        const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+        items += !space && !inItem ? 1 : 0;
+        inItem = !space;
+    }
+    return items;
+}
+
+/// Collada arrays and the accessors that read them: assimp reads count × stride values of
+/// the array an accessor names without checking that the array holds them.
+class ColladaArrays {
+public:
+    void array(std::string_view tag, std::string_view content) {
+        const auto id = attribute(tag, "id");
+        if (!id)
+            return;
+        const uint64_t declared = leadingNumber(attribute(tag, "count").value_or("0"));
+        arrays_[std::string(*id)] = std::min(declared, itemCount(content));
+    }
+    void accessor(std::string_view tag) {
+        std::string_view source = attribute(tag, "source").value_or("");
+        if (source.starts_with("#"))
+            source.remove_prefix(1);
+        const uint64_t count = leadingNumber(attribute(tag, "count").value_or("0"));
+        const uint64_t stride =
+            std::max<uint64_t>(1, leadingNumber(attribute(tag, "stride").value_or("1")));
+        const uint64_t offset = leadingNumber(attribute(tag, "offset").value_or("0"));
+        const uint64_t need = count == 0                                  ? 0
+                              : count > UINT32_MAX || stride > UINT32_MAX ? UINT64_MAX
+                                                                          : offset + count * stride;
+        accessors_.push_back({std::string(source), need});
+    }
+    Result<void> check() const {
+        for (const auto& [source, need] : accessors_) {
+            const auto found = arrays_.find(source);
+            const uint64_t has = found == arrays_.end() ? 0 : found->second;
+            if (need > has)
+                return makeError("an accessor reads " + std::to_string(need) +
+                                 " values of the array '" + source + "', which holds " +
+                                 std::to_string(has));
+        }
+        return {};
+    }
+
+private:
+    std::map<std::string, uint64_t> arrays_; ///< id -> values it really holds
+    std::vector<std::pair<std::string, uint64_t>> accessors_;
+};
+
+bool isArrayTag(std::string_view tag) {
+    const std::string_view name = tag.substr(0, tag.find_first_of(" \t\r\n/"));
+    return name.ends_with("_array");
+}
+
 Error tooDeep(const char* what, uint32_t limit) {
     return makeError(std::string(what) + " are nested deeper than " + std::to_string(limit));
 }
@@ -31,6 +109,7 @@ Error tooDeep(const char* what, uint32_t limit) {
 } // namespace
 
 Result<void> prescanXml(std::string_view text, const PrescanLimits& limits) {
+    ColladaArrays arrays;
     uint64_t depth = 0;
     size_t at = 0;
     while ((at = text.find('<', at)) != std::string_view::npos) {
@@ -63,12 +142,22 @@ Result<void> prescanXml(std::string_view text, const PrescanLimits& limits) {
                 return makeError("an element claims a count of " +
                                  std::to_string(leadingNumber(tag.substr(c + 7))) +
                                  ", more than the file's size");
-        if (tag.back() == '/')
+        if (tag.starts_with("accessor") && (tag.size() == 8 || tag[8] == ' ' || tag[8] == '\t' ||
+                                            tag[8] == '\n' || tag[8] == '\r'))
+            arrays.accessor(tag);
+        if (tag.back() == '/') {
+            if (isArrayTag(tag))
+                arrays.array(tag, {});
             continue;
+        }
+        if (isArrayTag(tag)) {
+            const size_t next = text.find('<', at);
+            arrays.array(tag, text.substr(at, next == std::string_view::npos ? next : next - at));
+        }
         if (++depth > limits.maxDepth)
             return tooDeep("XML elements", limits.maxDepth);
     }
-    return {};
+    return arrays.check();
 }
 
 Result<void> prescanDirectX(std::string_view text, const PrescanLimits& limits) {

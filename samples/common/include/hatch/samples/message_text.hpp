@@ -14,8 +14,9 @@ inline constexpr size_t kMaxMessageBytes = 1000;
 
 /// `text` with every byte that is not printable ASCII or part of a valid, printable UTF-8
 /// sequence (no C0 or C1 control, no DEL) written as \xHH, tab, CR and LF as \t \r \n, and
-/// cut at a character boundary to at most `maxBytes` bytes of the original followed by
-/// "...(N bytes)" when longer. Backslashes stay as they are.
+/// cut at a character boundary once about `maxBytes` bytes are written (an escape is not
+/// split: at most 3 more), followed by "...(N bytes)" giving the original size when cut.
+/// Backslashes stay as they are.
 std::string escapedText(std::string_view text, size_t maxBytes = kMaxMessageBytes);
 
 } // namespace hatch::samples
