@@ -5,16 +5,20 @@
 #include "hatch/assets/confine.hpp"
 #include "hatch/assets/model.hpp"
 
+#include "import_probe.hpp"
 #include "model_prescan.hpp"
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <string>
+#include <thread>
 
 using namespace hatch::assets;
 namespace fs = std::filesystem;
@@ -159,6 +163,43 @@ TEST(HostileModels, ColladaAccessorsBeyondTheirArraysAreRefused) {
     std::string missing = dae;
     missing.replace(dae.find("#quad-normals-array"), 19, "#nowhere");
     expectRefused(write(dir, "missing.dae", missing), "'nowhere'");
+}
+
+TEST(HostileModels, AssimpCrashesEndTheChildNotTheProgram) {
+    // Found by the hostile campaign: 1629 bytes of 0x10 inserted into quad.x make assimp's
+    // .x parser overflow a buffer (glibc aborts it).
+    const std::string dir = hatch::test::scratchDir("hostile_assimp_crash");
+    std::ifstream in(hatch::test::dataDir() + "/models/quad.x", std::ios::binary);
+    std::string x(std::istreambuf_iterator<char>(in), {});
+    ASSERT_GT(x.size(), 208u);
+    x.insert(208, std::string(1629, '\x10'));
+    expectRefused(write(dir, "crash.x", x), "assimp crashed on this file");
+}
+
+TEST(ImportProbe, CrashesHangsAndSuccessesOfTheChild) {
+    EXPECT_TRUE(probeImport([] { return true; }).ok());
+    EXPECT_TRUE(probeImport([] { return false; }).ok()); // the import itself reports it
+    auto crash = probeImport([] {
+        std::raise(SIGSEGV);
+        return true;
+    });
+    ASSERT_FALSE(crash.ok());
+    EXPECT_NE(crash.error().message.find("crashed"), std::string::npos);
+    ProbeLimits quick;
+    quick.seconds = 0.5;
+    const auto start = std::chrono::steady_clock::now();
+    auto hang = probeImport(
+        [] {
+            std::this_thread::sleep_for(std::chrono::seconds(30));
+            return true;
+        },
+        quick);
+    ASSERT_FALSE(hang.ok());
+    EXPECT_NE(hang.error().message.find("longer than"), std::string::npos);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+    auto memory = probeImport([]() -> bool { throw std::bad_alloc(); });
+    ASSERT_FALSE(memory.ok());
+    EXPECT_NE(memory.error().message.find("needs more than"), std::string::npos);
 }
 
 TEST(HostileModels, ManyObjObjectsAreRefusedQuickly) {

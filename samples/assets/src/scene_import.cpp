@@ -2,6 +2,7 @@
 #include "scene_import.hpp"
 
 #include "checked_io.hpp"
+#include "import_probe.hpp"
 #include "mapped_file.hpp"
 #include "model_prescan.hpp"
 
@@ -31,6 +32,13 @@ std::string oneLine(std::string text) {
     while (!text.empty() && text.back() == ' ')
         text.pop_back();
     return text;
+}
+
+/// The importer's properties and file access, the same for the check and the import. No
+/// logger is attached: assimp's default logger is the silent NullLogger.
+void configure(Assimp::Importer& importer, const LoadLimits& limits) {
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+    importer.SetIOHandler(new CheckedIOSystem(limits.baseDir)); // the importer owns it
 }
 
 } // namespace
@@ -71,10 +79,17 @@ Result<ImportedScene> importScene(const fs::path& path, const LoadLimits& limits
             return modelError(path, "cannot read the model: " + scanned.error().message);
     }
 
-    // No logger is attached: assimp's default logger is the silent NullLogger.
+    // assimp's parsers have bugs no pre-scan knows: the import runs in a child process first.
+    if (auto probed = probeImport([&] {
+            Assimp::Importer importer;
+            configure(importer, limits);
+            return importer.ReadFile(path.string(), kPostProcess) != nullptr;
+        });
+        !probed)
+        return modelError(path, "cannot read the model: " + probed.error().message);
+
     ImportedScene imported{std::make_unique<Assimp::Importer>(), nullptr};
-    imported.importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
-    imported.importer->SetIOHandler(new CheckedIOSystem(limits.baseDir)); // the importer owns it
+    configure(*imported.importer, limits);
     try {
         imported.scene = imported.importer->ReadFile(path.string(), kPostProcess);
     } catch (const std::exception& e) {
