@@ -13,7 +13,9 @@
 #include <thread>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -72,23 +74,39 @@ Result<void> probeImport(const std::function<bool()>& import, const ProbeLimits&
 
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::milliseconds(int64_t(limits.seconds * 1000));
+    // A pidfd turns readable when the child ends: no polling delay on the common, quick path.
+    const int pidfd = int(::syscall(SYS_pidfd_open, child, 0));
     int status = 0;
     auto pause = std::chrono::microseconds(200);
     for (;;) {
         const pid_t done = ::waitpid(child, &status, WNOHANG);
         if (done == child)
             break;
-        if (done < 0 && errno != EINTR)
+        if (done < 0 && errno != EINTR) {
+            if (pidfd >= 0)
+                ::close(pidfd);
             return makeError(std::string("the import check failed: ") + std::strerror(errno));
-        if (std::chrono::steady_clock::now() > deadline) {
+        }
+        const auto left = deadline - std::chrono::steady_clock::now();
+        if (left <= std::chrono::steady_clock::duration::zero()) {
             ::kill(child, SIGKILL);
             ::waitpid(child, &status, 0);
+            if (pidfd >= 0)
+                ::close(pidfd);
             return makeError("assimp's import took longer than " +
                              std::to_string(int(limits.seconds)) + " s");
         }
-        std::this_thread::sleep_for(pause);
-        pause = std::min(pause * 2, std::chrono::microseconds(20000));
+        if (pidfd >= 0) {
+            pollfd wait{pidfd, POLLIN, 0};
+            const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(left).count();
+            ::poll(&wait, 1, int(std::clamp<int64_t>(ms, 1, 1000)));
+        } else {
+            std::this_thread::sleep_for(pause);
+            pause = std::min(pause * 2, std::chrono::microseconds(20000));
+        }
     }
+    if (pidfd >= 0)
+        ::close(pidfd);
     if (WIFSIGNALED(status))
         return makeError("assimp crashed on this file (signal " + std::to_string(WTERMSIG(status)) +
                          ")");
