@@ -7,8 +7,10 @@
 
 #include "hatch/bake/report.hpp"
 #include "hatch/samples/main_guard.hpp"
+#include "hatch/samples/message_text.hpp"
 #include "hatch/version.hpp"
 
+#include <climits>
 #include <cstdio>
 #include <string>
 #include <string_view>
@@ -32,7 +34,7 @@ std::variant<bake::StrokeProfile, CliFailure> checkInputs(const CliOptions& opti
     auto profile = bake::resolveProfile(options.spec);
     if (!profile)
         return badInput(profile.error().message);
-    if (auto failure = prepareOutputDirectory(paths, options.cells))
+    if (auto failure = checkOutputPaths(paths, options.cells))
         return *failure;
     return std::move(*profile);
 }
@@ -42,7 +44,7 @@ void printSummary(const bake::Tam& tam, const std::vector<std::string>& written)
     std::printf("device: %s\n", tam.device.c_str());
     std::printf("bake time: %.3f s\n", tam.bakeSeconds);
     for (const std::string& path : written)
-        std::printf("wrote %s\n", path.c_str());
+        std::printf("wrote %s\n", samples::escapedText(path, PATH_MAX).c_str());
 }
 
 int bakeAndWrite(const CliOptions& options) {
@@ -63,7 +65,7 @@ int bakeAndWrite(const CliOptions& options) {
     if (auto* failure = std::get_if<CliFailure>(&written))
         return fail(*failure);
     printSummary(tam, std::get<std::vector<std::string>>(written));
-    return std::fflush(stdout) == 0 ? kExitOk : kExitRuntimeError;
+    return kExitOk; // runMain checks that stdout was written
 }
 
 int run(const std::vector<std::string_view>& args) {

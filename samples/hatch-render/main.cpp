@@ -9,9 +9,11 @@
 #include "tam_source.hpp"
 
 #include "hatch/samples/main_guard.hpp"
+#include "hatch/samples/message_text.hpp"
 #include "hatch/version.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <numeric>
 #include <string>
@@ -35,9 +37,9 @@ void printSummary(const RenderedFrames& frames, const RenderOptions& options,
                 scene.draws.size() == 1 ? "" : "es", scene.triangles, scene.textures.size(),
                 scene.textures.size() == 1 ? "" : "s", options.lights.size(),
                 options.lights.size() == 1 ? "" : "s");
-    std::string source = options.tamPath;
+    std::string source = samples::escapedText(options.tamPath, PATH_MAX);
     if (!frames.cachedTam.empty()) {
-        source = "cached bake " + frames.cachedTam;
+        source = "cached bake " + samples::escapedText(frames.cachedTam, PATH_MAX);
     } else if (frames.bakeSeconds) {
         char baked[64];
         std::snprintf(baked, sizeof baked, "baked in %.3f s", *frames.bakeSeconds);
@@ -52,7 +54,7 @@ void printSummary(const RenderedFrames& frames, const RenderOptions& options,
                 1000.0 * total / double(seconds.size()), seconds.size(),
                 seconds.size() == 1 ? "" : "s", options.width, options.height, 1000.0 * fastest);
     for (const std::string& path : written)
-        std::printf("wrote %s\n", path.c_str());
+        std::printf("wrote %s\n", samples::escapedText(path, PATH_MAX).c_str());
 }
 
 int renderAndWrite(const RenderOptions& options) {
@@ -78,7 +80,7 @@ int renderAndWrite(const RenderOptions& options) {
     if (auto* failure = std::get_if<RenderFailure>(&written))
         return fail(*failure);
     printSummary(frames, options, content, std::get<std::vector<std::string>>(written));
-    return std::fflush(stdout) == 0 ? kExitOk : kExitRuntimeError;
+    return kExitOk; // runMain checks that stdout was written
 }
 
 int run(const std::vector<std::string_view>& args) {

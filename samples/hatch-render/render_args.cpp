@@ -3,6 +3,7 @@
 #include "object_materials.hpp"
 #include "render_flags.hpp"
 #include "render_options.hpp"
+#include "sandbox_check.hpp"
 
 #include "hatch/bake/spec_text.hpp"
 #include "hatch/samples/flag_split.hpp"
@@ -105,7 +106,9 @@ std::optional<RenderFailure> checkCombination(RenderOptions& options) {
     }
     if (auto failure = checkMaterials(options))
         return *failure;
-    return checkModelClip(options);
+    if (auto failure = checkModelClip(options))
+        return failure;
+    return checkSandbox(options);
 }
 
 } // namespace
