@@ -41,7 +41,7 @@ void expectRefused(const std::string& path, const std::string& part,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_FALSE(model.ok());
     EXPECT_NE(model.error().message.find(part), std::string::npos) << model.error().message;
-    EXPECT_LT(seconds, 10.0);
+    EXPECT_LT(seconds, 30.0); // well under a second in a release build; ASan is slower
 }
 
 std::string gltfWithNodes(const std::string& nodes) {

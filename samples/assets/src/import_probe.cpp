@@ -44,6 +44,10 @@ constexpr int kOutOfMemory = 3;
 #endif
     const rlimit noCore{0, 0};
     ::setrlimit(RLIMIT_CORE, &noCore);
+    // A crash must end the child by its signal, also where a sanitizer's handler would turn
+    // it into an ordinary exit.
+    for (int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
+        std::signal(signal, SIG_DFL);
     // Silent: what assimp's asserts or glibc's abort messages print goes nowhere (glibc
     // writes those to the terminal unless LIBC_FATAL_STDERR_ is set; setsid drops it).
     ::setsid();
