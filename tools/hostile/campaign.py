@@ -88,6 +88,9 @@ def run(name, program, args, out_dir=None):
         problems.append("earlier outputs changed or deleted")
     for problem in problems:
         results["violations"].append(f"{name}: {problem}: {err[:300]!r}")
+        print(f"violation: {results['violations'][-1]}", flush=True)
+    if results["cases"] % 100 == 0:
+        print(f"... {results['cases']} cases, {len(results['violations'])} violations", flush=True)
     return rc
 
 
