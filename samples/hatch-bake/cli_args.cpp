@@ -129,34 +129,29 @@ std::optional<CliFailure> applyFlag(const FlagValue& flag, CliOptions& options) 
 
 std::variant<ParsedCommandLine, CliFailure>
 parseCommandLine(std::span<const std::string_view> args) {
-    auto split = samples::splitFlags(args, takesValue);
-    if (auto* failure = std::get_if<CliFailure>(&split))
-        return *failure;
-    const auto& flags = std::get<std::vector<FlagValue>>(split);
-
-    ParsedCommandLine parsed;
-    if (const auto meta = samples::metaCommand(flags); meta != samples::MetaCommand::None) {
-        parsed.command =
-            meta == samples::MetaCommand::Help ? CliCommand::Help : CliCommand::Version;
-        return parsed;
-    }
-
-    const FlagValue* specFile = nullptr;
-    for (const FlagValue& flag : flags) {
-        if (flag.name != "spec")
-            continue;
+    // --spec first, whatever its place: the other flags change the spec it loads.
+    auto apply = [](std::span<const FlagValue> flags,
+                    CliOptions& options) -> std::optional<CliFailure> {
+        const FlagValue* specFile = nullptr;
+        for (const FlagValue& flag : flags) {
+            if (flag.name != "spec")
+                continue;
+            if (specFile)
+                return badInput("--spec is given more than once");
+            specFile = &flag;
+        }
         if (specFile)
-            return badInput("--spec is given more than once");
-        specFile = &flag;
-    }
-    if (specFile)
-        if (auto failure = loadSpecFile(specFile->value, parsed.options.spec))
-            return *failure;
-    for (const FlagValue& flag : flags)
-        if (flag.name != "spec")
-            if (auto failure = applyFlag(flag, parsed.options))
-                return *failure;
-    return parsed;
+            if (auto failure = loadSpecFile(specFile->value, options.spec))
+                return failure;
+        for (const FlagValue& flag : flags)
+            if (flag.name != "spec")
+                if (auto failure = applyFlag(flag, options))
+                    return failure;
+        return std::nullopt;
+    };
+    return samples::parseCommandLineWith<ParsedCommandLine>(
+        args, takesValue, CliCommand::Help, CliCommand::Version, apply,
+        [](CliOptions&) { return std::optional<CliFailure>(); });
 }
 
 } // namespace hatch::cli

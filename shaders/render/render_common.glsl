@@ -64,21 +64,21 @@ struct MaterialRecord {
 #define MATERIAL_OBJECT_COLOR_IN_LOOKUP 1u
 #define MATERIAL_SHOW_OBJECT_COLOR 2u
 
-layout(std430, set = 0, binding = 1) readonly buffer Materials {
-    MaterialRecord records[];
-} materials;
+// The item's material record (a dynamic uniform-buffer offset selects it).
+layout(std140, set = 0, binding = 1) uniform MaterialBlock {
+    MaterialRecord record;
+} materialBlock;
 
 layout(push_constant) uniform Draw {
     mat4 model;
     vec4 objectColor;
     vec4 normalMatrix[3]; // columns of the inverse transpose of the model's upper 3×3;
                           // normalMatrix[0].w: the item's TAM tiling; normalMatrix[1].w: the
-                          // first joint of a skinned item's palette (skinning.glsl);
-                          // normalMatrix[2].w: the item's material record
+                          // first joint of a skinned item's palette (skinning.glsl)
 } draw;
 
 MaterialRecord itemMaterial() {
-    return materials.records[uint(draw.normalMatrix[2].w)];
+    return materialBlock.record;
 }
 
 vec3 worldNormal(vec3 n) {

@@ -108,7 +108,6 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
         if (!push)
             return push.error();
         push->normalMatrix[7] = float(plan.joints); // relative to the view's first joint
-        push->normalMatrix[11] = float(item.material);
         plan.joints += mesh->jointCount;
         PlannedItem p;
         p.pipeline = pipeline;
@@ -118,6 +117,7 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
         p.cull = material.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
         p.mesh = mesh;
         p.item = i;
+        p.material = item.material;
         p.push = *push;
         if (material.outlineWidth > 0) {
             auto outline = r.pipelines.outline(skinned);
@@ -140,8 +140,8 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
     const std::vector<PlannedItem>& planned = plan.items;
     std::sort(plan.order.begin(), plan.order.end(), [&planned](uint32_t x, uint32_t y) {
         const PlannedItem &a = planned[x], &b = planned[y];
-        return std::tie(a.pipeline, a.tamSet, a.textureSet, a.cull, a.mesh, x) <
-               std::tie(b.pipeline, b.tamSet, b.textureSet, b.cull, b.mesh, y);
+        return std::tie(a.pipeline, a.tamSet, a.material, a.textureSet, a.cull, a.mesh, x) <
+               std::tie(b.pipeline, b.tamSet, b.material, b.textureSet, b.cull, b.mesh, y);
     });
     return {};
 }

@@ -33,8 +33,10 @@ struct PlannedItem {
     VkDescriptorSet textureSet = VK_NULL_HANDLE;
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
     const GpuMesh* mesh = nullptr;
-    uint32_t item = 0; ///< index into the draw's items (joint palettes)
-    DrawPush push;     ///< joint and material offsets relative to the view's first ones
+    uint32_t item = 0;           ///< index into the draw's items (joint palettes)
+    uint32_t material = 0;       ///< the draw's material index
+    uint32_t materialOffset = 0; ///< dynamic offset of its record (set by the renderer)
+    DrawPush push;               ///< the joint offset relative to the view's first joint
 };
 
 /// What a draw plan reads.

@@ -34,6 +34,15 @@ public:
                                           1, &set, 0, nullptr);
         bound = set;
     }
+    /// Set 0 at the view's offset and the item's material record.
+    void material(uint32_t offset) {
+        if (offset == material_)
+            return;
+        const uint32_t offsets[2] = {c_.viewOffset, offset};
+        c_.fn.vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, c_.layout, 0, 1,
+                                      &c_.frameSet, 2, offsets);
+        material_ = offset;
+    }
     void cull(VkCullModeFlags mode) {
         if (mode != cull_)
             c_.fn.vkCmdSetCullMode(cmd_, mode);
@@ -61,6 +70,7 @@ private:
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     VkDescriptorSet tam_ = VK_NULL_HANDLE, texture_ = VK_NULL_HANDLE;
     VkCullModeFlags cull_ = ~0u;
+    uint32_t material_ = ~0u;
     const GpuMesh* mesh_ = nullptr;
 };
 
@@ -87,6 +97,7 @@ void recordPass(const RecordContext& c, VkCommandBuffer cmd, const PassState& pa
         for (uint32_t i : plan.order) {
             const PlannedItem& p = plan.items[i];
             bind.pipeline(p.prepass);
+            bind.material(p.materialOffset);
             bind.cull(p.cull);
             bind.draw(p);
         }
@@ -100,6 +111,7 @@ void recordPass(const RecordContext& c, VkCommandBuffer cmd, const PassState& pa
     for (uint32_t i : plan.order) {
         const PlannedItem& p = plan.items[i];
         bind.pipeline(p.pipeline);
+        bind.material(p.materialOffset);
         bind.set(1, p.tamSet);
         bind.set(2, p.textureSet);
         bind.cull(p.cull);
@@ -114,6 +126,7 @@ void recordPass(const RecordContext& c, VkCommandBuffer cmd, const PassState& pa
         for (uint32_t i : plan.order)
             if (const PlannedItem& p = plan.items[i]; p.outline != VK_NULL_HANDLE) {
                 bind.pipeline(p.outline);
+                bind.material(p.materialOffset);
                 bind.draw(p);
             }
     }

@@ -11,7 +11,8 @@ struct RecordContext {
     const vk::Dispatch& fn;
     VkPipelineLayout layout;
     VkDescriptorSet frameSet;
-    uint32_t viewOffset; ///< dynamic offset of the view's uniforms
+    uint32_t viewOffset; ///< dynamic offset of the view's uniforms (the items' materials have
+                         ///< their own, PlannedItem::materialOffset)
 };
 
 /// The pass state of a self-begun pass on `target`.

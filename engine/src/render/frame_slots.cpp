@@ -22,12 +22,12 @@ Result<FrameSlots> FrameSlots::create(const vk::MemoryContext& memory,
     f.desc_ = desc;
     const VkDeviceSize uniformAlign =
         std::max<VkDeviceSize>(limits.minUniformBufferOffsetAlignment, 16);
-    const VkDeviceSize storageAlign =
-        std::max<VkDeviceSize>(limits.minStorageBufferOffsetAlignment, 16);
     f.viewStride_ = alignUp(sizeof(ViewUniforms), uniformAlign);
     f.viewSlotStride_ = f.viewStride_ * desc.maxViewsPerFrame;
-    f.materialSlotStride_ =
-        alignUp(VkDeviceSize(desc.maxMaterialsPerFrame) * sizeof(MaterialRecord), storageAlign);
+    // One uniform block per material record, bound at a dynamic offset per item: uniform
+    // loads are scalar where storage-buffer loads can be per lane (CPU devices).
+    f.materialStride_ = alignUp(sizeof(MaterialRecord), uniformAlign);
+    f.materialSlotStride_ = f.materialStride_ * desc.maxMaterialsPerFrame;
     auto views = vk::Buffer::create(memory, f.viewSlotStride_ * desc.framesInFlight,
                                     VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload);
     if (!views)
@@ -46,8 +46,8 @@ Result<FrameSlots> FrameSlots::create(const vk::MemoryContext& memory,
 
     const vk::DeviceRef& d = memory.device;
     const std::array<VkDescriptorPoolSize, 2> sizes{{
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, desc.framesInFlight},
-        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * desc.framesInFlight},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 2 * desc.framesInFlight},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, desc.framesInFlight},
     }};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = desc.framesInFlight;
@@ -70,9 +70,7 @@ Result<FrameSlots> FrameSlots::create(const vk::MemoryContext& memory,
     for (uint32_t i = 0; i < desc.framesInFlight; ++i) {
         const std::array<VkDescriptorBufferInfo, 3> buffers{{
             {f.views_.get(), f.viewSlotStride_ * i, sizeof(ViewUniforms)},
-            {f.materials_.get(), f.materialSlotStride_ * i,
-             std::max<VkDeviceSize>(VkDeviceSize(desc.maxMaterialsPerFrame), 1) *
-                 sizeof(MaterialRecord)},
+            {f.materials_.get(), f.materialSlotStride_ * i, sizeof(MaterialRecord)},
             f.joints_.slotRange(i),
         }};
         std::array<VkWriteDescriptorSet, 3> writes{};
@@ -130,9 +128,10 @@ void FrameSlots::commit(uint64_t frameIndex, const ViewPlacement& p, const ViewU
     jointsUsed_ = p.firstJoint + joints;
 }
 
-MaterialRecord* FrameSlots::materials(uint32_t slot) {
-    return reinterpret_cast<MaterialRecord*>(static_cast<uint8_t*>(materials_.mapped()) +
-                                             materialSlotStride_ * slot);
+void FrameSlots::writeMaterial(uint32_t slot, uint32_t index, const MaterialRecord& record) {
+    std::memcpy(static_cast<uint8_t*>(materials_.mapped()) + materialSlotStride_ * slot +
+                    materialStride_ * index,
+                &record, sizeof record);
 }
 
 void FrameSlots::flush() const {

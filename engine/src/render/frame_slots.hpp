@@ -1,6 +1,7 @@
 // FrameSlots: the renderer's per-frame data. Each of framesInFlight slots holds the uniforms of
 // up to maxViewsPerFrame views, the material records and the joint palettes of one frame, and
-// one descriptor set (set 0: the view block at a dynamic offset, the materials, the joints).
+// one descriptor set (set 0: the view block and the item's material record at dynamic
+// offsets, the joints).
 // Views of one frame share its materials and joints, packed one after the other.
 #pragma once
 
@@ -38,13 +39,16 @@ public:
     void commit(uint64_t frameIndex, const ViewPlacement& placement, const ViewUniforms& view,
                 uint32_t materials, uint32_t joints);
 
-    MaterialRecord* materials(uint32_t slot);
+    /// Writes material record `index` of frame slot `slot`.
+    void writeMaterial(uint32_t slot, uint32_t index, const MaterialRecord& record);
     const JointPalettes& joints() const { return joints_; }
     /// Makes the writes of a view visible to the device.
     void flush() const;
 
     VkDescriptorSet set(uint32_t slot) const { return sets_[slot]; }
     uint32_t dynamicOffset(const ViewPlacement& p) const { return uint32_t(viewStride_ * p.view); }
+    /// The dynamic offset of material record `index` within a frame slot's range.
+    uint32_t materialOffset(uint32_t index) const { return uint32_t(materialStride_ * index); }
     /// The last frame index recorded, and whether any was.
     uint64_t lastFrame() const { return frame_; }
     bool anyFrame() const { return anyFrame_; }
@@ -52,7 +56,7 @@ public:
 private:
     RendererDesc desc_;
     VkDeviceSize viewStride_ = 0, viewSlotStride_ = 0;
-    VkDeviceSize materialSlotStride_ = 0;
+    VkDeviceSize materialStride_ = 0, materialSlotStride_ = 0;
     vk::Buffer views_, materials_;
     JointPalettes joints_;
     vk::Unique<VkDescriptorPool> pool_;

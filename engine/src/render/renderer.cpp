@@ -139,7 +139,7 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     const std::array<VkDescriptorSetLayoutBinding, 3> frameBindings{{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, vertexAndFragment, nullptr},
-        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertexAndFragment, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, vertexAndFragment, nullptr},
         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},
     }};
     const std::array<VkDescriptorSetLayoutBinding, 2> tamBindings{{
@@ -316,11 +316,11 @@ Result<void> Renderer::Impl::record(VkCommandBuffer cmd, const PassState& pass,
         retired.collect(frame.frameIndex);
 
     // Everything is checked: write the view's data and record.
-    std::copy(plan.materials.begin(), plan.materials.end(),
-              frames.materials(placement->slot) + placement->firstMaterial);
+    for (uint32_t i = 0; i < plan.materials.size(); ++i)
+        frames.writeMaterial(placement->slot, placement->firstMaterial + i, plan.materials[i]);
     for (PlannedItem& p : plan.items) {
         p.push.normalMatrix[7] += float(placement->firstJoint);
-        p.push.normalMatrix[11] += float(placement->firstMaterial);
+        p.materialOffset = frames.materialOffset(placement->firstMaterial + p.material);
         const DrawItem& item = items[p.item];
         if (!item.joints.empty())
             frames.joints().write(placement->slot, uint32_t(p.push.normalMatrix[7]), item.joints);

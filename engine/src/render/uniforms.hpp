@@ -41,8 +41,8 @@ struct DrawPush {
     float model[16];
     float objectColor[4];
     /// Three vec4 columns of inverse-transpose(upper 3×3 of model); the w of the first holds
-    /// the item's TAM tiling, of the second the first joint of a skinned item's palette, of the
-    /// third its material record (both integers, exact in float, set by the renderer).
+    /// the item's TAM tiling, of the second the first joint of a skinned item's palette (an
+    /// integer, exact in float, set by the renderer), of the third nothing.
     float normalMatrix[12];
 };
 static_assert(sizeof(DrawPush) == 128, "128 bytes: the guaranteed push-constant size");

@@ -115,24 +115,16 @@ std::optional<RenderFailure> checkCombination(RenderOptions& options) {
 
 std::variant<ParsedCommandLine, RenderFailure>
 parseCommandLine(std::span<const std::string_view> args) {
-    auto split = samples::splitFlags(args, takesValue);
-    if (auto* failure = std::get_if<RenderFailure>(&split))
-        return *failure;
-    const auto& flags = std::get<std::vector<FlagValue>>(split);
-
-    ParsedCommandLine parsed;
-    if (const auto meta = samples::metaCommand(flags); meta != samples::MetaCommand::None) {
-        parsed.command =
-            meta == samples::MetaCommand::Help ? RenderCommand::Help : RenderCommand::Version;
-        return parsed;
-    }
-
-    for (const FlagValue& flag : flags)
-        if (auto failure = applyFlag(flag, parsed.options))
-            return *failure;
-    if (auto failure = checkCombination(parsed.options))
-        return *failure;
-    return parsed;
+    return samples::parseCommandLineWith<ParsedCommandLine>(
+        args, takesValue, RenderCommand::Help, RenderCommand::Version,
+        [](std::span<const FlagValue> flags,
+           RenderOptions& options) -> std::optional<RenderFailure> {
+            for (const FlagValue& flag : flags)
+                if (auto failure = applyFlag(flag, options))
+                    return failure;
+            return std::nullopt;
+        },
+        [](RenderOptions& options) { return checkCombination(options); });
 }
 
 } // namespace hatch::render_cli

@@ -34,4 +34,27 @@ enum class MetaCommand { None, Help, Version };
 /// them), else None.
 MetaCommand metaCommand(std::span<const FlagValue> flags);
 
+/// The skeleton both command lines share: split the arguments, and answer --help or --version
+/// (parsed.command = help or version) before any flag is applied; else apply each flag with
+/// `apply` (a failure stops) and check the whole with `finish`.
+template <class Parsed, class Command, class Apply, class Finish>
+std::variant<Parsed, Failure> parseCommandLineWith(std::span<const std::string_view> args,
+                                                   const TakesValue& takesValue, Command help,
+                                                   Command version, Apply apply, Finish finish) {
+    auto split = splitFlags(args, takesValue);
+    if (auto* failure = std::get_if<Failure>(&split))
+        return *failure;
+    const auto& flags = std::get<std::vector<FlagValue>>(split);
+    Parsed parsed;
+    if (const MetaCommand meta = metaCommand(flags); meta != MetaCommand::None) {
+        parsed.command = meta == MetaCommand::Help ? help : version;
+        return parsed;
+    }
+    if (std::optional<Failure> failure = apply(flags, parsed.options))
+        return *failure;
+    if (std::optional<Failure> failure = finish(parsed.options))
+        return *failure;
+    return parsed;
+}
+
 } // namespace hatch::samples
