@@ -88,9 +88,7 @@ void recordPass(const RecordContext& c, VkCommandBuffer cmd, const PassState& pa
                    {uint32_t(viewport.width), uint32_t(viewport.height)}};
     fn.vkCmdSetViewport(cmd, 0, 1, &viewport);
     fn.vkCmdSetScissor(cmd, 0, 1, &scissor);
-    fn.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, c.layout, 0, 1, &c.frameSet, 1,
-                               &c.viewOffset);
-    Bindings bind(c, cmd);
+    Bindings bind(c, cmd); // binds set 0 with each item's material (Bindings::material)
     if (depthPrepass) {
         fn.vkCmdSetDepthCompareOp(cmd, pass.depthCompare);
         fn.vkCmdSetDepthWriteEnable(cmd, pass.depthWrite ? VK_TRUE : VK_FALSE);

@@ -34,7 +34,7 @@ Result<FrameSlots> FrameSlots::create(const vk::MemoryContext& memory,
         return views.error();
     f.views_ = std::move(*views);
     auto materials = vk::Buffer::create(memory, f.materialSlotStride_ * desc.framesInFlight,
-                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Upload);
+                                        VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, vk::MemoryUse::Upload);
     if (!materials)
         return materials.error();
     f.materials_ = std::move(*materials);
@@ -79,8 +79,8 @@ Result<FrameSlots> FrameSlots::create(const vk::MemoryContext& memory,
             writes[b].dstSet = f.sets_[i];
             writes[b].dstBinding = b;
             writes[b].descriptorCount = 1;
-            writes[b].descriptorType = b == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC
-                                              : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            writes[b].descriptorType = b < 2 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC
+                                             : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
             writes[b].pBufferInfo = &buffers[b];
         }
         d.fn->vkUpdateDescriptorSets(d.device, uint32_t(writes.size()), writes.data(), 0, nullptr);
