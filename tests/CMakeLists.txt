@@ -105,3 +105,48 @@ if(TARGET viewer_test)
     target_compile_definitions(viewer_test PRIVATE HATCH_VIEWER_EXE="$<TARGET_FILE:hatch-viewer>")
   endif()
 endif()
+
+# The fault-injection Vulkan layer (tests/fault_layer) and the end-to-end fault tests that run
+# hatch-bake and hatch-render under it.
+add_library(hatch_fault_layer MODULE ${CMAKE_CURRENT_SOURCE_DIR}/fault_layer/fault_layer.cpp)
+target_include_directories(hatch_fault_layer PRIVATE ${Vulkan_INCLUDE_DIRS})
+set_target_properties(hatch_fault_layer PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                   OUTPUT_NAME VkLayer_hatch_fault_injection)
+hatch_warnings(hatch_fault_layer)
+set(HATCH_FAULT_LAYER_DIR ${CMAKE_CURRENT_BINARY_DIR}/fault_layer)
+file(GENERATE OUTPUT ${HATCH_FAULT_LAYER_DIR}/VkLayer_hatch_fault_injection.json CONTENT
+"{
+  \"file_format_version\": \"1.1.2\",
+  \"layer\": {
+    \"name\": \"VK_LAYER_HATCH_fault_injection\",
+    \"type\": \"GLOBAL\",
+    \"library_path\": \"$<TARGET_FILE:hatch_fault_layer>\",
+    \"api_version\": \"1.3.0\",
+    \"implementation_version\": \"1\",
+    \"description\": \"hatch tests: out-of-memory and device-lost faults at the Nth call\"
+  }
+}
+")
+if(TARGET vulkan_fault_cli_test)
+  add_dependencies(vulkan_fault_cli_test hatch_fault_layer)
+  if(TARGET hatch-bake)
+    add_dependencies(vulkan_fault_cli_test hatch-bake hatch-render)
+    target_compile_definitions(vulkan_fault_cli_test PRIVATE
+      HATCH_BAKE_EXE="$<TARGET_FILE:hatch-bake>" HATCH_FAULT_LAYER_DIR="${HATCH_FAULT_LAYER_DIR}")
+  endif()
+endif()
+
+# GPU-assisted validation (shader instrumentation by the validation layer) on lavapipe: suites
+# of the baker and the renderer again under it, and the check that the layer really
+# instrumented the device. renderer_test and skinning_test are not among them: all their tests
+# pass under it, then the process crashes inside the layer's vkDestroyDevice in lavapipe
+# (docs/testing.md, "GPU-assisted validation").
+set(HATCH_GPU_ASSISTED_SUITES gpu_assisted_test bake_invariants_test renderer_frames_test
+                              tam_from_image_test)
+foreach(suite ${HATCH_GPU_ASSISTED_SUITES})
+  if(TARGET ${suite})
+    add_test(NAME GpuAssistedValidation.${suite} COMMAND ${suite})
+    set_tests_properties(GpuAssistedValidation.${suite} PROPERTIES ENVIRONMENT
+      "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;HATCH_GPU_ASSISTED_VALIDATION=1")
+  endif()
+endforeach()

@@ -1,5 +1,6 @@
 #include "vulkan_fixture.hpp"
 
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,8 @@ struct LazyContext {
             options.device = "lavapipe";
             options.validation = true;
             options.synchronizationValidation = synchronization;
+            // A suite runs again with GPU-assisted validation (tests/CMakeLists.txt).
+            options.gpuAssistedValidation = std::getenv("HATCH_GPU_ASSISTED_VALIDATION") != nullptr;
             options.printDevice = false;
             auto created = HeadlessContext::create(options);
             if (created)

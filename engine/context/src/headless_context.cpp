@@ -123,7 +123,8 @@ Result<HeadlessContext> HeadlessContext::create(const ContextOptions& options) {
             choice = env;
     choice = lower(choice);
 
-    const bool validation = options.validation || options.synchronizationValidation;
+    const bool validation =
+        options.validation || options.synchronizationValidation || options.gpuAssistedValidation;
     const char* layerName = "VK_LAYER_KHRONOS_validation";
     if (validation && !hasLayer(layerName))
         return makeError("validation requested but VK_LAYER_KHRONOS_validation is not "
@@ -147,11 +148,17 @@ Result<HeadlessContext> HeadlessContext::create(const ContextOptions& options) {
                                 VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     messengerInfo.pfnUserCallback = onValidationMessage;
     messengerInfo.pUserData = state.get();
-    const VkValidationFeatureEnableEXT syncFeature =
-        VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+    std::vector<VkValidationFeatureEnableEXT> enabledFeatures;
+    if (options.synchronizationValidation)
+        enabledFeatures.push_back(VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT);
+    if (options.gpuAssistedValidation) {
+        enabledFeatures.push_back(VK_VALIDATION_FEATURE_ENABLE_GPU_ASSISTED_EXT);
+        enabledFeatures.push_back(
+            VK_VALIDATION_FEATURE_ENABLE_GPU_ASSISTED_RESERVE_BINDING_SLOT_EXT);
+    }
     VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
-    features.enabledValidationFeatureCount = 1;
-    features.pEnabledValidationFeatures = &syncFeature;
+    features.enabledValidationFeatureCount = uint32_t(enabledFeatures.size());
+    features.pEnabledValidationFeatures = enabledFeatures.data();
     features.pNext = &messengerInfo;
 
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
@@ -161,8 +168,8 @@ Result<HeadlessContext> HeadlessContext::create(const ContextOptions& options) {
     info.enabledLayerCount = uint32_t(layers.size());
     info.ppEnabledLayerNames = layers.data();
     if (validation)
-        info.pNext = options.synchronizationValidation ? static_cast<const void*>(&features)
-                                                       : static_cast<const void*>(&messengerInfo);
+        info.pNext = enabledFeatures.empty() ? static_cast<const void*>(&messengerInfo)
+                                             : static_cast<const void*>(&features);
     auto createInstance = load<PFN_vkCreateInstance>(VK_NULL_HANDLE, "vkCreateInstance");
     if (createInstance == nullptr)
         return makeError("no Vulkan loader (apt-get install libvulkan1 mesa-vulkan-drivers)");

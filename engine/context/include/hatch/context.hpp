@@ -19,6 +19,10 @@ struct ContextOptions {
     std::string device = "auto";
     bool validation = false; ///< VK_LAYER_KHRONOS_validation + messenger
     bool synchronizationValidation = false;
+    /// The validation layer's GPU-assisted validation (shaders instrumented to check their
+    /// own descriptor and buffer accesses; one descriptor set binding is reserved for it, so
+    /// maxBoundDescriptorSets drops by one). Implies validation.
+    bool gpuAssistedValidation = false;
     bool printDevice = true; ///< print "hatch: using <device>" to stderr
 };
 
