@@ -1,5 +1,8 @@
 #include "control_panel.hpp"
 
+#include "light_panel.hpp"
+#include "material_panel.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -55,24 +58,12 @@ void materialFields(Material& material, float& tiling, const ViewerScene& scene)
     ImGui::SliderFloat("LOD bias", &material.lodBias, -2.0f, 2.0f, "%.2f");
 }
 
-void lightFields(Light& light) {
-    static constexpr const char* kTypes[] = {"directional", "point", "spot"};
-    ImGui::Text("type: %s", kTypes[std::min<size_t>(size_t(light.type), 2)]);
-    if (light.type == LightType::Point) {
-        ImGui::DragFloat3("position", light.position, 0.05f);
-    } else {
-        float direction[3] = {light.direction[0], light.direction[1], light.direction[2]};
-        if (ImGui::SliderFloat3("direction", direction, -1.0f, 1.0f, "%.2f")) {
-            const float length =
-                std::sqrt(direction[0] * direction[0] + direction[1] * direction[1] +
-                          direction[2] * direction[2]);
-            if (length > 1e-3f)
-                for (int i = 0; i < 3; ++i)
-                    light.direction[i] = direction[i] / length;
-        }
-    }
-    ImGui::SliderFloat("intensity", &light.intensity, 0.0f, 4.0f, "%.2f");
-    ImGui::ColorEdit3("colour", light.color);
+/// The finest size of the TAM the object's material hatches with.
+uint32_t finestSizeOf(const ViewerScene& scene, TamId id) {
+    for (const SceneTam& tam : scene.tams)
+        if (tam.id == id)
+            return tam.tam.finestSize;
+    return scene.tams.empty() ? 0 : scene.tams.front().tam.finestSize;
 }
 
 } // namespace
@@ -98,10 +89,12 @@ void drawControlPanel(ViewerControls& controls, const ViewerScene& scene) {
         }
         materialFields(controls.materials[size_t(selected)], controls.tiling[size_t(selected)],
                        scene);
+        drawMaterialExtras(controls.materials[size_t(selected)],
+                           controls.objectColors[size_t(selected)],
+                           finestSizeOf(scene, controls.materials[size_t(selected)].tam),
+                           scene.objectHasUvs[size_t(selected)]);
     }
-    if (ImGui::CollapsingHeader("light 1", ImGuiTreeNodeFlags_DefaultOpen) &&
-        !controls.lights.empty())
-        lightFields(controls.lights.front());
+    drawLightsSection(controls);
     if (ImGui::CollapsingHeader("ambient and background")) {
         ImGui::SliderFloat("ambient", &controls.ambientStrength, 0.0f, 1.0f, "%.2f");
         ImGui::ColorEdit3("ambient colour", controls.ambientColor);

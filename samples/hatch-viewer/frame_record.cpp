@@ -22,6 +22,31 @@ void imageBarrier(VkCommandBuffer cmd, const VkImageMemoryBarrier2& barrier) {
     vkCmdPipelineBarrier2(cmd, &dependency);
 }
 
+/// The colour image's state after the pass (and the overlay's copy, if any).
+struct AfterPass {
+    VkImageLayout layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    VkAccessFlags2 access = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+};
+
+AfterPass endPass(VkCommandBuffer cmd, VkImage image, const ImageOverlay* overlay) {
+    vkCmdEndRenderPass(cmd);
+    AfterPass after;
+    if (!overlay)
+        return after;
+    VkImageMemoryBarrier2 toCopy =
+        colorBarrier(image, after.layout, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    toCopy.srcStageMask = after.stage;
+    toCopy.srcAccessMask = after.access;
+    toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    imageBarrier(cmd, toCopy);
+    vkCmdCopyBufferToImage(cmd, overlay->buffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                           &overlay->region);
+    return {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+            VK_ACCESS_2_TRANSFER_WRITE_BIT};
+}
+
 } // namespace
 
 void beginFramePass(VkCommandBuffer cmd, const PassBegin& begin) {
@@ -39,24 +64,24 @@ void beginFramePass(VkCommandBuffer cmd, const PassBegin& begin) {
     vkCmdBeginRenderPass(cmd, &info, VK_SUBPASS_CONTENTS_INLINE);
 }
 
-void endFrameForPresent(VkCommandBuffer cmd, VkImage image) {
-    vkCmdEndRenderPass(cmd);
-    VkImageMemoryBarrier2 barrier = colorBarrier(image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                                 VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
-    barrier.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    barrier.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+void endFrameForPresent(VkCommandBuffer cmd, VkImage image, const ImageOverlay* overlay) {
+    const AfterPass after = endPass(cmd, image, overlay);
+    VkImageMemoryBarrier2 barrier =
+        colorBarrier(image, after.layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    barrier.srcStageMask = after.stage;
+    barrier.srcAccessMask = after.access;
     barrier.dstStageMask = VK_PIPELINE_STAGE_2_NONE;
     barrier.dstAccessMask = VK_ACCESS_2_NONE;
     imageBarrier(cmd, barrier);
 }
 
 void endFrameWithCopy(VkCommandBuffer cmd, VkImage image, VkExtent2D extent,
-                      const GpuBuffer& readback) {
-    vkCmdEndRenderPass(cmd);
-    VkImageMemoryBarrier2 toCopy = colorBarrier(image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                                VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-    toCopy.srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    toCopy.srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+                      const GpuBuffer& readback, const ImageOverlay* overlay) {
+    const AfterPass after = endPass(cmd, image, overlay);
+    VkImageMemoryBarrier2 toCopy =
+        colorBarrier(image, after.layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    toCopy.srcStageMask = after.stage;
+    toCopy.srcAccessMask = after.access;
     toCopy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
     toCopy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
     imageBarrier(cmd, toCopy);

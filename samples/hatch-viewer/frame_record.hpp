@@ -22,14 +22,23 @@ struct PassBegin {
     float clearDepth = 1.0f; ///< 0 with reverse-Z
 };
 
+/// Pixels copied from a buffer into the swapchain image right after the pass (the TAM cell
+/// view: ImGui 1.86's Vulkan backend cannot draw a texture of ours). With one, the image goes
+/// COLOR_ATTACHMENT_OPTIMAL → TRANSFER_DST_OPTIMAL (COLOR_ATTACHMENT_OUTPUT write → COPY
+/// write) for the copy, and the barrier after the pass starts from there.
+struct ImageOverlay {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkBufferImageCopy region{};
+};
+
 void beginFramePass(VkCommandBuffer cmd, const PassBegin& begin);
 
 /// Ends the pass and readies `image` for presenting.
-void endFrameForPresent(VkCommandBuffer cmd, VkImage image);
+void endFrameForPresent(VkCommandBuffer cmd, VkImage image, const ImageOverlay* overlay = nullptr);
 
 /// Ends the pass, copies `image` (extent, tightly packed 4 bytes a pixel) into `readback`, and
 /// readies the image for presenting.
 void endFrameWithCopy(VkCommandBuffer cmd, VkImage image, VkExtent2D extent,
-                      const GpuBuffer& readback);
+                      const GpuBuffer& readback, const ImageOverlay* overlay = nullptr);
 
 } // namespace hatch::viewer

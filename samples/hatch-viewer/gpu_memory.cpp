@@ -60,10 +60,14 @@ GpuImage makeImage(const Device& device, VkExtent2D extent, VkFormat format,
 }
 
 GpuBuffer makeReadbackBuffer(const Device& device, VkDeviceSize size) {
+    return makeHostBuffer(device, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+}
+
+GpuBuffer makeHostBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage) {
     GpuBuffer result;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;
-    info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    info.usage = usage;
     VkBuffer buffer = VK_NULL_HANDLE;
     check(vkCreateBuffer(device.get(), &info, nullptr, &buffer), "vkCreateBuffer");
     result.buffer = {device.get(), buffer, vkDestroyBuffer};

@@ -26,5 +26,7 @@ struct GpuBuffer {
 };
 
 GpuBuffer makeReadbackBuffer(const Device& device, VkDeviceSize size);
+/// The same with other usage (TRANSFER_SRC for pixels the host writes and a copy reads).
+GpuBuffer makeHostBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags usage);
 
 } // namespace hatch::viewer

@@ -81,11 +81,14 @@ void Swapchain::build(VkExtent2D wanted, VkSwapchainKHR old) {
         extent_.height =
             std::clamp(wanted.height, caps.minImageExtent.height, caps.maxImageExtent.height);
     }
-    const VkImageUsageFlags usage =
-        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     if ((caps.supportedUsageFlags & usage) != usage)
         throwRuntime("the window surface cannot be copied from (no TRANSFER_SRC usage), which "
                      "screenshots need");
+    // The TAM cell view copies its pixels in after the pass, where the surface allows it.
+    copyTarget_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0;
+    if (copyTarget_)
+        usage |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     uint32_t count = std::max(caps.minImageCount + 1, 3u);
     if (caps.maxImageCount != 0)
         count = std::min(count, caps.maxImageCount);

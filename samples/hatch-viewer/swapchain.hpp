@@ -32,6 +32,8 @@ public:
     void recreate(VkExtent2D wanted);
 
     VkExtent2D extent() const { return extent_; }
+    /// The images can be copied into (TRANSFER_DST usage: the TAM cell view).
+    bool copyTarget() const { return copyTarget_; }
     VkFormat format() const { return format_.format; }
     uint32_t imageCount() const { return uint32_t(images_.size()); }
     VkImage image(uint32_t i) const { return images_[i]; }
@@ -54,6 +56,7 @@ private:
     VkRenderPass pass_;
     VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
     VkExtent2D extent_{0, 0};
+    bool copyTarget_ = false;
     std::vector<VkImage> images_;
     std::vector<DeviceObject<VkImageView>> views_;
     std::vector<DeviceObject<VkFramebuffer>> framebuffers_;

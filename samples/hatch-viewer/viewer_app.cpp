@@ -8,12 +8,16 @@
 #include "frame_ring.hpp"
 #include "gpu_timer.hpp"
 #include "imgui_layer.hpp"
+#include "live_rebake.hpp"
 #include "orbit_input.hpp"
 #include "render_session.hpp"
 #include "screenshot.hpp"
 #include "swapchain.hpp"
+#include "tam_panel.hpp"
+#include "viewer_actions.hpp"
 #include "viewer_error.hpp"
 #include "viewer_scene.hpp"
+#include "viewer_stats.hpp"
 #include "vulkan_device.hpp"
 #include "vulkan_instance.hpp"
 #include "window_system.hpp"
@@ -51,6 +55,7 @@ ViewerControls initialControls(const ViewerOptions& options, const ViewerScene& 
     ViewerControls controls;
     controls.materials = scene.materials;
     controls.tiling = scene.tiling;
+    controls.objectColors.assign(scene.materials.size(), {1.0f, 1.0f, 1.0f});
     controls.lights = scenery.lights;
     std::copy(std::begin(scenery.shading.ambientColor), std::end(scenery.shading.ambientColor),
               controls.ambientColor);
@@ -81,6 +86,11 @@ private:
     bool drawFrame(bool last);
     void recordFrame(FrameSlot& slot, uint32_t image, bool copy);
     void printSummary() const;
+    ViewerState state() { return {controls_, scene_, rebake_}; }
+    /// The --action entries of this frame, then the re-bake's requests (between frames).
+    void runActions();
+    /// A failure of an action or of the re-bake: on stderr and in the TAM section.
+    void reportFailure(const Error& error);
 
     const ViewerOptions& options_;
     render_cli::TamInput tamInput_;
@@ -99,6 +109,8 @@ private:
     GpuTimer timer_;
     ImGuiLayer ui_;
     ViewerScene scene_;
+    LiveRebake rebake_; // its job and images are destroyed after the idle wait below
+    TamCellsView cells_;
     IdleOnExit idle_;
     ViewerControls controls_;
     std::optional<GpuBuffer> readback_;
@@ -108,6 +120,11 @@ private:
     Clock::time_point lastStart_{};
     FrameTimes times_;
     TimeTotals totals_;
+    TamPanelState tamPanel_;
+    ViewerStats stats_;
+    size_t nextAction_ = 0; ///< options_.actions run so far
+    bool rebakedLastFrame_ = false;
+    double uiMs_ = 0; ///< this frame's UI: building the widgets and recording them
 };
 
 RendererDesc rendererDesc(const render_cli::SceneContent& content, VkFormat color,
@@ -136,7 +153,10 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
       ui_(window_, device_, pass_.get(), swapchain_.imageCount(), frames_),
       scene_(loadScene(device_.hatchHandles(), rendererDesc(content_, format_.format, pass_.get()),
                        options.scene, std::move(tamInput_), content_)),
+      rebake_(device_.hatchHandles(), kFramesInFlight),
+      cells_(device_, format_.format, swapchain_.copyTarget(), kFramesInFlight),
       idle_(device_.get()), controls_(initialControls(options, scene_)) {
+    tamPanel_.cells = &cells_;
     // Compile the pipelines of the first frame's materials before it.
     unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
            "hatch::Renderer::prepare");
@@ -154,6 +174,13 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     begin.extent = extent;
     std::copy(std::begin(controls_.background), std::end(controls_.background), begin.clearColor);
     begin.clearDepth = options_.scene.reverseZ ? 0.0f : 1.0f;
+    // A slice of a live re-bake (compute, outside the pass), and the swap once it is done.
+    const bool rebaking = rebake_.running();
+    if (auto swapped = rebake_.record(slot.cmd, scene_, frameIndex_); !swapped) {
+        reportFailure(swapped.error());
+        rebake_.requestCancel();
+    }
+    rebakedLastFrame_ = rebaking;
     beginFramePass(slot.cmd, begin);
 
     render_cli::RenderOptions view = options_.scene; // the camera and lights of this frame
@@ -162,8 +189,13 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     view.width = extent.width;
     view.height = extent.height;
     const render_cli::FrameView frameView = render_cli::frameView(view, 0, scene_.bounds);
-    for (DrawItem& item : scene_.items)
+    for (size_t i = 0; i < scene_.items.size(); ++i) {
+        DrawItem& item = scene_.items[i];
         item.tiling = controls_.tiling[item.material];
+        for (int c = 0; c < 3; ++c)
+            item.objectColor[c] =
+                scene_.itemColors[i][size_t(c)] * controls_.objectColors[item.material][size_t(c)];
+    }
     FrameParams params;
     params.camera = frameView.camera;
     params.lights = frameView.lights;
@@ -178,12 +210,15 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
         pass.depthCompare = VK_COMPARE_OP_GREATER;
     unwrap(scene_.renderer.recordInPass(slot.cmd, pass, params, scene_.items),
            "hatch::Renderer::recordInPass");
+    const Clock::time_point uiStart = Clock::now();
     ui_.record(slot.cmd); // after hatch, in the same pass: the UI is on top
+    uiMs_ += millisecondsSince(uiStart);
 
+    const ImageOverlay* cells = cells_.overlayFor(slotIndex, extent); // the TAM's cells
     if (copy)
-        endFrameWithCopy(slot.cmd, swapchain_.image(image), extent, *readback_);
+        endFrameWithCopy(slot.cmd, swapchain_.image(image), extent, *readback_, cells);
     else
-        endFrameForPresent(slot.cmd, swapchain_.image(image));
+        endFrameForPresent(slot.cmd, swapchain_.image(image), cells);
     timer_.end(slot.cmd, slotIndex);
 }
 
@@ -209,7 +244,12 @@ bool Viewer::drawFrame(bool last) {
         times_.gpuKnown = true;
         totals_.gpuMs += *gpu;
         ++totals_.gpuFrames;
+        if (frameIndex_ >= kFramesInFlight) {
+            rebake_.observeGpuTime(frameIndex_ - kFramesInFlight, *gpu);
+            stats_.addGpuTime(frameIndex_ - kFramesInFlight, *gpu);
+        }
     }
+    runActions();
     uint32_t image = 0;
     const VkResult acquired = swapchain_.acquire(slot.imageAcquired.get(), image);
     if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
@@ -223,21 +263,27 @@ bool Viewer::drawFrame(bool last) {
         times_.frameMs = std::chrono::duration<double, std::milli>(start - lastStart_).count();
         totals_.frameMs += times_.frameMs;
         ++totals_.frames;
+        stats_.addFrameTime(frameIndex_, times_.frameMs, rebakedLastFrame_);
     }
     lastStart_ = start;
 
+    const Clock::time_point uiStart = Clock::now();
     ui_.newFrame();
     applyInput(controls_);
     if (controls_.showUi) {
         drawControlPanel(controls_, scene_);
+        ViewerState edits = state();
+        drawTamSection(edits, tamPanel_);
         drawFrameTimes(times_, device_.name());
     }
+    uiMs_ = millisecondsSince(uiStart);
     const bool copy = last && !options_.screenshot.empty();
     if (copy) {
         const VkExtent2D extent = swapchain_.extent();
         readback_ = makeReadbackBuffer(device_, VkDeviceSize(extent.width) * extent.height * 4);
     }
     recordFrame(slot, image, copy);
+    stats_.addFrame(frameIndex_, uiMs_, rebakedLastFrame_);
     frames_.submit(slot, slot.imageAcquired.get(), swapchain_.renderFinished(image));
     times_.cpuMs = millisecondsSince(start);
     totals_.cpuMs += times_.cpuMs;
@@ -254,13 +300,39 @@ bool Viewer::drawFrame(bool last) {
 
 void Viewer::run() {
     while (!window_.closeRequested()) {
-        const bool last = options_.frames != 0 && frameIndex_ + 1 == options_.frames;
+        // --frames N: at least N frames, and on until every --action ran and a re-bake they
+        // started has swapped in.
+        const bool busy = nextAction_ < options_.actions.size() || rebake_.running();
+        const bool last = options_.frames != 0 && frameIndex_ + 1 >= options_.frames && !busy;
         if (drawFrame(last) && last)
             break;
     }
     frames_.waitAll();
     if (options_.frames != 0)
         printSummary();
+    if (options_.stats)
+        stats_.print(stdout, rebake_.report());
+}
+
+void Viewer::runActions() {
+    while (nextAction_ < options_.actions.size() &&
+           options_.actions[nextAction_].frame <= frameIndex_) {
+        const ScheduledAction& action = options_.actions[nextAction_++];
+        ViewerState edits = state();
+        if (auto done = runAction(edits, action.text); !done)
+            reportFailure(
+                Error{done.error().code, "action '" + action.text + "': " + done.error().message});
+    }
+    if (rebake_.needsIdle())
+        frames_.waitAll(); // the job's recorded commands must be done before it is dropped
+    if (auto applied = rebake_.applyRequests(); !applied)
+        reportFailure(applied.error());
+}
+
+void Viewer::reportFailure(const Error& error) {
+    std::fprintf(stderr, "hatch-viewer: %s\n", error.message.c_str());
+    tamPanel_.message = error.message;
+    tamPanel_.messageIsError = true;
 }
 
 void Viewer::printSummary() const {

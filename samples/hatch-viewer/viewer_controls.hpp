@@ -6,6 +6,7 @@
 
 #include "hatch/renderer.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@ namespace hatch::viewer {
 struct ViewerControls {
     std::vector<Material> materials; ///< one per object
     std::vector<float> tiling;       ///< per object: its items' DrawItem::tiling
+    /// Per object: multiplies its items' DrawItem::objectColor (as the scene made them).
+    std::vector<std::array<float, 3>> objectColors;
     std::vector<Light> lights;
     float ambientColor[3] = {1, 1, 1};
     float ambientStrength = 0.0f;

@@ -4,6 +4,7 @@
 
 #include "render_flags.hpp"
 #include "value_parse.hpp"
+#include "viewer_actions.hpp"
 
 #include "hatch/bake/spec_text.hpp"
 #include "hatch/samples/flag_split.hpp"
@@ -29,11 +30,15 @@ struct OwnFlag {
     const char* help;
 };
 
-constexpr std::array<OwnFlag, 3> kOwnFlags = {{
+constexpr std::array<OwnFlag, 5> kOwnFlags = {{
     {"frames", "N",
      "render N frames without waiting for input, then exit (non-interactive runs and tests)"},
     {"screenshot", "FILE.png", "with --frames: write the last frame (as presented) to FILE.png"},
     {"hide-ui", "", "start with the control panel and the frame-time overlay hidden (key: F1)"},
+    {"action", "[@FRAME ]TEXT",
+     "run a viewer action before frame FRAME (default 0), e.g. 'add-light spot', 'object 0 "
+     "surface off', 'load-tam a.ktx2', 'rebake style=parallel' (repeatable; docs/viewer.md)"},
+    {"stats", "", "print frame, UI and re-bake times at exit (median, longest, totals)"},
 }};
 
 /// hatch-render's flags that have no meaning in the viewer (yet).
@@ -92,6 +97,14 @@ parseViewerArgs(std::span<const std::string_view> args) {
             options.screenshot = flag.value;
         } else if (flag.name == "hide-ui") {
             options.hideUi = true;
+        } else if (flag.name == "action") {
+            auto action = parseScheduledAction(flag.value);
+            if (!action)
+                return badInput("--action " + samples::quoted(flag.value) + ": " +
+                                action.error().message);
+            options.actions.push_back(std::move(*action));
+        } else if (flag.name == "stats") {
+            options.stats = true;
         } else if (std::find(kRefused.begin(), kRefused.end(), flag.name) != kRefused.end()) {
             return badInput("--" + flag.name + " is a hatch-render flag that hatch-viewer does " +
                             "not take");

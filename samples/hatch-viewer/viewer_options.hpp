@@ -12,10 +12,16 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 namespace hatch::viewer {
 
 enum class ViewerCommand { View, Help, Version };
+
+struct ScheduledAction {
+    uint64_t frame = 0;
+    std::string text;
+};
 
 struct ViewerOptions {
     ViewerCommand command = ViewerCommand::View;
@@ -24,6 +30,10 @@ struct ViewerOptions {
     uint32_t frames = 0;
     std::string screenshot; ///< with frames: the PNG of the last frame
     bool hideUi = false;    ///< start with the control panel and overlay hidden
+    /// --action [@FRAME ]TEXT: viewer actions (viewer_actions.hpp) run before frame FRAME
+    /// (default 0), in the order given.
+    std::vector<ScheduledAction> actions;
+    bool stats = false; ///< --stats: frame, UI and re-bake statistics at exit
 };
 
 std::variant<ViewerOptions, samples::Failure>

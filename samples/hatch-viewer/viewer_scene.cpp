@@ -7,6 +7,7 @@
 
 #include "hatch/bake/tam.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -84,11 +85,21 @@ ViewerScene loadScene(const DeviceHandles& device, const RendererDesc& desc,
                                  "hatch::Renderer::createTam");
         if (i > 0)
             namedIds.push_back(described[i].id);
+        described[i].tam = std::move(tams[i]);
     }
     scene.tams = std::move(described);
     scene.materials = take(render_cli::objectMaterials(options, scene.tams[0].id, namedIds));
     scene.items = take(render_cli::uploadScene(scene.renderer, content));
 
+    scene.objectHasUvs.assign(scene.materials.size(), true);
+    for (size_t i = 0; i < scene.items.size(); ++i) {
+        std::array<float, 4> color;
+        std::copy(std::begin(scene.items[i].objectColor), std::end(scene.items[i].objectColor),
+                  color.begin());
+        scene.itemColors.push_back(color);
+        if (!content.draws[i].mesh.hasUvs && scene.items[i].material < scene.objectHasUvs.size())
+            scene.objectHasUvs[scene.items[i].material] = false;
+    }
     scene.tiling.assign(scene.materials.size(), 0.0f);
     for (const DrawItem& item : scene.items)
         scene.tiling[item.material] = item.tiling;

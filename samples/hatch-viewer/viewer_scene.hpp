@@ -8,8 +8,10 @@
 #include "scene_objects.hpp"
 #include "tam_source.hpp"
 
+#include "hatch/bake/tam.hpp"
 #include "hatch/renderer.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,7 @@ struct SceneTam {
     std::string name; ///< "scene", or the scene file's name for it
     TamId id = 0;
     std::string source; ///< the file, "cached bake FILE" or "baked in 1.2 s"
+    bake::Tam tam;      ///< its texels and spec on the CPU (exports, the cell view, re-bakes)
 };
 
 struct ViewerScene {
@@ -29,6 +32,8 @@ struct ViewerScene {
     std::vector<std::string> objectNames;
     std::vector<SceneTam> tams;
     render_cli::SceneBounds bounds;
+    std::vector<std::array<float, 4>> itemColors; ///< per item: its objectColor as uploaded
+    std::vector<bool> objectHasUvs; ///< per object: every mesh has UVs (TextureMapping::Uv)
 };
 
 /// `desc` says the formats and the render pass. `content` must outlive the scene (skinned

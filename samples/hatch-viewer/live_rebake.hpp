@@ -1,0 +1,117 @@
+// LiveRebake: a TAM re-baked on the GPU while the viewer keeps drawing. The bake is a BakeJob in
+// host-command-buffer mode: each frame records a slice of it (a few step slots) into the frame's
+// command buffer before the render pass, so frames keep coming with the old TAM. When the job is
+// done its TAM image is packed into the renderer under the old TamId in that same command buffer
+// (Renderer::updateTam(cmd, id, TamImageSource): no CPU round trip), and the CPU copy (for
+// exports and the cell view) replaces the scene's.
+//
+// The slice is sized from the frame times: with `stepsPerFrame` 0 (auto) the job gets as many
+// step slots a frame as keep the bake's share of a frame's GPU time near half the frame time of
+// frames without a bake (the target is a longest frame at most 2× the median one).
+//
+// Starting a bake while one runs, and cancelling, need the job's recorded commands to be done:
+// they are requests the viewer applies between frames after waiting for its frames in flight
+// (needsIdle / applyRequests).
+#pragma once
+
+#include "viewer_scene.hpp"
+
+#include "hatch/bake/bake_job.hpp"
+#include "hatch/bake/gpu_baker.hpp"
+#include "hatch/bake/tam_spec.hpp"
+#include "hatch/device.hpp"
+#include "hatch/result.hpp"
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hatch::viewer {
+
+/// What the UI and the --stats summary show about re-bakes.
+struct RebakeReport {
+    bool running = false;
+    bake::BakeProgress progress;
+    uint32_t stepsPerFrame = 0; ///< the slice of the last frame (auto or fixed)
+    uint32_t completed = 0;     ///< re-bakes swapped in so far
+    double lastSeconds = 0;     ///< the last completed re-bake, start to swap, wall clock
+    uint64_t lastFrames = 0;    ///< frames it ran over
+    uint32_t lastSteps = 0;     ///< bake steps it ran
+    std::string lastSpecText;   ///< bake::specToText of the last swapped-in spec
+    std::string error;          ///< the last failure (empty: none)
+};
+
+class LiveRebake {
+public:
+    LiveRebake(const DeviceHandles& device, uint32_t framesInFlight);
+    LiveRebake(const LiveRebake&) = delete;
+    LiveRebake& operator=(const LiveRebake&) = delete;
+
+    /// Asks for a re-bake of `spec` replacing scene.tams[tamIndex] (a job in flight is
+    /// cancelled first). Checks the spec (bake::validate, the stroke profile) at once.
+    Result<void> requestStart(const bake::TamSpec& spec, size_t tamIndex);
+    /// Asks to stop the bake in flight; the old TAM stays.
+    void requestCancel();
+
+    /// True when a request needs the frames in flight to be finished first.
+    bool needsIdle() const;
+    /// Applies the requests; call after waiting for every frame in flight.
+    Result<void> applyRequests();
+
+    /// Frame `frameIndex`, before its render pass: records a slice of the job into `cmd` and,
+    /// once the job is done, swaps the TAM into `scene` (renderer and CPU copy). Returns true on
+    /// the frame that swapped. The host must have waited for frame frameIndex - framesInFlight.
+    Result<bool> record(VkCommandBuffer cmd, ViewerScene& scene, uint64_t frameIndex);
+
+    /// The GPU time of an earlier frame (GpuTimer), to size the slices.
+    void observeGpuTime(uint64_t frameIndex, double gpuMs);
+
+    bool running() const { return job_.has_value(); }
+    /// 0: auto; else this many step slots each frame.
+    void setStepsPerFrame(uint32_t steps) { fixedSteps_ = steps; }
+    uint32_t fixedStepsPerFrame() const { return fixedSteps_; }
+    const RebakeReport& report() const { return report_; }
+
+private:
+    uint32_t sliceSteps() const;
+    void releaseFinished(uint64_t frameIndex);
+
+    DeviceHandles device_;
+    uint32_t framesInFlight_;
+    std::optional<bake::GpuBaker> baker_; ///< created with the first re-bake
+    std::optional<bake::BakeJob> job_;
+    bake::TamSpec spec_;
+    size_t tamIndex_ = 0;
+    std::chrono::steady_clock::time_point started_{};
+    uint64_t startFrame_ = 0;
+
+    struct Request {
+        bake::TamSpec spec;
+        bake::StrokeProfile profile;
+        size_t tamIndex = 0;
+    };
+    std::optional<Request> startRequest_;
+    std::optional<bake::StrokeProfile> profile_;
+    bool cancelRequest_ = false;
+
+    /// TAM images handed to updateTam, kept until the frame that read them has finished.
+    struct Retired {
+        bake::TamImage image;
+        std::optional<bake::BakeJob> job; ///< finished: kept with its image to be safe
+        uint64_t frame = 0;
+    };
+    std::vector<Retired> retired_;
+
+    // Slice sizing: the steps recorded in recent frames and the GPU times they took.
+    std::array<uint32_t, 8> stepsOfFrame_{};
+    std::array<double, 16> baselineMs_{};
+    uint32_t baselineCount_ = 0;
+    double msPerStep_ = 0;
+    uint32_t fixedSteps_ = 0;
+    RebakeReport report_;
+};
+
+} // namespace hatch::viewer

@@ -1,0 +1,82 @@
+#include "viewer_stats.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace hatch::viewer {
+
+namespace {
+
+/// Frames before this one are left out: pipelines and caches warm up.
+constexpr uint64_t kWarmupFrames = 3;
+
+struct Summary {
+    double median = 0, max = 0, mean = 0;
+    size_t count = 0;
+};
+
+Summary summarize(std::vector<double> values) {
+    Summary s;
+    s.count = values.size();
+    if (values.empty())
+        return s;
+    std::sort(values.begin(), values.end());
+    s.median = values[values.size() / 2];
+    s.max = values.back();
+    s.mean = std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
+    return s;
+}
+
+void line(std::FILE* out, const char* what, const Summary& s) {
+    if (s.count == 0)
+        std::fprintf(out, "%s: no frames\n", what);
+    else
+        std::fprintf(out, "%s: median %.2f ms, mean %.2f ms, longest %.2f ms (%zu frames)\n", what,
+                     s.median, s.mean, s.max, s.count);
+}
+
+} // namespace
+
+void ViewerStats::addFrameTime(uint64_t frame, double frameMs, bool rebaking) {
+    if (frame <= kWarmupFrames)
+        return;
+    (rebaking ? frameBaking_ : frameIdle_).push_back(frameMs);
+}
+
+void ViewerStats::addFrame(uint64_t frame, double uiMs, bool rebaking) {
+    if (bakingOfFrame_.size() <= frame)
+        bakingOfFrame_.resize(frame + 1, 0);
+    bakingOfFrame_[frame] = rebaking ? 1 : 0;
+    if (frame >= kWarmupFrames)
+        uiMs_.push_back(uiMs);
+}
+
+void ViewerStats::addGpuTime(uint64_t frame, double gpuMs) {
+    if (frame < kWarmupFrames)
+        return;
+    const bool baking = frame < bakingOfFrame_.size() && bakingOfFrame_[frame] != 0;
+    (baking ? gpuBaking_ : gpuIdle_).push_back(gpuMs);
+}
+
+void ViewerStats::print(std::FILE* out, const RebakeReport& rebake) const {
+    const Summary idle = summarize(frameIdle_), baking = summarize(frameBaking_);
+    line(out, "stats: frame time without a re-bake", idle);
+    line(out, "stats: gpu time without a re-bake", summarize(gpuIdle_));
+    line(out, "stats: ui cpu time (build + record)", summarize(uiMs_));
+    if (baking.count > 0) {
+        line(out, "stats: frame time during re-bakes", baking);
+        line(out, "stats: gpu time during re-bakes", summarize(gpuBaking_));
+        if (idle.count > 0 && idle.median > 0)
+            std::fprintf(out, "stats: longest re-bake frame / median frame without: %.2fx\n",
+                         baking.max / idle.median);
+    }
+    if (rebake.completed > 0)
+        std::fprintf(out,
+                     "stats: re-bakes: %u; the last took %.3f s over %llu frames, %u bake steps\n",
+                     rebake.completed, rebake.lastSeconds,
+                     static_cast<unsigned long long>(rebake.lastFrames), rebake.lastSteps);
+    else if (rebake.running)
+        std::fprintf(out, "stats: a re-bake was still running at exit\n");
+}
+
+} // namespace hatch::viewer

@@ -1,0 +1,322 @@
+// hatch-viewer's controls end to end: lights, material fields, TAMs loaded at run time and a
+// live re-bake, driven by --action (the same functions as the control panel) under xvfb-run on
+// lavapipe with the validation layers, at 320×240 with a small TAM. Each change is checked on
+// the screenshots with image statistics against the picture without it; the re-bake's picture
+// is also compared with hatch-render's image of the re-baked spec.
+#include "process_runner.hpp"
+#include "test_paths.hpp"
+
+#include "hatch/bake/baker.hpp"
+#include "hatch/bake/ktx2.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+using hatch::test::contains;
+using hatch::test::RunResult;
+
+constexpr uint32_t kWidth = 320;
+constexpr uint32_t kHeight = 240;
+constexpr const char* kXvfbRun = "/usr/bin/xvfb-run";
+/// The small TAM every run bakes (cached after the first).
+const std::vector<std::string> kSmallSpec = {"--tone-count",  "6", "--finest-size", "64",
+                                             "--level-count", "3", "--candidates",  "32"};
+
+std::string viewerBinary() {
+#ifdef HATCH_VIEWER_EXE
+    return HATCH_VIEWER_EXE;
+#else
+    return {};
+#endif
+}
+
+struct Rgb8 {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> pixels; ///< 3 bytes a pixel
+    const uint8_t* at(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 3]; }
+};
+
+Rgb8 readRgb(const std::string& path) {
+    Rgb8 image;
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        ADD_FAILURE() << "cannot open " << path << ": " << OIIO::geterror();
+        return image;
+    }
+    image.width = uint32_t(in->spec().width);
+    image.height = uint32_t(in->spec().height);
+    image.pixels.resize(size_t(image.width) * image.height * 3);
+    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.pixels.data()))
+        ADD_FAILURE() << "cannot read " << path << ": " << in->geterror();
+    return image;
+}
+
+struct Rect {
+    uint32_t x0 = 0, y0 = 0, x1 = kWidth, y1 = kHeight;
+};
+
+/// Fractions of a rectangle's pixels: dark grey ink, and coloured (channels > 24 apart).
+struct PixelStats {
+    double ink = 0, colored = 0, meanGrey = 0;
+};
+
+PixelStats statsOf(const Rgb8& image, Rect r = {}) {
+    PixelStats s;
+    size_t count = 0;
+    for (uint32_t y = r.y0; y < r.y1; ++y)
+        for (uint32_t x = r.x0; x < r.x1; ++x, ++count) {
+            const uint8_t* p = image.at(x, y);
+            const int lo = std::min({p[0], p[1], p[2]}), hi = std::max({p[0], p[1], p[2]});
+            if (hi - lo > 24)
+                s.colored += 1;
+            else if (hi < 80)
+                s.ink += 1;
+            s.meanGrey += (p[0] + p[1] + p[2]) / 3.0;
+        }
+    const double n = double(std::max<size_t>(count, 1));
+    return {s.ink / n, s.colored / n, s.meanGrey / n};
+}
+
+/// Mean absolute difference of neighbouring pixels (green), along x: strokes make it high.
+double contrastOf(const Rgb8& image, Rect r = {}) {
+    double sum = 0;
+    size_t count = 0;
+    for (uint32_t y = r.y0; y < r.y1; ++y)
+        for (uint32_t x = r.x0; x + 1 < r.x1; ++x, ++count)
+            sum += std::abs(int(image.at(x, y)[1]) - int(image.at(x + 1, y)[1]));
+    return sum / double(std::max<size_t>(count, 1));
+}
+
+/// The fraction of a rectangle's pixels with a channel that differs by more than `threshold`.
+double changedFraction(const Rgb8& a, const Rgb8& b, Rect r = {}, int threshold = 48) {
+    if (a.pixels.size() != b.pixels.size() || a.pixels.empty())
+        return -1;
+    size_t changed = 0, count = 0;
+    for (uint32_t y = r.y0; y < r.y1; ++y)
+        for (uint32_t x = r.x0; x < r.x1; ++x, ++count) {
+            const uint8_t *p = a.at(x, y), *q = b.at(x, y);
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(int(p[c]) - int(q[c])) > threshold) {
+                    ++changed;
+                    break;
+                }
+        }
+    return double(changed) / double(std::max<size_t>(count, 1));
+}
+
+class ViewerControls : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (viewerBinary().empty())
+            GTEST_SKIP() << "hatch-viewer is not built (needs libimgui-dev and libglfw3-dev)";
+        if (!std::filesystem::exists(kXvfbRun))
+            GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+        scratch_ = hatch::test::scratchDir(
+            std::string("viewer_controls_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        const std::string runtime = scratch_ + "/xdg";
+        std::filesystem::create_directories(runtime);
+        ::chmod(runtime.c_str(), 0700);
+        ::setenv("XDG_RUNTIME_DIR", runtime.c_str(), 1);
+        ::setenv("HATCH_CACHE_DIR", (hatch::test::binaryDir() + "/viewer-test-cache").c_str(), 1);
+    }
+
+    /// The viewer windowed with --validation, the small TAM, 3 frames (more while a re-bake
+    /// runs), the UI hidden, then `extra`; the last frame is returned. The run must exit 0;
+    /// stderr must be empty unless `stderrPart` is given, then contain it.
+    Rgb8 screenshot(const std::string& name, const std::vector<std::string>& extra,
+                    const std::string& stderrPart = "", std::string* out = nullptr) {
+        const std::string path = scratch_ + "/" + name + ".png";
+        std::vector<std::string> args = {"-a",
+                                         "-s",
+                                         "-screen 0 640x480x24",
+                                         viewerBinary(),
+                                         "--validation",
+                                         "--device",
+                                         "lavapipe",
+                                         "--width",
+                                         std::to_string(kWidth),
+                                         "--height",
+                                         std::to_string(kHeight),
+                                         "--frames",
+                                         "3",
+                                         "--screenshot",
+                                         path,
+                                         "--hide-ui"};
+        args.insert(args.end(), kSmallSpec.begin(), kSmallSpec.end());
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult run = hatch::test::runProgram(kXvfbRun, args);
+        EXPECT_EQ(run.exitCode, 0) << run.err;
+        if (stderrPart.empty())
+            EXPECT_EQ(run.err, "");
+        else
+            EXPECT_TRUE(contains(run.err, stderrPart)) << run.err;
+        EXPECT_TRUE(contains(run.out, "wrote " + path)) << run.out;
+        if (out)
+            *out = run.out;
+        if (!std::filesystem::exists(path)) {
+            ADD_FAILURE() << "no screenshot " << path;
+            return {};
+        }
+        Rgb8 image = readRgb(path);
+        EXPECT_EQ(image.width, kWidth);
+        EXPECT_EQ(image.height, kHeight);
+        return image;
+    }
+
+    std::string twoSpheres() {
+        const std::string scene = scratch_ + "/two.json";
+        hatch::test::writeText(scene, R"({
+  "camera": {"distance": 4, "elevation": 0},
+  "objects": [
+    {"mesh": "sphere", "transform": {"translate": [-1.1, 0, 0]}},
+    {"mesh": "sphere", "transform": {"translate": [1.1, 0, 0]}}
+  ]
+})");
+        return scene;
+    }
+
+    std::string scratch_;
+};
+
+std::vector<std::string> actions(std::initializer_list<const char*> list) {
+    std::vector<std::string> args;
+    for (const char* a : list) {
+        args.push_back("--action");
+        args.push_back(a);
+    }
+    return args;
+}
+
+TEST_F(ViewerControls, LightsAddedRemovedAndRetypedChangeThePicture) {
+    const Rgb8 base = screenshot("base", {});
+    const Rgb8 added = screenshot(
+        "added", actions({"add-light point", "light 1 position 0,0,2.5", "light 1 intensity 2"}));
+    const Rgb8 removed = screenshot("removed", actions({"remove-light 0"}));
+    const Rgb8 spot =
+        screenshot("spot", actions({"light 0 type spot", "light 0 outer 8", "light 0 inner 4"}));
+    if (base.pixels.empty() || added.pixels.empty() || removed.pixels.empty() ||
+        spot.pixels.empty())
+        return;
+    const PixelStats b = statsOf(base), a = statsOf(added), r = statsOf(removed), s = statsOf(spot);
+    EXPECT_GT(b.ink, 0.01);
+    // A second, bright light in front: lighter tones, fewer strokes.
+    EXPECT_GT(changedFraction(base, added), 0.02);
+    EXPECT_GT(a.meanGrey, b.meanGrey + 2);
+    // No light at all: the darkest tone everywhere on the knot.
+    EXPECT_GT(changedFraction(base, removed), 0.05);
+    EXPECT_GT(r.ink, b.ink + 0.05);
+    // A narrow spot light where the sun was: most of the knot falls dark.
+    EXPECT_GT(changedFraction(base, spot), 0.02);
+    EXPECT_LT(s.meanGrey, b.meanGrey - 2);
+}
+
+TEST_F(ViewerControls, MaterialFieldsChangeThePicture) {
+    const Rgb8 base = screenshot("base", {});
+    const Rgb8 red = screenshot(
+        "red", actions({"object 0 color 0.9,0.1,0.1", "object 0 show-object-color true"}));
+    const Rgb8 box = screenshot("box", actions({"object 0 box-filter 64"}));
+    const Rgb8 triplanar = screenshot("triplanar", actions({"object 0 mapping triplanar"}));
+    const Rgb8 refused = screenshot("refused", actions({"object 0 mapping sideways"}),
+                                    "action 'object 0 mapping sideways': mapping: expected one of");
+    if (base.pixels.empty() || red.pixels.empty() || box.pixels.empty() ||
+        triplanar.pixels.empty() || refused.pixels.empty())
+        return;
+    EXPECT_EQ(statsOf(base).colored, 0.0);
+    EXPECT_GT(statsOf(red).colored, 0.05) << "the object colour shows";
+    // Every TAM cell replaced by box-filtered mips: a continuous tone, far less contrast.
+    EXPECT_LT(contrastOf(box), 0.6 * contrastOf(base));
+    EXPECT_GT(changedFraction(base, triplanar), 0.02) << "triplanar strokes lie elsewhere";
+    EXPECT_EQ(changedFraction(base, refused), 0.0) << "a refused action changed the picture";
+}
+
+TEST_F(ViewerControls, RuntimeLoadedTamAppliesToOneObject) {
+    // A TAM unlike the viewer's (parallel strokes at 45° instead of 90° cross-hatching).
+    hatch::bake::TamSpec spec;
+    spec.toneCount = 6;
+    spec.finestSize = 64;
+    spec.levelCount = 3;
+    spec.candidates = spec.candidatesDark = 32;
+    spec.style = hatch::bake::HatchStyle::Parallel;
+    spec.baseAngle = 45;
+    auto profile = hatch::bake::resolveProfile(spec);
+    ASSERT_TRUE(profile.ok());
+    auto tam = hatch::bake::bakeCpu(spec, *profile);
+    ASSERT_TRUE(tam.ok()) << tam.error().message;
+    const std::string file = scratch_ + "/parallel45.ktx2";
+    ASSERT_TRUE(hatch::bake::writeKtx2(*tam, file).ok());
+
+    const std::string scene = twoSpheres();
+    const Rgb8 base = screenshot("base", {"--scene", scene});
+    const Rgb8 loaded = screenshot(
+        "loaded", {"--scene", scene, "--action", "load-tam " + file, "--action", "object 1 tam 1"});
+    const std::string missing = scratch_ + "/missing.ktx2";
+    const Rgb8 failed = screenshot(
+        "failed",
+        {"--scene", scene, "--action", "load-tam " + missing, "--action", "object 1 tam 1"},
+        "missing.ktx2");
+    if (base.pixels.empty() || loaded.pixels.empty() || failed.pixels.empty())
+        return;
+    const Rect left{0, 0, kWidth / 2, kHeight}, right{kWidth / 2, 0, kWidth, kHeight};
+    EXPECT_EQ(changedFraction(base, loaded, left), 0.0) << "the other object changed";
+    EXPECT_GT(changedFraction(base, loaded, right), 0.02) << "the loaded TAM does not show";
+    EXPECT_EQ(changedFraction(base, failed), 0.0) << "a failed load changed the picture";
+}
+
+TEST_F(ViewerControls, RebakeSwapsTheTamAndMatchesHatchRender) {
+    const Rgb8 before = screenshot("before", {});
+    std::string out;
+    const Rgb8 after = screenshot(
+        "after", {"--stats", "--action", "rebake style=parallel base-angle=45"}, "", &out);
+    EXPECT_TRUE(contains(out, "stats: re-bakes: 1;")) << out;
+    // Cancelled on the next frame: the old TAM stays.
+    std::string cancelledOut;
+    const Rgb8 cancelled = screenshot("cancelled",
+                                      {"--stats", "--action", "rebake style=parallel base-angle=45",
+                                       "--action", "@1 cancel-rebake"},
+                                      "", &cancelledOut);
+    EXPECT_FALSE(contains(cancelledOut, "stats: re-bakes:")) << cancelledOut;
+
+    const std::string rendered = scratch_ + "/render.png";
+    std::vector<std::string> args = {"--validation",
+                                     "--device",
+                                     "lavapipe",
+                                     "--width",
+                                     std::to_string(kWidth),
+                                     "--height",
+                                     std::to_string(kHeight),
+                                     "--out",
+                                     rendered,
+                                     "--style",
+                                     "parallel",
+                                     "--base-angle",
+                                     "45"};
+    args.insert(args.end(), kSmallSpec.begin(), kSmallSpec.end());
+    const RunResult render = hatch::test::runHatchRender(args);
+    ASSERT_EQ(render.exitCode, 0) << render.err;
+    const Rgb8 reference = readRgb(rendered);
+    if (before.pixels.empty() || after.pixels.empty() || cancelled.pixels.empty() ||
+        reference.pixels.empty())
+        return;
+    const double swapped = changedFraction(before, after);
+    EXPECT_GT(swapped, 0.02) << "the re-baked TAM does not show";
+    EXPECT_EQ(changedFraction(before, cancelled), 0.0) << "a cancelled re-bake changed the TAM";
+    // The viewer after the re-bake draws what hatch-render draws with the new spec.
+    EXPECT_LT(changedFraction(after, reference), 0.2 * swapped);
+    EXPECT_NEAR(statsOf(after).ink, statsOf(reference).ink, 0.01);
+    EXPECT_NEAR(contrastOf(after), contrastOf(reference), 0.1 * contrastOf(reference));
+}
+
+} // namespace
