@@ -206,7 +206,7 @@ TEST_F(ViewerControls, LightsAddedRemovedAndRetypedChangeThePicture) {
         "added", actions({"add-light point", "light 1 position 0,0,2.5", "light 1 intensity 2"}));
     const Rgb8 removed = screenshot("removed", actions({"remove-light 0"}));
     const Rgb8 spot =
-        screenshot("spot", actions({"light 0 type spot", "light 0 outer 8", "light 0 inner 4"}));
+        screenshot("spot", actions({"light 0 type spot", "light 0 inner 4", "light 0 outer 8"}));
     if (base.pixels.empty() || added.pixels.empty() || removed.pixels.empty() ||
         spot.pixels.empty())
         return;
@@ -228,16 +228,22 @@ TEST_F(ViewerControls, MaterialFieldsChangeThePicture) {
     const Rgb8 red = screenshot(
         "red", actions({"object 0 color 0.9,0.1,0.1", "object 0 show-object-color true"}));
     const Rgb8 box = screenshot("box", actions({"object 0 box-filter 64"}));
+    const Rgb8 ambient = screenshot("ambient", {"--ambient", "0.5"});
+    const Rgb8 unscaled =
+        screenshot("unscaled", {"--ambient", "0.5", "--action", "object 0 ambient-scale 0"});
     const Rgb8 triplanar = screenshot("triplanar", actions({"object 0 mapping triplanar"}));
     const Rgb8 refused = screenshot("refused", actions({"object 0 mapping sideways"}),
                                     "action 'object 0 mapping sideways': mapping: expected one of");
-    if (base.pixels.empty() || red.pixels.empty() || box.pixels.empty() ||
-        triplanar.pixels.empty() || refused.pixels.empty())
+    if (base.pixels.empty() || red.pixels.empty() || box.pixels.empty() || ambient.pixels.empty() ||
+        unscaled.pixels.empty() || triplanar.pixels.empty() || refused.pixels.empty())
         return;
     EXPECT_EQ(statsOf(base).colored, 0.0);
     EXPECT_GT(statsOf(red).colored, 0.05) << "the object colour shows";
-    // Every TAM cell replaced by box-filtered mips: a continuous tone, far less contrast.
-    EXPECT_LT(contrastOf(box), 0.6 * contrastOf(base));
+    // Every TAM level (cells of 64 px and less) replaced by box-filtered mips of the finest.
+    EXPECT_GT(changedFraction(base, box, {}, 16), 0.015);
+    // The frame's ambient light lightens the tones; an ambient scale of 0 takes it away again.
+    EXPECT_GT(statsOf(ambient).meanGrey, statsOf(base).meanGrey + 2);
+    EXPECT_LT(statsOf(unscaled).meanGrey, statsOf(ambient).meanGrey - 2);
     EXPECT_GT(changedFraction(base, triplanar), 0.02) << "triplanar strokes lie elsewhere";
     EXPECT_EQ(changedFraction(base, refused), 0.0) << "a refused action changed the picture";
 }

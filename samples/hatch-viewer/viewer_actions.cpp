@@ -296,7 +296,11 @@ Result<void> setObjectTam(ViewerState& state, size_t object, size_t tam) {
     if (tam >= state.scene.tams.size())
         return makeError("TAM " + std::to_string(tam) + " does not exist (" +
                          std::to_string(state.scene.tams.size()) + " TAMs)");
-    state.controls.materials[object].tam = state.scene.tams[tam].id;
+    Material& material = state.controls.materials[object];
+    material.tam = state.scene.tams[tam].id;
+    // The box-mip switch names a cell size of the old TAM: at most the new one's finest.
+    material.boxFilterCellSize =
+        std::min(material.boxFilterCellSize, state.scene.tams[tam].tam.finestSize);
     return {};
 }
 

@@ -208,6 +208,10 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     pass.extent = extent;
     if (options_.scene.reverseZ)
         pass.depthCompare = VK_COMPARE_OP_GREATER;
+    // The pipeline variants the edited materials and lights need, compiled before the draw
+    // (which would compile them too, with a warning); nothing to do when none is missing.
+    unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
+           "hatch::Renderer::prepare");
     unwrap(scene_.renderer.recordInPass(slot.cmd, pass, params, scene_.items),
            "hatch::Renderer::recordInPass");
     const Clock::time_point uiStart = Clock::now();
