@@ -284,8 +284,18 @@ TEST_F(ViewerControls, RuntimeLoadedTamAppliesToOneObject) {
 TEST_F(ViewerControls, RebakeSwapsTheTamAndMatchesHatchRender) {
     const Rgb8 before = screenshot("before", {});
     std::string out;
+    // The TAM packed on the device in the frame (updateTam(cmd, ...)), and uploaded from the
+    // job's read-back: the same texels.
     const Rgb8 after = screenshot(
-        "after", {"--stats", "--action", "rebake style=parallel base-angle=45"}, "", &out);
+        "after",
+        {"--stats", "--rebake-swap", "device", "--action", "rebake style=parallel base-angle=45"},
+        "", &out);
+    std::string uploadedOut;
+    const Rgb8 uploaded = screenshot(
+        "uploaded",
+        {"--stats", "--rebake-swap", "upload", "--action", "rebake style=parallel base-angle=45"},
+        "", &uploadedOut);
+    EXPECT_TRUE(contains(uploadedOut, "stats: re-bakes: 1;")) << uploadedOut;
     EXPECT_TRUE(contains(out, "stats: re-bakes: 1;")) << out;
     // Cancelled on the next frame: the old TAM stays.
     std::string cancelledOut;
@@ -313,9 +323,10 @@ TEST_F(ViewerControls, RebakeSwapsTheTamAndMatchesHatchRender) {
     const RunResult render = hatch::test::runHatchRender(args);
     ASSERT_EQ(render.exitCode, 0) << render.err;
     const Rgb8 reference = readRgb(rendered);
-    if (before.pixels.empty() || after.pixels.empty() || cancelled.pixels.empty() ||
-        reference.pixels.empty())
+    if (before.pixels.empty() || after.pixels.empty() || uploaded.pixels.empty() ||
+        cancelled.pixels.empty() || reference.pixels.empty())
         return;
+    EXPECT_EQ(changedFraction(after, uploaded, {}, 0), 0.0) << "the two swap paths differ";
     const double swapped = changedFraction(before, after);
     EXPECT_GT(swapped, 0.02) << "the re-baked TAM does not show";
     EXPECT_EQ(changedFraction(before, cancelled), 0.0) << "a cancelled re-bake changed the TAM";

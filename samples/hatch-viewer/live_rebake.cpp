@@ -12,8 +12,11 @@ namespace hatch::viewer {
 namespace {
 
 constexpr uint32_t kMaxAutoSteps = 64;
-/// The bake's share of a frame that auto slicing aims for, relative to a frame without it.
-constexpr double kTargetShare = 0.5;
+/// The bake's share of a frame that auto slicing aims for, relative to a frame without it
+/// (below 1: the per-step estimates lag by the frames in flight, and steps vary).
+constexpr double kTargetShare = 0.4;
+/// A TAM level has 4× the texels of the one below it.
+constexpr double kLevelCostRatio = 4.0;
 
 double seconds(std::chrono::steady_clock::duration d) {
     return std::chrono::duration<double>(d).count();
@@ -31,10 +34,24 @@ TamImageSource sourceOf(const bake::TamImage& image) {
     return source;
 }
 
+bool isCpuDevice(VkPhysicalDevice physical) {
+    VkPhysicalDeviceProperties properties{};
+    vkGetPhysicalDeviceProperties(physical, &properties);
+    return properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+}
+
 } // namespace
 
 LiveRebake::LiveRebake(const DeviceHandles& device, uint32_t framesInFlight)
-    : device_(device), framesInFlight_(framesInFlight) {}
+    : device_(device), framesInFlight_(framesInFlight),
+      bakerCreation_(
+          std::async(std::launch::async, [device] { return bake::GpuBaker::create(device); })),
+      cpuDevice_(isCpuDevice(device.physicalDevice)) {}
+
+LiveRebake::~LiveRebake() {
+    if (bakerCreation_.valid())
+        bakerCreation_.wait();
+}
 
 Result<void> LiveRebake::requestStart(const bake::TamSpec& spec, size_t tamIndex) {
     if (const std::string problem = bake::validate(spec); !problem.empty())
@@ -68,7 +85,9 @@ Result<void> LiveRebake::applyRequests() {
     Request request = std::move(*startRequest_);
     startRequest_.reset();
     if (!baker_) {
-        auto baker = bake::GpuBaker::create(device_);
+        if (!bakerCreation_.valid())
+            return makeError(ErrorCode::InvalidState, "the GPU baker could not be created");
+        Result<bake::GpuBaker> baker = bakerCreation_.get(); // made at start-up, on its thread
         if (!baker)
             return baker.error();
         baker_.emplace(std::move(*baker));
@@ -83,25 +102,49 @@ Result<void> LiveRebake::applyRequests() {
     tamIndex_ = request.tamIndex;
     started_ = std::chrono::steady_clock::now();
     startFrame_ = UINT64_MAX; // set by the first frame that records a slice
-    msPerStep_ = 0;
+    msPerStepOfLevel_.assign(spec_.levelCount, 0.0);
     return {};
+}
+
+double LiveRebake::baselineMedian() const {
+    std::array<double, 16> sorted = baselineMs_;
+    const uint32_t n = std::min<uint32_t>(baselineCount_, uint32_t(sorted.size()));
+    if (n == 0)
+        return 0;
+    std::sort(sorted.begin(), sorted.begin() + n);
+    return sorted[n / 2];
+}
+
+uint32_t LiveRebake::currentLevel() const {
+    const uint32_t levels = std::max(spec_.levelCount, 1u);
+    return report_.progress.cellsDone % levels; // a tone column's cells: coarsest to finest
+}
+
+double LiveRebake::stepCost(uint32_t level) const {
+    if (level < msPerStepOfLevel_.size() && msPerStepOfLevel_[level] > 0)
+        return msPerStepOfLevel_[level];
+    for (uint32_t below = level; below-- > 0;) // the nearest level below, scaled up
+        if (msPerStepOfLevel_[below] > 0)
+            return msPerStepOfLevel_[below] * std::pow(kLevelCostRatio, double(level - below));
+    for (uint32_t above = level + 1; above < msPerStepOfLevel_.size(); ++above)
+        if (msPerStepOfLevel_[above] > 0)
+            return msPerStepOfLevel_[above] / std::pow(kLevelCostRatio, double(above - level));
+    return 0;
 }
 
 uint32_t LiveRebake::sliceSteps() const {
     if (fixedSteps_ > 0)
         return fixedSteps_;
-    if (msPerStep_ <= 0 || baselineCount_ == 0)
+    const double median = baselineMedian(), cost = stepCost(currentLevel());
+    if (median <= 0 || cost <= 0)
         return 1;
-    std::array<double, 16> sorted = baselineMs_;
-    const uint32_t n = std::min<uint32_t>(baselineCount_, uint32_t(sorted.size()));
-    std::sort(sorted.begin(), sorted.begin() + n);
-    const double median = sorted[n / 2];
-    const double steps = std::floor(kTargetShare * median / msPerStep_);
+    const double steps = std::floor(kTargetShare * median / cost);
     return uint32_t(std::clamp(steps, 1.0, double(kMaxAutoSteps)));
 }
 
 void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
-    const uint32_t steps = stepsOfFrame_[frameIndex % stepsOfFrame_.size()];
+    const size_t ring = frameIndex % stepsOfFrame_.size();
+    const uint32_t steps = stepsOfFrame_[ring];
     if (steps == 0) {
         if (!job_) { // a frame without a bake: the baseline
             baselineMs_[baselineCount_ % baselineMs_.size()] = gpuMs;
@@ -109,15 +152,13 @@ void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
         }
         return;
     }
-    if (baselineCount_ == 0)
+    const double median = baselineMedian();
+    const uint32_t level = levelOfFrame_[ring];
+    if (median <= 0 || level >= msPerStepOfLevel_.size())
         return;
-    std::array<double, 16> sorted = baselineMs_;
-    const uint32_t n = std::min<uint32_t>(baselineCount_, uint32_t(sorted.size()));
-    std::sort(sorted.begin(), sorted.begin() + n);
-    const double perStep = std::max(0.0, gpuMs - sorted[n / 2]) / steps;
-    msPerStep_ = msPerStep_ <= 0 ? perStep : 0.7 * msPerStep_ + 0.3 * perStep;
-    if (msPerStep_ <= 0)
-        msPerStep_ = 1e-3;
+    const double perStep = std::max(0.01, (gpuMs - median) / steps);
+    double& estimate = msPerStepOfLevel_[level];
+    estimate = estimate <= 0 ? perStep : 0.5 * estimate + 0.5 * perStep;
 }
 
 void LiveRebake::releaseFinished(uint64_t frameIndex) {
@@ -125,28 +166,11 @@ void LiveRebake::releaseFinished(uint64_t frameIndex) {
                   [&](const Retired& r) { return r.frame + framesInFlight_ <= frameIndex; });
 }
 
-Result<bool> LiveRebake::record(VkCommandBuffer cmd, ViewerScene& scene, uint64_t frameIndex) {
-    releaseFinished(frameIndex);
-    uint32_t& stepsThisFrame = stepsOfFrame_[frameIndex % stepsOfFrame_.size()];
-    stepsThisFrame = 0;
-    report_.running = job_.has_value();
-    if (!job_)
-        return false;
-    if (startFrame_ == UINT64_MAX)
-        startFrame_ = frameIndex;
-    const uint32_t before = job_->timings().slots;
-    const uint32_t budget = sliceSteps();
-    auto progress = job_->record(cmd, bake::BakeBudget{budget});
-    if (!progress) {
-        report_.error = progress.error().message;
-        return progress.error();
-    }
-    stepsThisFrame = job_->timings().slots - before;
-    report_.progress = *progress;
-    report_.stepsPerFrame = budget;
-    if (!job_->done())
-        return false;
+bool LiveRebake::uploadSwap() const {
+    return swapPath_ == SwapPath::Upload || (swapPath_ == SwapPath::Auto && cpuDevice_);
+}
 
+Result<void> LiveRebake::finishSwap(ViewerScene& scene, uint64_t frameIndex, VkCommandBuffer cmd) {
     auto image = job_->takeImage();
     if (!image)
         return image.error();
@@ -156,8 +180,14 @@ Result<bool> LiveRebake::record(VkCommandBuffer cmd, ViewerScene& scene, uint64_
     if (tamIndex_ >= scene.tams.size())
         return makeError(ErrorCode::InvalidState, "the re-baked TAM's slot is gone");
     SceneTam& target = scene.tams[tamIndex_];
-    if (auto swapped = scene.renderer.updateTam(cmd, target.id, sourceOf(*image)); !swapped)
+    const bool upload = cmd == VK_NULL_HANDLE;
+    if (upload) {
+        if (auto swapped = scene.renderer.updateTam(target.id, bake::toTamTexture(*tam)); !swapped)
+            return swapped.error();
+    } else if (auto swapped = scene.renderer.updateTam(cmd, target.id, sourceOf(*image));
+               !swapped) {
         return swapped.error();
+    }
     const double took = seconds(std::chrono::steady_clock::now() - started_);
     report_.lastSteps = job_->timings().steps;
     // The image must outlive this frame's commands; so must the job's, should it have recorded
@@ -174,6 +204,42 @@ Result<bool> LiveRebake::record(VkCommandBuffer cmd, ViewerScene& scene, uint64_
     report_.lastSeconds = took;
     report_.lastFrames = frameIndex - startFrame_ + 1;
     report_.lastSpecText = bake::specToText(spec_);
+    report_.uploadSwap = upload;
+    return {};
+}
+
+Result<bool> LiveRebake::swapBetweenFrames(ViewerScene& scene, uint64_t frameIndex) {
+    if (!job_ || !job_->done() || !uploadSwap())
+        return false;
+    if (auto swapped = finishSwap(scene, frameIndex, VK_NULL_HANDLE); !swapped)
+        return swapped.error();
+    return true;
+}
+
+Result<bool> LiveRebake::record(VkCommandBuffer cmd, ViewerScene& scene, uint64_t frameIndex) {
+    releaseFinished(frameIndex);
+    const size_t ring = frameIndex % stepsOfFrame_.size();
+    stepsOfFrame_[ring] = 0;
+    report_.running = job_.has_value();
+    if (!job_)
+        return false;
+    if (startFrame_ == UINT64_MAX)
+        startFrame_ = frameIndex;
+    levelOfFrame_[ring] = currentLevel();
+    const uint32_t before = job_->timings().slots;
+    const uint32_t budget = sliceSteps();
+    auto progress = job_->record(cmd, bake::BakeBudget{budget});
+    if (!progress) {
+        report_.error = progress.error().message;
+        return progress.error();
+    }
+    stepsOfFrame_[ring] = job_->timings().slots - before;
+    report_.progress = *progress;
+    report_.stepsPerFrame = budget;
+    if (!job_->done() || uploadSwap())
+        return false; // an upload swap happens between frames (swapBetweenFrames)
+    if (auto swapped = finishSwap(scene, frameIndex, cmd); !swapped)
+        return swapped.error();
     return true;
 }
 

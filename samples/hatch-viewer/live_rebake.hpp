@@ -6,8 +6,21 @@
 // exports and the cell view) replaces the scene's.
 //
 // The slice is sized from the frame times: with `stepsPerFrame` 0 (auto) the job gets as many
-// step slots a frame as keep the bake's share of a frame's GPU time near half the frame time of
-// frames without a bake (the target is a longest frame at most 2× the median one).
+// step slots a frame as keep the bake's share of a frame's GPU time near 40 % of the frame time
+// of frames without a bake (the target is a longest frame at most 2× the median one). A
+// step's cost grows with the size of the TAM level it bakes (the cells of a tone column go from
+// the coarsest level to the finest), so it is estimated per level, and a level not seen yet is
+// assumed 4× the cost of the one below (4× the texels).
+//
+// The swap: SwapPath::Device packs the job's TAM image on the GPU in the frame's command buffer
+// (updateTam(cmd, …)). SwapPath::Upload instead uploads the TAM the job read back
+// (updateTam(id, TamTexture), between frames): on lavapipe the device packing of the default
+// 256 px × 16-tone TAM takes about a second of GPU time in one frame, the upload about 25 ms.
+// Auto picks Upload on CPU devices (VK_PHYSICAL_DEVICE_TYPE_CPU), Device elsewhere. Both give
+// the renderer the same texels.
+//
+// The GpuBaker (pipelines) is created on a thread of its own when the LiveRebake is made, so
+// the first re-bake does not stall a frame compiling them.
 //
 // Starting a bake while one runs, and cancelling, need the job's recorded commands to be done:
 // they are requests the viewer applies between frames after waiting for its frames in flight
@@ -25,11 +38,15 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace hatch::viewer {
+
+/// How a finished re-bake's TAM goes into the renderer (see above).
+enum class SwapPath { Auto, Device, Upload };
 
 /// What the UI and the --stats summary show about re-bakes.
 struct RebakeReport {
@@ -42,11 +59,14 @@ struct RebakeReport {
     uint32_t lastSteps = 0;     ///< bake steps it ran
     std::string lastSpecText;   ///< bake::specToText of the last swapped-in spec
     std::string error;          ///< the last failure (empty: none)
+    bool uploadSwap = false;    ///< the last swap went through SwapPath::Upload
 };
 
 class LiveRebake {
 public:
     LiveRebake(const DeviceHandles& device, uint32_t framesInFlight);
+    /// Waits for the baker's creation, if it still runs.
+    ~LiveRebake();
     LiveRebake(const LiveRebake&) = delete;
     LiveRebake& operator=(const LiveRebake&) = delete;
 
@@ -62,9 +82,14 @@ public:
     Result<void> applyRequests();
 
     /// Frame `frameIndex`, before its render pass: records a slice of the job into `cmd` and,
-    /// once the job is done, swaps the TAM into `scene` (renderer and CPU copy). Returns true on
-    /// the frame that swapped. The host must have waited for frame frameIndex - framesInFlight.
+    /// once the job is done and the swap path is Device, swaps the TAM into `scene` (renderer
+    /// and CPU copy). Returns true on the frame that swapped. The host must have waited for
+    /// frame frameIndex - framesInFlight.
     Result<bool> record(VkCommandBuffer cmd, ViewerScene& scene, uint64_t frameIndex);
+    /// Between frames (no command buffer recording): the Upload swap of a job that is done.
+    /// Returns true when it swapped.
+    Result<bool> swapBetweenFrames(ViewerScene& scene, uint64_t frameIndex);
+    void setSwapPath(SwapPath path) { swapPath_ = path; }
 
     /// The GPU time of an earlier frame (GpuTimer), to size the slices.
     void observeGpuTime(uint64_t frameIndex, double gpuMs);
@@ -77,11 +102,18 @@ public:
 
 private:
     uint32_t sliceSteps() const;
+    double baselineMedian() const;
+    /// The estimated GPU time of one step at TAM level `level` (0 when nothing is known).
+    double stepCost(uint32_t level) const;
+    uint32_t currentLevel() const;
+    bool uploadSwap() const;
+    Result<void> finishSwap(ViewerScene& scene, uint64_t frameIndex, VkCommandBuffer cmd);
     void releaseFinished(uint64_t frameIndex);
 
     DeviceHandles device_;
     uint32_t framesInFlight_;
-    std::optional<bake::GpuBaker> baker_; ///< created with the first re-bake
+    std::future<Result<bake::GpuBaker>> bakerCreation_; ///< started by the constructor
+    std::optional<bake::GpuBaker> baker_;
     std::optional<bake::BakeJob> job_;
     bake::TamSpec spec_;
     size_t tamIndex_ = 0;
@@ -94,7 +126,6 @@ private:
         size_t tamIndex = 0;
     };
     std::optional<Request> startRequest_;
-    std::optional<bake::StrokeProfile> profile_;
     bool cancelRequest_ = false;
 
     /// TAM images handed to updateTam, kept until the frame that read them has finished.
@@ -105,12 +136,15 @@ private:
     };
     std::vector<Retired> retired_;
 
-    // Slice sizing: the steps recorded in recent frames and the GPU times they took.
+    // Slice sizing: the steps recorded in recent frames, the level they baked, the GPU times.
     std::array<uint32_t, 8> stepsOfFrame_{};
+    std::array<uint32_t, 8> levelOfFrame_{};
     std::array<double, 16> baselineMs_{};
     uint32_t baselineCount_ = 0;
-    double msPerStep_ = 0;
+    std::vector<double> msPerStepOfLevel_; ///< per TAM level of the job's spec; 0: unknown
     uint32_t fixedSteps_ = 0;
+    SwapPath swapPath_ = SwapPath::Auto;
+    bool cpuDevice_ = false;
     RebakeReport report_;
 };
 

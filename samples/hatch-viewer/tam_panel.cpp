@@ -95,6 +95,10 @@ void rebakeControls(ViewerState& state, TamPanelState& ui) {
     if (ImGui::SliderInt("steps a frame", &ui.stepsPerFrame, 0, 64,
                          ui.stepsPerFrame == 0 ? "auto" : "%d"))
         state.rebake.setStepsPerFrame(uint32_t(ui.stepsPerFrame));
+    static constexpr const char* kSwap[] = {"auto", "on the device (updateTam(cmd))",
+                                            "upload the read-back"};
+    if (ImGui::Combo("swap", &ui.swapPath, kSwap, 3))
+        state.rebake.setSwapPath(SwapPath(ui.swapPath));
     if (state.rebake.running()) {
         char text[64];
         std::snprintf(text, sizeof text, "%u / %u cells, %u a frame", r.progress.cellsDone,

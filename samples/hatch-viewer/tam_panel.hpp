@@ -29,6 +29,7 @@ struct TamPanelState {
     bool messageIsError = false;
     int stepsPerFrame = 0;         ///< 0: auto
     TamCellsView* cells = nullptr; ///< the cell view, where the viewer has one
+    int swapPath = 0;              ///< SwapPath
 };
 
 /// The section, appended to the control panel's window ("hatch": ImGui appends to a window

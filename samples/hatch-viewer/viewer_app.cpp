@@ -157,6 +157,12 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
       cells_(device_, format_.format, swapchain_.copyTarget(), kFramesInFlight),
       idle_(device_.get()), controls_(initialControls(options, scene_)) {
     tamPanel_.cells = &cells_;
+    rebake_.setSwapPath(options.rebakeSwap == "device"   ? SwapPath::Device
+                        : options.rebakeSwap == "upload" ? SwapPath::Upload
+                                                         : SwapPath::Auto);
+    tamPanel_.swapPath = int(options.rebakeSwap == "device"   ? SwapPath::Device
+                             : options.rebakeSwap == "upload" ? SwapPath::Upload
+                                                              : SwapPath::Auto);
     // Compile the pipelines of the first frame's materials before it.
     unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
            "hatch::Renderer::prepare");
@@ -331,6 +337,10 @@ void Viewer::runActions() {
         frames_.waitAll(); // the job's recorded commands must be done before it is dropped
     if (auto applied = rebake_.applyRequests(); !applied)
         reportFailure(applied.error());
+    if (auto swapped = rebake_.swapBetweenFrames(scene_, frameIndex_); !swapped) {
+        reportFailure(swapped.error());
+        rebake_.requestCancel();
+    }
 }
 
 void Viewer::reportFailure(const Error& error) {

@@ -30,7 +30,7 @@ struct OwnFlag {
     const char* help;
 };
 
-constexpr std::array<OwnFlag, 5> kOwnFlags = {{
+constexpr std::array<OwnFlag, 6> kOwnFlags = {{
     {"frames", "N",
      "render N frames without waiting for input, then exit (non-interactive runs and tests)"},
     {"screenshot", "FILE.png", "with --frames: write the last frame (as presented) to FILE.png"},
@@ -39,6 +39,9 @@ constexpr std::array<OwnFlag, 5> kOwnFlags = {{
      "run a viewer action before frame FRAME (default 0), e.g. 'add-light spot', 'object 0 "
      "surface off', 'load-tam a.ktx2', 'rebake style=parallel' (repeatable; docs/viewer.md)"},
     {"stats", "", "print frame, UI and re-bake times at exit (median, longest, totals)"},
+    {"rebake-swap", "auto|device|upload",
+     "how a live re-bake's TAM replaces the old one: packed on the GPU in the frame "
+     "(updateTam(cmd, ...)), or uploaded from its read-back; auto: upload on CPU devices"},
 }};
 
 /// hatch-render's flags that have no meaning in the viewer (yet).
@@ -105,6 +108,11 @@ parseViewerArgs(std::span<const std::string_view> args) {
             options.actions.push_back(std::move(*action));
         } else if (flag.name == "stats") {
             options.stats = true;
+        } else if (flag.name == "rebake-swap") {
+            if (flag.value != "auto" && flag.value != "device" && flag.value != "upload")
+                return badInput("--rebake-swap " + samples::quoted(flag.value) +
+                                ": expected auto, device or upload");
+            options.rebakeSwap = flag.value;
         } else if (std::find(kRefused.begin(), kRefused.end(), flag.name) != kRefused.end()) {
             return badInput("--" + flag.name + " is a hatch-render flag that hatch-viewer does " +
                             "not take");

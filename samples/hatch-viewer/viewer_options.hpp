@@ -34,6 +34,8 @@ struct ViewerOptions {
     /// (default 0), in the order given.
     std::vector<ScheduledAction> actions;
     bool stats = false; ///< --stats: frame, UI and re-bake statistics at exit
+    /// --rebake-swap: how a live re-bake's TAM goes into the renderer (live_rebake.hpp).
+    std::string rebakeSwap = "auto";
 };
 
 std::variant<ViewerOptions, samples::Failure>
