@@ -135,7 +135,13 @@ double LiveRebake::stepCost(uint32_t level) const {
 uint32_t LiveRebake::sliceSteps() const {
     if (fixedSteps_ > 0)
         return fixedSteps_;
-    const double median = baselineMedian(), cost = stepCost(currentLevel());
+    // The GPU runs this frame's steps after those of the frames still in flight, which the job
+    // has not seen yet: they may have moved on to a finer level. So the slice is sized for the
+    // dearest level from the one seen up to the finest (a column's cells go coarse to fine).
+    double cost = 0;
+    for (uint32_t level = currentLevel(); level < msPerStepOfLevel_.size(); ++level)
+        cost = std::max(cost, stepCost(level));
+    const double median = baselineMedian();
     if (median <= 0 || cost <= 0)
         return 1;
     const double steps = std::floor(kTargetShare * median / cost);

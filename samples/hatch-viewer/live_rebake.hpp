@@ -9,8 +9,10 @@
 // step slots a frame as keep the bake's share of a frame's GPU time near 40 % of the frame time
 // of frames without a bake (the target is a longest frame at most 2× the median one). A
 // step's cost grows with the size of the TAM level it bakes (the cells of a tone column go from
-// the coarsest level to the finest), so it is estimated per level, and a level not seen yet is
-// assumed 4× the cost of the one below (4× the texels).
+// the coarsest level to the finest), so it is estimated per level (a level not seen yet is
+// assumed 4× the cost of the one below: 4× the texels), and since the frames in flight may
+// already have moved the bake to a finer level, a slice is sized for the dearest level from the
+// current one to the finest.
 //
 // The swap: SwapPath::Device packs the job's TAM image on the GPU in the frame's command buffer
 // (updateTam(cmd, …)). SwapPath::Upload instead uploads the TAM the job read back

@@ -142,9 +142,9 @@ std::string viewerUsage() {
         "                    [--tam FILE.ktx2 | --<spec key> VALUE ...] [OPTIONS]\n"
         "\n"
         "Shows meshes, models and scene files hatched with a Tonal Art Map in a window, with a\n"
-        "control panel for each object's material and the first light. Drag with the left\n"
-        "mouse button to orbit, scroll to zoom. It reads the same flags and scene files as\n"
-        "hatch-render; --width and --height set the window size.\n";
+        "control panel for each object's material, the lights and the TAMs (load, re-bake\n"
+        "live, export). Drag with the left mouse button to orbit, scroll to zoom. It reads the\n"
+        "same flags and scene files as hatch-render; --width and --height set the window size.\n";
     std::vector<samples::UsageLine> own;
     for (const OwnFlag& flag : kOwnFlags)
         own.push_back({samples::flagColumn(flag.name, flag.hint), flag.help});

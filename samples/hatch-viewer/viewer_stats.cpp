@@ -66,9 +66,14 @@ void ViewerStats::print(std::FILE* out, const RebakeReport& rebake) const {
     if (baking.count > 0) {
         line(out, "stats: frame time during re-bakes", baking);
         line(out, "stats: gpu time during re-bakes", summarize(gpuBaking_));
-        if (idle.count > 0 && idle.median > 0)
-            std::fprintf(out, "stats: longest re-bake frame / median frame without: %.2fx\n",
-                         baking.max / idle.median);
+        if (idle.count > 0 && idle.median > 0) {
+            const auto over = std::count_if(frameBaking_.begin(), frameBaking_.end(),
+                                            [&](double ms) { return ms > 2 * idle.median; });
+            std::fprintf(out,
+                         "stats: longest re-bake frame / median frame without: %.2fx; %lld of "
+                         "%zu re-bake frames over 2x\n",
+                         baking.max / idle.median, static_cast<long long>(over), baking.count);
+        }
     }
     if (rebake.completed > 0)
         std::fprintf(out,
