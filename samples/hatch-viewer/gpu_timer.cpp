@@ -31,6 +31,18 @@ void GpuTimer::begin(VkCommandBuffer cmd, uint32_t slot) {
     written_[slot] = true;
 }
 
+void GpuTimer::reset(VkCommandBuffer cmd, uint32_t slot) const {
+    if (pool_)
+        vkCmdResetQueryPool(cmd, pool_.get(), 2 * slot, 2);
+}
+
+void GpuTimer::beginAfter(VkCommandBuffer cmd, uint32_t slot) {
+    if (!pool_)
+        return;
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, pool_.get(), 2 * slot);
+    written_[slot] = true;
+}
+
 void GpuTimer::end(VkCommandBuffer cmd, uint32_t slot) const {
     if (pool_)
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, pool_.get(),

@@ -17,6 +17,11 @@ public:
 
     /// Resets the slot's queries and writes the first timestamp.
     void begin(VkCommandBuffer cmd, uint32_t slot);
+    /// For a span inside a render pass (where queries cannot be reset): reset() before the
+    /// pass, then beginAfter() writes the first timestamp once the commands before it are done
+    /// (bottom of pipe), and end() the second.
+    void reset(VkCommandBuffer cmd, uint32_t slot) const;
+    void beginAfter(VkCommandBuffer cmd, uint32_t slot);
     /// Writes the second timestamp.
     void end(VkCommandBuffer cmd, uint32_t slot) const;
     /// Milliseconds of the slot's last frame, after its fence; nullopt before its first

@@ -107,6 +107,7 @@ private:
     Swapchain swapchain_;
     FrameRing frames_;
     GpuTimer timer_;
+    GpuTimer uiTimer_; ///< the UI's own GPU time, inside the pass
     ImGuiLayer ui_;
     ViewerScene scene_;
     LiveRebake rebake_; // its job and images are destroyed after the idle wait below
@@ -149,7 +150,7 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
       format_(chooseSurfaceFormat(device_, surface_.get())),
       pass_(makeFramePass(device_.get(), format_.format, kDepthFormat)),
       swapchain_(device_, surface_.get(), format_, pass_.get(), window_.framebufferExtent()),
-      frames_(device_), timer_(device_, kFramesInFlight),
+      frames_(device_), timer_(device_, kFramesInFlight), uiTimer_(device_, kFramesInFlight),
       ui_(window_, device_, pass_.get(), swapchain_.imageCount(), frames_),
       scene_(loadScene(device_.hatchHandles(), rendererDesc(content_, format_.format, pass_.get()),
                        options.scene, std::move(tamInput_), content_)),
@@ -187,6 +188,7 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
         rebake_.requestCancel();
     }
     rebakedLastFrame_ = rebaking;
+    uiTimer_.reset(slot.cmd, slotIndex);
     beginFramePass(slot.cmd, begin);
 
     render_cli::RenderOptions view = options_.scene; // the camera and lights of this frame
@@ -221,7 +223,9 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     unwrap(scene_.renderer.recordInPass(slot.cmd, pass, params, scene_.items),
            "hatch::Renderer::recordInPass");
     const Clock::time_point uiStart = Clock::now();
+    uiTimer_.beginAfter(slot.cmd, slotIndex);
     ui_.record(slot.cmd); // after hatch, in the same pass: the UI is on top
+    uiTimer_.end(slot.cmd, slotIndex);
     uiMs_ += millisecondsSince(uiStart);
 
     const ImageOverlay* cells = cells_.overlayFor(slotIndex, extent); // the TAM's cells
@@ -259,6 +263,8 @@ bool Viewer::drawFrame(bool last) {
             stats_.addGpuTime(frameIndex_ - kFramesInFlight, *gpu);
         }
     }
+    if (const auto ui = uiTimer_.read(slotIndex); ui && frameIndex_ >= kFramesInFlight)
+        stats_.addUiGpuTime(frameIndex_ - kFramesInFlight, *ui);
     runActions();
     uint32_t image = 0;
     const VkResult acquired = swapchain_.acquire(slot.imageAcquired.get(), image);

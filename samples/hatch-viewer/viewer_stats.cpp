@@ -51,6 +51,11 @@ void ViewerStats::addFrame(uint64_t frame, double uiMs, bool rebaking) {
         uiMs_.push_back(uiMs);
 }
 
+void ViewerStats::addUiGpuTime(uint64_t frame, double gpuMs) {
+    if (frame >= kWarmupFrames)
+        uiGpuMs_.push_back(gpuMs);
+}
+
 void ViewerStats::addGpuTime(uint64_t frame, double gpuMs) {
     if (frame < kWarmupFrames)
         return;
@@ -63,6 +68,7 @@ void ViewerStats::print(std::FILE* out, const RebakeReport& rebake) const {
     line(out, "stats: frame time without a re-bake", idle);
     line(out, "stats: gpu time without a re-bake", summarize(gpuIdle_));
     line(out, "stats: ui cpu time (build + record)", summarize(uiMs_));
+    line(out, "stats: ui gpu time (its draws in the pass)", summarize(uiGpuMs_));
     if (baking.count > 0) {
         line(out, "stats: frame time during re-bakes", baking);
         line(out, "stats: gpu time during re-bakes", summarize(gpuBaking_));

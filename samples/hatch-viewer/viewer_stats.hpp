@@ -19,6 +19,8 @@ public:
     void addFrameTime(uint64_t frame, double frameMs, bool rebaking);
     /// The GPU time of frame `frame` (known two frames later).
     void addGpuTime(uint64_t frame, double gpuMs);
+    /// The GPU time of frame `frame`'s UI draw (timestamps around it in the pass).
+    void addUiGpuTime(uint64_t frame, double gpuMs);
     /// Frame `frame` built and recorded its UI in `uiMs` of CPU time; `rebaking` as above.
     void addFrame(uint64_t frame, double uiMs, bool rebaking);
 
@@ -27,7 +29,7 @@ public:
 private:
     std::vector<double> frameIdle_, frameBaking_; ///< frame times, without / with a slice
     std::vector<double> gpuIdle_, gpuBaking_;
-    std::vector<double> uiMs_;
+    std::vector<double> uiMs_, uiGpuMs_;
     std::vector<uint8_t> bakingOfFrame_; ///< per frame index: recorded a slice
 };
 
