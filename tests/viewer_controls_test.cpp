@@ -7,7 +7,9 @@
 #include "test_paths.hpp"
 
 #include "hatch/bake/baker.hpp"
+#include "hatch/bake/contact_sheet.hpp"
 #include "hatch/bake/ktx2.hpp"
+#include "hatch/bake/tam_file.hpp"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -137,7 +139,8 @@ protected:
     /// runs), the UI hidden, then `extra`; the last frame is returned. The run must exit 0;
     /// stderr must be empty unless `stderrPart` is given, then contain it.
     Rgb8 screenshot(const std::string& name, const std::vector<std::string>& extra,
-                    const std::string& stderrPart = "", std::string* out = nullptr) {
+                    const std::string& stderrPart = "", std::string* out = nullptr,
+                    bool hideUi = true) {
         const std::string path = scratch_ + "/" + name + ".png";
         std::vector<std::string> args = {"-a",
                                          "-s",
@@ -153,8 +156,9 @@ protected:
                                          "--frames",
                                          "3",
                                          "--screenshot",
-                                         path,
-                                         "--hide-ui"};
+                                         path};
+        if (hideUi)
+            args.push_back("--hide-ui");
         args.insert(args.end(), kSmallSpec.begin(), kSmallSpec.end());
         args.insert(args.end(), extra.begin(), extra.end());
         const RunResult run = hatch::test::runProgram(kXvfbRun, args);
@@ -334,6 +338,57 @@ TEST_F(ViewerControls, RebakeSwapsTheTamAndMatchesHatchRender) {
     EXPECT_LT(changedFraction(after, reference), 0.2 * swapped);
     EXPECT_NEAR(statsOf(after).ink, statsOf(reference).ink, 0.01);
     EXPECT_NEAR(contrastOf(after), contrastOf(reference), 0.1 * contrastOf(reference));
+}
+
+TEST_F(ViewerControls, ExportsTheTamAsKtx2AndContactSheet) {
+    const std::string ktx2 = scratch_ + "/exported.ktx2", sheet = scratch_ + "/sheet.png";
+    const std::string nowhere = scratch_ + "/no-such-folder/tam.ktx2";
+    screenshot("exported",
+               {"--action", "export-tam 0 ktx2 " + ktx2, "--action", "export-tam 0 sheet " + sheet,
+                "--action", "export-tam 0 ktx2 " + nowhere},
+               "no-such-folder");
+    auto tam = hatch::bake::loadTamKtx2(ktx2);
+    ASSERT_TRUE(tam.ok()) << tam.error().message;
+    EXPECT_EQ(tam->spec.toneCount, 6u); // the small spec the viewer baked
+    EXPECT_EQ(tam->spec.finestSize, 64u);
+    EXPECT_EQ(tam->spec.candidates, 32u);
+    const Rgb8 png = readRgb(sheet);
+    const hatch::bake::SheetRect size = hatch::bake::contactSheetSize(tam->spec, {});
+    EXPECT_EQ(png.width, size.width);
+    EXPECT_EQ(png.height, size.height);
+    EXPECT_GT(statsOf(png).ink, 0.01) << "the sheet shows no strokes";
+    // A failed export leaves nothing behind.
+    EXPECT_FALSE(std::filesystem::exists(scratch_ + "/no-such-folder"));
+}
+
+TEST_F(ViewerControls, TamCellsShowInThePanel) {
+    // The cell view copies the contact sheet into the swapchain image after the pass (under
+    // synchronization validation): a block of white paper with strokes in the panel.
+    const Rgb8 plain = screenshot("plain", {}, "", nullptr, false);
+    const Rgb8 cells = screenshot("cells", {"--action", "show-tam-cells 0"}, "", nullptr, false);
+    if (plain.pixels.empty() || cells.pixels.empty())
+        return;
+    // Below the overlay, in the panel: is there a 32×8 block of pure grey, mostly paper, with
+    // ink in it? ImGui's widgets are coloured or small; the contact sheet is such a block.
+    auto hasSheet = [](const Rgb8& image) {
+        for (uint32_t y0 = 90; y0 + 8 <= kHeight; y0 += 2)
+            for (uint32_t x0 = kWidth * 55 / 100 + 2; x0 + 32 <= kWidth; x0 += 2) {
+                uint32_t paper = 0, ink = 0;
+                bool grey = true;
+                for (uint32_t y = y0; y < y0 + 8 && grey; ++y)
+                    for (uint32_t x = x0; x < x0 + 32; ++x) {
+                        const uint8_t* p = image.at(x, y);
+                        grey = grey && p[0] == p[1] && p[1] == p[2];
+                        paper += p[0] > 200;
+                        ink += p[0] < 128;
+                    }
+                if (grey && paper >= 32 * 8 / 2 && ink > 0)
+                    return true;
+            }
+        return false;
+    };
+    EXPECT_FALSE(hasSheet(plain));
+    EXPECT_TRUE(hasSheet(cells)) << "no TAM cells in the panel";
 }
 
 } // namespace

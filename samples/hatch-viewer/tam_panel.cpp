@@ -138,14 +138,21 @@ void drawTamSection(ViewerState& state, TamPanelState& ui) {
         const RebakeReport& r = state.rebake.report();
         ImGui::ProgressBar(float(r.progress.fraction), ImVec2(-1, 0), "re-baking");
     }
+    const bool open = state.controls.openTamCells;
+    if (open)
+        ImGui::SetNextItemOpen(true, ImGuiCond_Always);
     if (ImGui::CollapsingHeader("TAMs"))
         tamSectionBody(state, ui);
+    if (open)
+        state.controls.openTamCells = false;
     ImGui::End();
 }
 
 namespace {
 
 void tamSectionBody(ViewerState& state, TamPanelState& ui) {
+    if (state.controls.openTamCells)
+        ui.selected = state.controls.tamCellsOf;
     ui.selected = std::min(ui.selected, state.scene.tams.size() - 1);
     tamList(state, ui);
     ImGui::Separator();
@@ -154,8 +161,12 @@ void tamSectionBody(ViewerState& state, TamPanelState& ui) {
     if (ui.draftOf != ui.selected)
         takeDraft(ui, tam, ui.selected);
     ImGui::Text("TAM %zu: %s", ui.selected, tam.name.c_str());
+    if (state.controls.openTamCells)
+        ImGui::SetNextItemOpen(true, ImGuiCond_Always);
     if (ui.cells && ImGui::TreeNode("cells")) {
         ui.cells->reserve(tam, ui.selected);
+        if (state.controls.openTamCells)
+            ImGui::SetScrollHereY(1.0f); // bring the cells into view (from the next frame)
         ImGui::TreePop();
     }
     specEditor(ui);

@@ -23,10 +23,11 @@ using render_cli::parseNumbers;
 
 constexpr float kDegrees = 180.0f / 3.14159265358979f;
 
-constexpr std::string_view kVerbs[] = {"add-light", "remove-light", "light",         "object",
-                                       "load-tam",  "rebake",       "cancel-rebake", "export-tam"};
-constexpr const char* kVerbList =
-    "add-light, remove-light, light, object, load-tam, rebake, cancel-rebake, export-tam";
+constexpr std::string_view kVerbs[] = {"add-light",     "remove-light", "light",
+                                       "object",        "load-tam",     "rebake",
+                                       "cancel-rebake", "export-tam",   "show-tam-cells"};
+constexpr const char* kVerbList = "add-light, remove-light, light, object, load-tam, rebake, "
+                                  "cancel-rebake, export-tam, show-tam-cells";
 
 const Choices<LightType> kLightTypes = {{"directional", LightType::Directional},
                                         {"point", LightType::Point},
@@ -37,6 +38,7 @@ const Choices<SurfaceTexture> kSurfaces = {{"off", SurfaceTexture::Off},
                                            {"hatched", SurfaceTexture::Hatched}};
 const Choices<BoxFilterTransition> kTransitions = {{"crossfade", BoxFilterTransition::Crossfade},
                                                    {"hard", BoxFilterTransition::Hard}};
+// A `field` mapping (being added to the renderer) goes here, after triplanar.
 const Choices<TextureMapping> kMappings = {{"auto", TextureMapping::Auto},
                                            {"uv", TextureMapping::Uv},
                                            {"triplanar", TextureMapping::Triplanar}};
@@ -371,6 +373,16 @@ Result<void> runAction(ViewerState& state, std::string_view line) {
     }
     if (verb == "rebake")
         return rebakeAction(state, std::span(w).subspan(1));
+    if (verb == "show-tam-cells") {
+        if (n != 2)
+            return usage("show-tam-cells T");
+        auto tam = tamIndexOf(state.scene, w[1]);
+        if (!tam)
+            return tam.error();
+        state.controls.openTamCells = true;
+        state.controls.tamCellsOf = *tam;
+        return {};
+    }
     if (verb == "cancel-rebake") {
         cancelRebake(state);
         return {};

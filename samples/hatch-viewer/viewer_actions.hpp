@@ -18,6 +18,7 @@
 //                             changed (tone-count=6, style=parallel, …)
 //   cancel-rebake
 //   export-tam T ktx2|sheet PATH
+//   show-tam-cells T          opens the TAM section on TAM T and its cell view
 // L, O and T count from 0.
 #pragma once
 

@@ -24,6 +24,9 @@ struct ViewerControls {
     render_cli::OrbitCamera camera;
     int selectedObject = 0;
     bool showUi = true;
+    /// Open the TAM section and its cell view on the next UI frame (then cleared).
+    bool openTamCells = false;
+    size_t tamCellsOf = 0; ///< with openTamCells: the TAM to show
 };
 
 /// Frame times for the overlay: the last frame's, and averages over the run.
