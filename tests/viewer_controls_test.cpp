@@ -391,4 +391,17 @@ TEST_F(ViewerControls, TamCellsShowInThePanel) {
     EXPECT_TRUE(hasSheet(cells)) << "no TAM cells in the panel";
 }
 
+TEST_F(ViewerControls, BadActionFlagsExitTwoBeforeAnyWindow) {
+    using hatch::test::expectBadInput;
+    const auto run = [](const std::vector<std::string>& args) {
+        return hatch::test::runProgram(viewerBinary(), args);
+    };
+    expectBadInput(run({"--frames", "1", "--action", "fly away"}), "hatch-viewer",
+                   "unknown action 'fly'");
+    expectBadInput(run({"--frames", "1", "--action", "@x rebake"}), "hatch-viewer", "@FRAME");
+    expectBadInput(run({"--frames", "1", "--action", "@3"}), "hatch-viewer", "empty action");
+    expectBadInput(run({"--frames", "1", "--rebake-swap", "sideways"}), "hatch-viewer",
+                   "--rebake-swap");
+}
+
 } // namespace

@@ -22,6 +22,8 @@ using render_cli::parseNumber;
 using render_cli::parseNumbers;
 
 constexpr float kDegrees = 180.0f / 3.14159265358979f;
+/// Per-vertex tone (Praun's blend) takes TAMs of at most this many tones (material.hpp).
+constexpr uint32_t kMaxPerVertexTones = 16;
 
 constexpr std::string_view kVerbs[] = {"add-light",     "remove-light", "light",
                                        "object",        "load-tam",     "rebake",
@@ -298,6 +300,11 @@ Result<void> setObjectTam(ViewerState& state, size_t object, size_t tam) {
     if (tam >= state.scene.tams.size())
         return makeError("TAM " + std::to_string(tam) + " does not exist (" +
                          std::to_string(state.scene.tams.size()) + " TAMs)");
+    if (state.controls.materials[object].tone == ToneEvaluation::PerVertex &&
+        state.scene.tams[tam].tam.toneCount > kMaxPerVertexTones)
+        return makeError("per-vertex tone takes TAMs of at most 16 tones; TAM " +
+                         std::to_string(tam) + " has " +
+                         std::to_string(state.scene.tams[tam].tam.toneCount));
     Material& material = state.controls.materials[object];
     material.tam = state.scene.tams[tam].id;
     // The box-mip switch names a cell size of the old TAM: at most the new one's finest.
@@ -309,6 +316,12 @@ Result<void> setObjectTam(ViewerState& state, size_t object, size_t tam) {
 Result<void> startRebake(ViewerState& state, const bake::TamSpec& spec, size_t tam) {
     if (tam >= state.scene.tams.size())
         return makeError("TAM " + std::to_string(tam) + " does not exist");
+    if (spec.toneCount > kMaxPerVertexTones)
+        for (const Material& material : state.controls.materials)
+            if (material.hatching && material.tam == state.scene.tams[tam].id &&
+                material.tone == ToneEvaluation::PerVertex)
+                return makeError("an object hatches with this TAM in per-vertex tone, which "
+                                 "takes at most 16 tones");
     return state.rebake.requestStart(spec, tam);
 }
 
