@@ -125,31 +125,6 @@ void exports(ViewerState& state, TamPanelState& ui) {
                "wrote " + ui.sheetPath);
 }
 
-void tamSectionBody(ViewerState& state, TamPanelState& ui);
-
-} // namespace
-
-void drawTamSection(ViewerState& state, TamPanelState& ui) {
-    if (!ImGui::Begin("hatch")) {
-        ImGui::End();
-        return;
-    }
-    if (state.rebake.running()) {
-        const RebakeReport& r = state.rebake.report();
-        ImGui::ProgressBar(float(r.progress.fraction), ImVec2(-1, 0), "re-baking");
-    }
-    const bool open = state.controls.openTamCells;
-    if (open)
-        ImGui::SetNextItemOpen(true, ImGuiCond_Always);
-    if (ImGui::CollapsingHeader("TAMs"))
-        tamSectionBody(state, ui);
-    if (open)
-        state.controls.openTamCells = false;
-    ImGui::End();
-}
-
-namespace {
-
 void tamSectionBody(ViewerState& state, TamPanelState& ui) {
     if (state.controls.openTamCells)
         ui.selected = state.controls.tamCellsOf;
@@ -180,5 +155,24 @@ void tamSectionBody(ViewerState& state, TamPanelState& ui) {
 }
 
 } // namespace
+
+void drawTamSection(ViewerState& state, TamPanelState& ui) {
+    if (!ImGui::Begin("hatch")) {
+        ImGui::End();
+        return;
+    }
+    if (state.rebake.running()) {
+        const RebakeReport& r = state.rebake.report();
+        ImGui::ProgressBar(float(r.progress.fraction), ImVec2(-1, 0), "re-baking");
+    }
+    const bool open = state.controls.openTamCells;
+    if (open)
+        ImGui::SetNextItemOpen(true, ImGuiCond_Always);
+    if (ImGui::CollapsingHeader("TAMs"))
+        tamSectionBody(state, ui);
+    if (open)
+        state.controls.openTamCells = false;
+    ImGui::End();
+}
 
 } // namespace hatch::viewer
