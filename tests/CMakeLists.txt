@@ -23,7 +23,7 @@ foreach(src ${HATCH_TESTS})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE hatch_test_support GTest::gtest_main)
   hatch_warnings(${name})
-  if(name MATCHES "^(render_cli|hostile_cli)_test$" AND TARGET hatch-render)
+  if(name MATCHES "^(render_cli|hostile_cli|viewer_controls)_test$" AND TARGET hatch-render)
     add_dependencies(${name} hatch-render)
   endif()
   if(name MATCHES "^(assets|hostile_assets)_test$")
@@ -95,16 +95,19 @@ add_test(NAME Docs.CodeBlocksCompile
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc_snippets)
 
 # hatch-viewer end to end under xvfb-run (skipped where xvfb-run or the viewer is missing).
-if(TARGET viewer_test)
-  if(NOT TARGET PkgConfig::OIIO)
-    pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+foreach(viewer_suite viewer_test viewer_controls_test)
+  if(TARGET ${viewer_suite})
+    if(NOT TARGET PkgConfig::OIIO)
+      pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+    endif()
+    target_link_libraries(${viewer_suite} PRIVATE PkgConfig::OIIO)
+    if(TARGET hatch-viewer)
+      add_dependencies(${viewer_suite} hatch-viewer)
+      target_compile_definitions(${viewer_suite} PRIVATE
+        HATCH_VIEWER_EXE="$<TARGET_FILE:hatch-viewer>")
+    endif()
   endif()
-  target_link_libraries(viewer_test PRIVATE PkgConfig::OIIO)
-  if(TARGET hatch-viewer)
-    add_dependencies(viewer_test hatch-viewer)
-    target_compile_definitions(viewer_test PRIVATE HATCH_VIEWER_EXE="$<TARGET_FILE:hatch-viewer>")
-  endif()
-endif()
+endforeach()
 
 # The fault-injection Vulkan layer (tests/fault_layer) and the end-to-end fault tests that run
 # hatch-bake and hatch-render under it.

@@ -6,6 +6,7 @@
 
 #include "hatch/renderer.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@ namespace hatch::viewer {
 struct ViewerControls {
     std::vector<Material> materials; ///< one per object
     std::vector<float> tiling;       ///< per object: its items' DrawItem::tiling
+    /// Per object: multiplies its items' DrawItem::objectColor (as the scene made them).
+    std::vector<std::array<float, 3>> objectColors;
     std::vector<Light> lights;
     float ambientColor[3] = {1, 1, 1};
     float ambientStrength = 0.0f;
@@ -21,6 +24,9 @@ struct ViewerControls {
     render_cli::OrbitCamera camera;
     int selectedObject = 0;
     bool showUi = true;
+    /// Open the TAM section and its cell view on the next UI frame (then cleared).
+    bool openTamCells = false;
+    size_t tamCellsOf = 0; ///< with openTamCells: the TAM to show
 };
 
 /// Frame times for the overlay: the last frame's, and averages over the run.
