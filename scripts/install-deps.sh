@@ -9,6 +9,7 @@ packages=(
   libopenimageio-dev libgtest-dev clang-format
   libassimp-dev nlohmann-json3-dev libglm-dev libpng-dev
   libglfw3-dev libimgui-dev xvfb xauth
+  libeigen3-dev
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 
