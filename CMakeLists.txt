@@ -24,6 +24,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(bake)
+add_subdirectory(form)
 
 if(HATCH_INSTALL)
   include(HatchInstall)

@@ -6,7 +6,7 @@ file(GLOB HATCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suppo
 add_library(hatch_test_support STATIC ${HATCH_TEST_SUPPORT})
 target_include_directories(hatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO) # image_compare reads/writes PNGs
-target_link_libraries(hatch_test_support PUBLIC hatch_bake hatch_context GTest::gtest
+target_link_libraries(hatch_test_support PUBLIC hatch_bake hatch_context hatch_form GTest::gtest
                                          PRIVATE PkgConfig::OIIO)
 # White-box tests (stroke_raster_test, texture_layout_test) include private headers.
 target_include_directories(hatch_test_support PUBLIC ${PROJECT_SOURCE_DIR}/bake/src
@@ -58,6 +58,7 @@ if(CLANG_FORMAT)
   file(GLOB_RECURSE HATCH_FORMATTED_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.hpp
     ${PROJECT_SOURCE_DIR}/bake/*.cpp ${PROJECT_SOURCE_DIR}/bake/*.hpp
+    ${PROJECT_SOURCE_DIR}/form/*.cpp ${PROJECT_SOURCE_DIR}/form/*.hpp
     ${PROJECT_SOURCE_DIR}/samples/*.cpp ${PROJECT_SOURCE_DIR}/samples/*.hpp
     ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
     ${PROJECT_SOURCE_DIR}/shaders/*.h)
