@@ -5,6 +5,7 @@
 #include "hatch/mesh.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cstdint>

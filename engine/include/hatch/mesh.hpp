@@ -42,6 +42,23 @@ struct VertexSkin {
 static_assert(sizeof(VertexSkin) == 24, "VertexSkin must stay 24 bytes (it is the GPU layout)");
 static_assert(std::is_standard_layout_v<VertexSkin>, "VertexSkin must be standard layout");
 
+/// The stroke coordinates of one vertex for TextureMapping::Field: up to two overlapping
+/// lapped patches, each with the vertex's position in that patch's field-aligned
+/// parameterisation and the patch's splotch weight there (hatch::form::buildStrokeMapping
+/// computes them; docs/form_mapping.md). Coordinates are in object-space (bind-pose) length
+/// units; the renderer scales them like triplanar positions (Material::tiling and tilingUnit).
+/// The fragment shader blends the two patches' strokes by their sharpened, interpolated
+/// weights. 24 bytes, tightly packed (the GPU layout: coords at 0, weights at 16).
+struct VertexPatchCoords {
+    /// Slot 0's (x, y), then slot 1's; x runs along the patch's stroke direction.
+    float coords[4] = {0, 0, 0, 0};
+    /// The two slots' weights, finite and not negative; an unused slot has weight 0.
+    float weights[2] = {1, 0};
+};
+static_assert(sizeof(VertexPatchCoords) == 24, "VertexPatchCoords must stay 24 bytes (GPU layout)");
+static_assert(std::is_standard_layout_v<VertexPatchCoords>,
+              "VertexPatchCoords must be standard layout");
+
 /// The most joints one skinned mesh may have.
 inline constexpr uint32_t kMaxJointsPerMesh = 1024;
 
@@ -61,6 +78,9 @@ struct MeshData {
     /// Joints of the skeleton (1 … kMaxJointsPerMesh) when skinned; every joint index is
     /// below it. 0 for a rigid mesh.
     uint32_t jointCount = 0;
+    /// Optional: empty, or one entry per vertex, the stroke coordinates that
+    /// TextureMapping::Field draws with (draw() refuses that mapping for a mesh without them).
+    std::vector<VertexPatchCoords> patchCoords;
 };
 
 /// A UV sphere of the given radius.
@@ -138,7 +158,9 @@ size_t triangleCount(const MeshData& mesh);
 /// hasUvs) uv, or a normal whose length differs from 1 by more than 1e-3; for skinning, a
 /// skin array whose size is neither 0 nor the vertex count, a jointCount of 0 or above
 /// kMaxJointsPerMesh with skin (or not 0 without), a joint index not below jointCount, or
-/// weights that are negative, not finite or do not sum to 1 within 1e-3.
+/// weights that are negative, not finite or do not sum to 1 within 1e-3; for patchCoords, a
+/// size that is neither 0 nor the vertex count, or a non-finite coordinate or weight, or a
+/// negative weight, or a vertex whose weights are both 0.
 std::string validateMesh(const MeshData& mesh);
 
 } // namespace hatch

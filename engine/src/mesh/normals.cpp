@@ -3,6 +3,7 @@
 #include "mesh/skin.hpp"
 #include "mesh/vec3.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
@@ -144,6 +145,29 @@ void computeTangents(MeshData& mesh) {
     }
 }
 
+namespace {
+
+std::string validatePatchCoords(const MeshData& mesh) {
+    if (mesh.patchCoords.empty())
+        return {};
+    if (mesh.patchCoords.size() != mesh.vertices.size())
+        return "patchCoords has " + std::to_string(mesh.patchCoords.size()) + " entries for " +
+               std::to_string(mesh.vertices.size()) + " vertices";
+    for (size_t v = 0; v < mesh.patchCoords.size(); ++v) {
+        const VertexPatchCoords& p = mesh.patchCoords[v];
+        const bool finite =
+            std::all_of(p.coords, p.coords + 4, [](float x) { return std::isfinite(x); }) &&
+            std::isfinite(p.weights[0]) && std::isfinite(p.weights[1]);
+        if (!finite)
+            return "vertex " + std::to_string(v) + " has non-finite patch coordinates";
+        if (p.weights[0] < 0 || p.weights[1] < 0 || p.weights[0] + p.weights[1] <= 0)
+            return "vertex " + std::to_string(v) + " has patch weights that are negative or both 0";
+    }
+    return {};
+}
+
+} // namespace
+
 std::string validateMesh(const MeshData& mesh) {
     if (mesh.vertices.empty() || mesh.indices.empty())
         return "empty mesh: " + std::to_string(mesh.vertices.size()) + " vertices, " +
@@ -169,7 +193,9 @@ std::string validateMesh(const MeshData& mesh) {
         if (std::abs(len - 1.0) > 1e-3)
             return problem(v, "a normal of length " + std::to_string(len) + " (not unit)");
     }
-    return detail::validateSkin(mesh);
+    if (std::string skin = detail::validateSkin(mesh); !skin.empty())
+        return skin;
+    return validatePatchCoords(mesh);
 }
 
 } // namespace hatch

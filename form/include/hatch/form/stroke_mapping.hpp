@@ -1,0 +1,47 @@
+// The stroke parameterisation that TextureMapping::Field draws: lapped patches (Praun,
+// Finkelstein, Hoppe, "Lapped Textures", 2000) laid over the surface, each parameterised along
+// the combed cross field at its centre, blended by splotch weights (docs/form_mapping.md).
+#pragma once
+
+#include "hatch/form/direction_field.hpp"
+#include "hatch/mesh.hpp"
+#include "hatch/result.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace hatch::form {
+
+struct StrokeMappingOptions {
+    DirectionFieldOptions field;
+    /// The distance between patch centres as a fraction of the mesh's bounding size (the
+    /// largest side of its bounding box); each patch reaches twice as far, so neighbours
+    /// overlap. Patches should be smaller than the surface's radius of curvature; the stroke
+    /// density itself is Material::tiling's business. In (0, 1]; default 0.1.
+    float patchSpacing = 0.1f;
+    /// A patch stops growing where the surface normal turns further than this from the
+    /// normal at its centre (degrees, in (0, 90)); its weight fades out before that.
+    float maxNormalAngleDegrees = 60.0f;
+    /// Seeds the patches' random offsets.
+    uint32_t seed = 1;
+};
+
+struct StrokeMapping {
+    /// The input mesh with MeshData::patchCoords filled. Vertices are split where the
+    /// triangles around them use different patches (the two slots are per triangle), so it
+    /// may have more vertices; every other vertex attribute and the skin are copied.
+    MeshData mesh;
+    /// For each vertex of `mesh`, the input vertex it was copied from.
+    std::vector<uint32_t> sourceVertex;
+    /// The cross field of the input mesh.
+    DirectionField field;
+    uint32_t patchCount = 0;
+};
+
+/// Computes the field and the lapped patches of `mesh` (positions and indices; the bind pose
+/// of a skinned mesh). Deterministic for a given mesh and options. Errors (InvalidArgument):
+/// a mesh that fails validateMesh, options out of range.
+hatch::Result<StrokeMapping> buildStrokeMapping(const hatch::MeshData& mesh,
+                                                const StrokeMappingOptions& options = {});
+
+} // namespace hatch::form

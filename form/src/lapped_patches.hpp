@@ -1,0 +1,46 @@
+// Lapped patches over a welded mesh: centres a patch spacing apart, each grown by Dijkstra
+// over the edges and parameterised by a discrete exponential map (the patch frame carried
+// from vertex to vertex, edge vectors expressed in it), aligned with the combed cross field.
+#pragma once
+
+#include "welded_mesh.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace hatch::form::detail {
+
+inline constexpr uint32_t kNoPatch = ~0u;
+inline constexpr int kPatchesPerVertex = 4;
+
+/// One patch's value at one vertex.
+struct PatchSample {
+    uint32_t patch = kNoPatch;
+    float weight = 0;       ///< splotch weight, 0 … 1
+    Eigen::Vector2d coords; ///< position in the patch's parameterisation (length units)
+    Vec3 tangent;           ///< the patch's x axis carried to this vertex (unit, tangent)
+};
+
+/// The strongest patches of a vertex, strongest first (unused entries: kNoPatch).
+using VertexPatches = std::array<PatchSample, kPatchesPerVertex>;
+
+struct PatchLayout {
+    std::vector<VertexPatches> vertices; ///< per welded vertex
+    uint32_t patchCount = 0;
+};
+
+struct PatchParameters {
+    double spacing = 0.1; ///< between centres, length units
+    double cosMaxNormalAngle = 0.5;
+    uint32_t seed = 1;
+};
+
+/// Lays patches over `mesh` until every vertex is covered. `field` holds one unit tangent
+/// per welded vertex (any representative of its cross).
+PatchLayout layPatches(const WeldedMesh& mesh, const std::vector<Vec3>& field,
+                       const PatchParameters& params);
+
+} // namespace hatch::form::detail

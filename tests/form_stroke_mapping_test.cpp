@@ -1,0 +1,190 @@
+// hatch::form::buildStrokeMapping: the lapped-patch parameterisation's invariants on meshes
+// with known geometry: it covers every vertex, its dominant patch has uniform scale (stretch
+// near 1 everywhere) and its x axis runs along the cross field; skins and attributes are
+// carried through the vertex splits; bad options are refused.
+#include "hatch/form/stroke_mapping.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <vector>
+
+namespace {
+
+using hatch::MeshData;
+
+struct V2 {
+    double x, y;
+};
+struct V3 {
+    double x, y, z;
+    V3 operator-(const V3& o) const { return {x - o.x, y - o.y, z - o.z}; }
+    V3 operator*(double s) const { return {x * s, y * s, z * s}; }
+    V3 operator+(const V3& o) const { return {x + o.x, y + o.y, z + o.z}; }
+    double dot(const V3& o) const { return x * o.x + y * o.y + z * o.z; }
+    V3 cross(const V3& o) const {
+        return {y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x};
+    }
+    double norm() const { return std::sqrt(dot(*this)); }
+};
+V3 pos(const hatch::Vertex& v) {
+    return {v.position[0], v.position[1], v.position[2]};
+}
+
+struct TriangleMeasure {
+    double stretchMin, stretchMax; ///< singular values of the dominant slot's Jacobian
+    double angleDegrees;           ///< its x axis against the field's cross, 0 … 45
+};
+
+double median(std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[size_t(q * double(v.size() - 1))];
+}
+
+std::vector<TriangleMeasure> measure(const hatch::form::StrokeMapping& mapping) {
+    const MeshData& m = mapping.mesh;
+    std::vector<TriangleMeasure> out;
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const uint32_t i[3] = {m.indices[t], m.indices[t + 1], m.indices[t + 2]};
+        const V3 p0 = pos(m.vertices[i[0]]), e1 = pos(m.vertices[i[1]]) - p0,
+                 e2 = pos(m.vertices[i[2]]) - p0;
+        const V3 n = e1.cross(e2);
+        if (n.norm() < 1e-12)
+            continue;
+        const V3 a = e1 * (1.0 / e1.norm()), b = (n * (1.0 / n.norm())).cross(a);
+        double w[2] = {0, 0};
+        for (uint32_t k : i)
+            for (int s = 0; s < 2; ++s)
+                w[s] += m.patchCoords[k].weights[s];
+        const int s = w[1] > w[0] ? 1 : 0;
+        auto c = [&](int k) {
+            const auto& pc = m.patchCoords[i[k]].coords;
+            return V2{pc[2 * s], pc[2 * s + 1]};
+        };
+        // J = C P^-1 with P the edges in the triangle's frame, C the edges in patch coordinates.
+        const double P[2][2] = {{e1.dot(a), e2.dot(a)}, {e1.dot(b), e2.dot(b)}};
+        const double C[2][2] = {{c(1).x - c(0).x, c(2).x - c(0).x},
+                                {c(1).y - c(0).y, c(2).y - c(0).y}};
+        const double det = P[0][0] * P[1][1] - P[0][1] * P[1][0];
+        const double Pi[2][2] = {{P[1][1] / det, -P[0][1] / det}, {-P[1][0] / det, P[0][0] / det}};
+        double J[2][2];
+        for (int r = 0; r < 2; ++r)
+            for (int q = 0; q < 2; ++q)
+                J[r][q] = C[r][0] * Pi[0][q] + C[r][1] * Pi[1][q];
+        // Singular values of a 2x2 matrix.
+        const double e = (J[0][0] + J[1][1]) / 2, f = (J[0][0] - J[1][1]) / 2,
+                     g = (J[1][0] + J[0][1]) / 2, h = (J[1][0] - J[0][1]) / 2;
+        const double qq = std::hypot(e, h), rr = std::hypot(f, g);
+        TriangleMeasure tm{std::abs(qq - rr), qq + rr, 0};
+        // The surface direction along which patch x grows and y stays: J^-1 (1, 0).
+        const double dj = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+        const V3 along = a * (J[1][1] / dj) + b * (-J[1][0] / dj);
+        double angle = 0;
+        for (uint32_t k : i) {
+            const auto& d = mapping.field.directions[mapping.sourceVertex[k]];
+            const double cosine =
+                std::clamp(std::abs(along.dot({d[0], d[1], d[2]})) / along.norm(), 0.0, 1.0);
+            const double deg = std::acos(cosine) * 180.0 / std::numbers::pi;
+            angle += std::min(deg, 90.0 - deg) / 3.0;
+        }
+        tm.angleDegrees = angle;
+        out.push_back(tm);
+    }
+    return out;
+}
+
+void expectInvariants(const MeshData& input, const char* name) {
+    auto mapping = hatch::form::buildStrokeMapping(input);
+    ASSERT_TRUE(mapping) << mapping.error().message;
+    const MeshData& m = mapping->mesh;
+    EXPECT_EQ(hatch::validateMesh(m), "");
+    ASSERT_EQ(m.patchCoords.size(), m.vertices.size());
+    EXPECT_EQ(m.indices.size(), input.indices.size());
+    EXPECT_LT(m.vertices.size(), 4 * input.vertices.size()) << "splitting should stay local";
+    EXPECT_GT(mapping->patchCount, 10u);
+    for (size_t v = 0; v < m.vertices.size(); ++v)
+        EXPECT_EQ(std::memcmp(&m.vertices[v], &input.vertices[mapping->sourceVertex[v]],
+                              sizeof(hatch::Vertex)),
+                  0);
+    const auto measures = measure(*mapping);
+    std::vector<double> lo, hi, angle;
+    for (const TriangleMeasure& t : measures) {
+        lo.push_back(t.stretchMin);
+        hi.push_back(t.stretchMax);
+        angle.push_back(t.angleDegrees);
+    }
+    std::printf("%s: %u patches, %zu -> %zu vertices; stretch median %.3f .. %.3f, 5%% %.3f, "
+                "95%% %.3f; field angle median %.2f, 90%% %.2f degrees\n",
+                name, mapping->patchCount, input.vertices.size(), m.vertices.size(), median(lo),
+                median(hi), quantile(lo, 0.05), quantile(hi, 0.95), median(angle),
+                quantile(angle, 0.9));
+    EXPECT_NEAR(median(lo), 1.0, 0.1);
+    EXPECT_NEAR(median(hi), 1.0, 0.1);
+    EXPECT_GT(quantile(lo, 0.05), 0.6);
+    EXPECT_LT(quantile(hi, 0.95), 1.5);
+    EXPECT_LT(median(angle), 5.0);
+    EXPECT_LT(quantile(angle, 0.9), 15.0);
+}
+
+TEST(FormStrokeMapping, KnotHasUniformScaleAlongTheField) {
+    expectInvariants(hatch::makeTrefoilKnot(256, 24), "knot");
+}
+
+TEST(FormStrokeMapping, TorusHasUniformScaleAlongTheField) {
+    expectInvariants(hatch::makeTorus(96, 48), "torus");
+}
+
+TEST(FormStrokeMapping, SphereHasUniformScaleAlongTheField) {
+    expectInvariants(hatch::makeSphere(64, 32), "sphere");
+}
+
+TEST(FormStrokeMapping, SkinIsCarriedThroughSplits) {
+    MeshData mesh = hatch::makeSphere(24, 12);
+    mesh.jointCount = 2;
+    mesh.skin.resize(mesh.vertices.size());
+    for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+        const float w = mesh.vertices[v].position[1] * 0.5f + 0.5f;
+        mesh.skin[v].joints[1] = 1;
+        mesh.skin[v].weights[0] = 1 - w;
+        mesh.skin[v].weights[1] = w;
+    }
+    auto mapping = hatch::form::buildStrokeMapping(mesh);
+    ASSERT_TRUE(mapping) << mapping.error().message;
+    ASSERT_EQ(mapping->mesh.skin.size(), mapping->mesh.vertices.size());
+    EXPECT_EQ(mapping->mesh.jointCount, 2u);
+    for (size_t v = 0; v < mapping->mesh.vertices.size(); ++v)
+        EXPECT_EQ(mapping->mesh.skin[v].weights[1], mesh.skin[mapping->sourceVertex[v]].weights[1]);
+}
+
+TEST(FormStrokeMapping, IsDeterministic) {
+    const MeshData mesh = hatch::makeTorus(32, 16);
+    auto a = hatch::form::buildStrokeMapping(mesh), b = hatch::form::buildStrokeMapping(mesh);
+    ASSERT_TRUE(a && b);
+    ASSERT_EQ(a->mesh.patchCoords.size(), b->mesh.patchCoords.size());
+    EXPECT_EQ(std::memcmp(a->mesh.patchCoords.data(), b->mesh.patchCoords.data(),
+                          a->mesh.patchCoords.size() * sizeof(hatch::VertexPatchCoords)),
+              0);
+}
+
+TEST(FormStrokeMapping, RejectsBadOptions) {
+    hatch::form::StrokeMappingOptions options;
+    options.patchSpacing = 0;
+    EXPECT_FALSE(hatch::form::buildStrokeMapping(hatch::makePlane(4), options));
+    options = {};
+    options.maxNormalAngleDegrees = 90;
+    EXPECT_FALSE(hatch::form::buildStrokeMapping(hatch::makePlane(4), options));
+    MeshData bad = hatch::makePlane(2);
+    bad.patchCoords.resize(1);
+    EXPECT_NE(hatch::validateMesh(bad), "");
+}
+
+} // namespace
