@@ -15,10 +15,12 @@ layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inVertexLookup;
 layout(location = 4) in vec3 inObject;
 layout(location = 5) in vec3 inObjectNormal;
+layout(location = 6) in vec4 inPatchCoords;
+layout(location = 7) in vec2 inPatchWeights;
 #ifdef TONE_WEIGHTS
 #include "tone_weights.glsl"
-layout(location = 6) in vec4 inLighterWeights[TONE_WEIGHT_VECS];
-layout(location = 6 + TONE_WEIGHT_VECS) in vec4 inDarkerWeights[TONE_WEIGHT_VECS];
+layout(location = 8) in vec4 inLighterWeights[TONE_WEIGHT_VECS];
+layout(location = 8 + TONE_WEIGHT_VECS) in vec4 inDarkerWeights[TONE_WEIGHT_VECS];
 #endif
 
 layout(location = 0) out vec4 outColor;
@@ -126,6 +128,20 @@ float hatchTriplanar(float u, float filterWeight) {
            weights.z * hatchAt(p.xy, u, filterWeight);
 }
 
+// Field mapping (docs/form_mapping.md): the triangle's two lapped patches, each a TAM lookup
+// in coordinates aligned with the surface's cross field, blended by their splotch weights
+// raised to the 4th power, so that one patch shows almost everywhere and the changeover
+// between two is short.
+float hatchField(float u, float filterWeight) {
+    vec2 w = max(inPatchWeights, vec2(0.0));
+    w *= w;
+    w *= w;
+    float second = w.y / max(w.x + w.y, 1e-20);
+    float tiling = draw.normalMatrix[0].w;
+    return mix(hatchAt(inPatchCoords.xy * tiling, u, filterWeight),
+               hatchAt(inPatchCoords.zw * tiling, u, filterWeight), second);
+}
+
 void main() {
     material = itemMaterial();
     vec3 n = normalize(inNormal);
@@ -155,8 +171,9 @@ void main() {
         // from one column (none) to two (all).
         float filterWeight =
             SHADING_PATH == PATH_FILTERED ? clamp(fwidth(u) - 1.0, 0.0, 1.0) : 0.0;
-        h = TRIPLANAR ? hatchTriplanar(u, filterWeight)
-                      : hatchAt(inUv * draw.normalMatrix[0].w, u, filterWeight);
+        h = FIELD       ? hatchField(u, filterWeight)
+            : TRIPLANAR ? hatchTriplanar(u, filterWeight)
+                        : hatchAt(inUv * draw.normalMatrix[0].w, u, filterWeight);
     }
 
     // Colour hatching (thesis §5.2.1): hatch = h·bg + (1 − h)·fg.

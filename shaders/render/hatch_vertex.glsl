@@ -1,5 +1,6 @@
 // The hatching vertex shader (hatch.vert; hatch_skinned.vert defines SKINNED; the
-// hatch_weights*.vert forms define TONE_WEIGHTS for per-vertex tone blend weights).
+// hatch_weights*.vert forms define TONE_WEIGHTS for per-vertex tone blend weights; the
+// *_field*.vert forms define FIELD_MAPPING and read the lapped patch coordinates, binding 2).
 #include "render_common.glsl"
 
 layout(location = 0) in vec3 inPosition;
@@ -8,16 +9,23 @@ layout(location = 2) in vec2 inUv;
 
 #include "skinning.glsl"
 
+#ifdef FIELD_MAPPING
+layout(location = 5) in vec4 inPatchCoords; // MeshData::patchCoords: two slots' (x, y) …
+layout(location = 6) in vec2 inPatchWeights; // … and their splotch weights
+#endif
+
 layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
 layout(location = 3) out vec4 outVertexLookup; // per-vertex paths: lookup value, light colour
 layout(location = 4) out vec3 outObject;       // triplanar: the bind-pose position …
 layout(location = 5) out vec3 outObjectNormal; // … and normal, so strokes stay on a skin
+layout(location = 6) out vec4 outPatchCoords;  // field mapping: the patch slots (zero without)
+layout(location = 7) out vec2 outPatchWeights;
 #ifdef TONE_WEIGHTS
 #include "tone_weights.glsl"
-layout(location = 6) out vec4 outLighterWeights[TONE_WEIGHT_VECS];
-layout(location = 6 + TONE_WEIGHT_VECS) out vec4 outDarkerWeights[TONE_WEIGHT_VECS];
+layout(location = 8) out vec4 outLighterWeights[TONE_WEIGHT_VECS];
+layout(location = 8 + TONE_WEIGHT_VECS) out vec4 outDarkerWeights[TONE_WEIGHT_VECS];
 #endif
 
 void main() {
@@ -31,6 +39,13 @@ void main() {
     outUv = inUv;
     outObject = inPosition;
     outObjectNormal = inNormal;
+#ifdef FIELD_MAPPING
+    outPatchCoords = inPatchCoords;
+    outPatchWeights = inPatchWeights;
+#else
+    outPatchCoords = vec4(0.0);
+    outPatchWeights = vec2(1.0, 0.0);
+#endif
     outVertexLookup = vec4(0.0);
     if (SHADING_PATH == PATH_PER_VERTEX || SHADING_PATH == PATH_INTERPOLATED_LOOKUP) {
         MaterialRecord m = itemMaterial();

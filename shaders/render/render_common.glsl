@@ -29,6 +29,8 @@ layout(constant_id = 7) const uint SPOT_LIGHTS = 0u;
 // it), and whether the hatching is tinted by the lights' colours.
 layout(constant_id = 8) const bool SPECULAR = true;
 layout(constant_id = 9) const bool LIGHT_COLORS = false;
+// Field mapping: TAM coordinates from the mesh's lapped patches (the *_field vertex shaders).
+layout(constant_id = 10) const bool FIELD = false;
 
 struct Light {
     vec4 position;  // xyz: position (point, spot) or the unit direction towards the light

@@ -48,6 +48,26 @@ enum class TextureMapping : uint32_t {
     Uv = 1,        ///< always the mesh's UVs (draw() refuses a mesh without UVs)
     Triplanar = 2, ///< always object-space triplanar projection (three planar lookups
                    ///< blended by the normal; strokes stay fixed to the object as it moves)
+    /// Strokes that follow the surface's form: lapped patches aligned with a smooth
+    /// principal-curvature cross field (hatch::form::buildStrokeMapping fills the mesh's
+    /// MeshData::patchCoords; draw() refuses a mesh without them). Two TAM lookups per
+    /// fragment, blended by the patches' sharpened splotch weights; skinned meshes carry the
+    /// patches along (the coordinates are per vertex of the bind pose).
+    Field = 3,
+};
+
+/// What Material::tiling counts its repetitions against, for the mappings that have no UV
+/// units of their own (triplanar and field).
+enum class TilingUnit : uint32_t {
+    /// Repetitions across the mesh's bounding size (the largest side of the bind pose's
+    /// bounding box, which uploadMesh measures): the default, because it makes the stroke
+    /// density independent of the file's units (a model exported in millimetres and the same
+    /// model in metres hatch alike) and tells the user what to expect: tiling 8 puts about
+    /// eight TAM widths across the object.
+    ObjectSize = 0,
+    /// Repetitions per object-space (mesh) unit: for scenes whose meshes share one scale and
+    /// must share one stroke size whatever their extent.
+    ObjectUnit = 1,
 };
 
 /// How the TAM gives way to ordinary box-filtered mips for small cells (thesis §6.2.5).
@@ -80,8 +100,10 @@ struct Material {
     bool showLightColors = false;
     float hatchForeground[3] = {0, 0, 0}; ///< ink colour
     float hatchBackground[3] = {1, 1, 1}; ///< paper colour
-    /// TAM repetitions per UV unit; with triplanar mapping, per object-space unit.
+    /// TAM repetitions per UV unit with UV mapping; with triplanar and field mapping, across
+    /// the mesh's bounding size or per object-space unit, as tilingUnit says.
     float tiling = 1.0f;
+    TilingUnit tilingUnit = TilingUnit::ObjectSize;
     float lodBias = 0.0f; ///< added to the hardware-selected mip level
     /// TAM cells of this size in texels and smaller are replaced by ordinary box-filtered mips
     /// of the finest level (thesis §6.2.5: "switch at level 5, 32×32"); 0 never replaces.

@@ -170,8 +170,8 @@ struct DrawItem {
     float model[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     float objectColor[4] = {1, 1, 1, 1};
     TextureId texture = kNoTexture; ///< surface texture on the mesh's UVs (Material::surface)
-    /// TAM repetitions per UV unit (per object-space unit with triplanar mapping) for this
-    /// item; 0 uses Material::tiling.
+    /// TAM repetitions for this item, counted as Material::tiling is (per UV unit, or with
+    /// triplanar and field mapping as Material::tilingUnit says); 0 uses Material::tiling.
     float tiling = 0.0f;
     /// Skinned meshes only: the joint palette, the mesh's jointCount column-major 4×4
     /// matrices (16 floats each). Joint j's matrix takes a bind-pose vertex into the mesh's

@@ -45,6 +45,18 @@ Result<const TamImages*> materialTam(const PlanResources& r, const Material& m, 
     return tam;
 }
 
+/// What the tiling is multiplied by for the shaders: 1 for UV mapping and per-unit tiling;
+/// for triplanar and field coordinates (object-space lengths) counted across the mesh's
+/// bounding size, 1 / that size.
+float tilingUnitScale(const Material& m, const GpuMesh& mesh) {
+    const bool objectSpace = m.mapping == TextureMapping::Triplanar ||
+                             m.mapping == TextureMapping::Field ||
+                             (m.mapping == TextureMapping::Auto && !mesh.hasUvs);
+    if (!objectSpace || m.tilingUnit == TilingUnit::ObjectUnit)
+        return 1.0f;
+    return 1.0f / mesh.boundingSize;
+}
+
 } // namespace
 
 Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
@@ -90,10 +102,18 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
                              std::to_string(item.material) + " maps the TAM by UVs, but mesh id " +
                              std::to_string(item.mesh) +
                              " has none (use TextureMapping::Auto or Triplanar)");
+        const bool hasPatchCoords = mesh->patchCoords.get() != VK_NULL_HANDLE;
+        if (material.mapping == TextureMapping::Field && !hasPatchCoords && material.hatching)
+            return makeError("draw: item " + std::to_string(i) + ": material " +
+                             std::to_string(item.material) +
+                             " maps the TAM along the surface's field, but mesh id " +
+                             std::to_string(item.mesh) +
+                             " has no patch coordinates (MeshData::patchCoords; compute them "
+                             "with hatch::form::buildStrokeMapping)");
         const bool skinned = mesh->jointCount > 0;
         if (auto palette = checkPalette(item, mesh->jointCount); !palette)
             return palette.error();
-        const ItemTraits traits{mesh->hasUvs, skinned, item.texture != kNoTexture};
+        const ItemTraits traits{mesh->hasUvs, skinned, item.texture != kNoTexture, hasPatchCoords};
         VkPipeline& pipeline = use.pipelines[traits.index()];
         if (pipeline == VK_NULL_HANDLE) {
             const PipelineVariant variant =
@@ -104,7 +124,7 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
             pipeline = *compiled;
             use.surfaceOn[traits.index()] = variant.surface != SurfaceTexture::Off;
         }
-        auto push = packDraw(item, material.tiling);
+        auto push = packDraw(item, material.tiling, tilingUnitScale(material, *mesh));
         if (!push)
             return push.error();
         push->normalMatrix[7] = float(plan.joints); // relative to the view's first joint
@@ -166,13 +186,16 @@ Result<void> preparePipelines(const PlanResources& r, std::span<const Material> 
             if (skinned && !skinnedToo)
                 break;
             for (bool hasUvs : {true, false})
-                for (bool hasTexture : {false, true}) {
-                    const ItemTraits traits{hasUvs, skinned, hasTexture};
-                    const PipelineVariant v =
-                        chooseVariant(m, counts, traits, (*tam)->shape.mipLevels, boxFirstMip);
-                    if (auto p = r.pipelines.hatch(v, false); !p)
-                        return p.error();
-                }
+                for (bool hasTexture : {false, true})
+                    for (bool hasPatchCoords : {false, true}) {
+                        if (hasPatchCoords && m.mapping != TextureMapping::Field)
+                            continue; // the same variants as without
+                        const ItemTraits traits{hasUvs, skinned, hasTexture, hasPatchCoords};
+                        const PipelineVariant v =
+                            chooseVariant(m, counts, traits, (*tam)->shape.mipLevels, boxFirstMip);
+                        if (auto p = r.pipelines.hatch(v, false); !p)
+                            return p.error();
+                    }
             if (m.outlineWidth > 0)
                 if (auto p = r.pipelines.outline(skinned); !p)
                     return p.error();

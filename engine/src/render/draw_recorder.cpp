@@ -58,6 +58,12 @@ public:
             const std::array<VkDeviceSize, 2> offsets{0, 0};
             c_.fn.vkCmdBindVertexBuffers(cmd_, 0, mesh.jointCount > 0 ? 2u : 1u, buffers.data(),
                                          offsets.data());
+            if (mesh.patchCoords.get() !=
+                VK_NULL_HANDLE) { // binding 2, read by the field-mapping variants
+                const VkBuffer patchCoords = mesh.patchCoords.get();
+                const VkDeviceSize zero = 0;
+                c_.fn.vkCmdBindVertexBuffers(cmd_, 2, 1, &patchCoords, &zero);
+            }
             c_.fn.vkCmdBindIndexBuffer(cmd_, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
             mesh_ = &mesh;
         }

@@ -2,9 +2,13 @@
 
 #include <hatch_spv/depth_skinned_vert.h>
 #include <hatch_spv/depth_vert.h>
+#include <hatch_spv/hatch_field_skinned_vert.h>
+#include <hatch_spv/hatch_field_vert.h>
 #include <hatch_spv/hatch_frag.h>
 #include <hatch_spv/hatch_skinned_vert.h>
 #include <hatch_spv/hatch_vert.h>
+#include <hatch_spv/hatch_weights_field_skinned_vert.h>
+#include <hatch_spv/hatch_weights_field_vert.h>
 #include <hatch_spv/hatch_weights_frag.h>
 #include <hatch_spv/hatch_weights_skinned_vert.h>
 #include <hatch_spv/hatch_weights_vert.h>
@@ -38,6 +42,7 @@ struct PipelineShape {
     const VkSpecializationInfo* specialization = nullptr;
     uint32_t attributeCount = 3; ///< position, normal[, uv]
     bool skinned = false;        ///< joints and weights from binding 1
+    bool field = false;          ///< lapped patch coordinates from binding 2
     bool colorWrite = true;
     const char* name = "";
 };
@@ -56,10 +61,12 @@ Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipeline
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = shape.frag;
 
-    const std::array<VkVertexInputBindingDescription, 2> bindings{{
-        {0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
-        {1, sizeof(VertexSkin), VK_VERTEX_INPUT_RATE_VERTEX},
-    }};
+    std::vector<VkVertexInputBindingDescription> bindings{
+        {0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    if (shape.skinned)
+        bindings.push_back({1, sizeof(VertexSkin), VK_VERTEX_INPUT_RATE_VERTEX});
+    if (shape.field)
+        bindings.push_back({2, sizeof(VertexPatchCoords), VK_VERTEX_INPUT_RATE_VERTEX});
     // The tangent stays in the vertex layout for normal-mapped surfaces; no shader reads it
     // yet, so it is not bound as an attribute.
     const std::array<VkVertexInputAttributeDescription, 3> vertexAttributes{{
@@ -75,9 +82,15 @@ Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipeline
         attributes.push_back(
             {4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(VertexSkin, weights))});
     }
+    if (shape.field) {
+        attributes.push_back(
+            {5, 2, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(VertexPatchCoords, coords))});
+        attributes.push_back(
+            {6, 2, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(VertexPatchCoords, weights))});
+    }
     VkPipelineVertexInputStateCreateInfo vertexInput{
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertexInput.vertexBindingDescriptionCount = shape.skinned ? 2u : 1u;
+    vertexInput.vertexBindingDescriptionCount = uint32_t(bindings.size());
     vertexInput.pVertexBindingDescriptions = bindings.data();
     vertexInput.vertexAttributeDescriptionCount = uint32_t(attributes.size());
     vertexInput.pVertexAttributeDescriptions = attributes.data();
@@ -155,7 +168,16 @@ Result<RenderShaders> RenderShaders::create(const vk::DeviceRef& d) {
         const char* name;
         vk::Unique<VkShaderModule> RenderShaders::*slot;
     };
-    const std::array<Source, 11> sources{{
+    const std::array<Source, 15> sources{{
+        {hatch_spv_hatch_field_vert, "vkCreateShaderModule hatch_field.vert",
+         &RenderShaders::hatchFieldVert},
+        {hatch_spv_hatch_field_skinned_vert, "vkCreateShaderModule hatch_field_skinned.vert",
+         &RenderShaders::hatchFieldSkinnedVert},
+        {hatch_spv_hatch_weights_field_vert, "vkCreateShaderModule hatch_weights_field.vert",
+         &RenderShaders::weightsFieldVert},
+        {hatch_spv_hatch_weights_field_skinned_vert,
+         "vkCreateShaderModule hatch_weights_field_skinned.vert",
+         &RenderShaders::weightsFieldSkinnedVert},
         {hatch_spv_hatch_vert, "vkCreateShaderModule hatch.vert", &RenderShaders::hatchVert},
         {hatch_spv_hatch_skinned_vert, "vkCreateShaderModule hatch_skinned.vert",
          &RenderShaders::hatchSkinnedVert},
@@ -188,7 +210,7 @@ Result<vk::Unique<VkPipeline>>
 createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipelineLayout layout,
                     const RendererDesc& desc, const PipelineVariant& variant) {
     const SpecializationValues values = specializationValues(variant);
-    const std::array<VkSpecializationMapEntry, 10> entries{{
+    const std::array<VkSpecializationMapEntry, 11> entries{{
         {0, uint32_t(offsetof(SpecializationValues, path)), sizeof(uint32_t)},
         {1, uint32_t(offsetof(SpecializationValues, boxBlend)), sizeof(VkBool32)},
         {2, uint32_t(offsetof(SpecializationValues, triplanar)), sizeof(VkBool32)},
@@ -199,18 +221,23 @@ createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipe
         {7, uint32_t(offsetof(SpecializationValues, spotLights)), sizeof(uint32_t)},
         {8, uint32_t(offsetof(SpecializationValues, specular)), sizeof(VkBool32)},
         {9, uint32_t(offsetof(SpecializationValues, lightColors)), sizeof(VkBool32)},
+        {10, uint32_t(offsetof(SpecializationValues, field)), sizeof(VkBool32)},
     }};
     const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
                                               sizeof values, &values};
     PipelineShape shape;
-    if (variant.path == ShadingPath::PerVertex) {
-        shape.vert = variant.skinned ? shaders.weightsSkinnedVert.get() : shaders.weightsVert.get();
-        shape.frag = shaders.weightsFrag.get();
-    } else {
-        shape.vert = variant.skinned ? shaders.hatchSkinnedVert.get() : shaders.hatchVert.get();
-        shape.frag = shaders.hatchFrag.get();
-    }
+    const bool weights = variant.path == ShadingPath::PerVertex;
+    const RenderShaders& s = shaders;
+    if (variant.field)
+        shape.vert = weights
+                         ? (variant.skinned ? s.weightsFieldSkinnedVert : s.weightsFieldVert).get()
+                         : (variant.skinned ? s.hatchFieldSkinnedVert : s.hatchFieldVert).get();
+    else
+        shape.vert = weights ? (variant.skinned ? s.weightsSkinnedVert : s.weightsVert).get()
+                             : (variant.skinned ? s.hatchSkinnedVert : s.hatchVert).get();
+    shape.frag = weights ? s.weightsFrag.get() : s.hatchFrag.get();
     shape.skinned = variant.skinned;
+    shape.field = variant.field;
     shape.specialization = &specialization;
     shape.name = "vkCreateGraphicsPipelines (hatch)";
     return createPipeline(d, layout, desc, shape);

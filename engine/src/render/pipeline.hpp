@@ -14,6 +14,9 @@ namespace hatch::detail {
 /// form (shaders/render/skinning.glsl).
 struct RenderShaders {
     vk::Unique<VkShaderModule> hatchVert, hatchSkinnedVert, hatchFrag;
+    /// The same, reading the lapped patch coordinates of TextureMapping::Field (binding 2).
+    vk::Unique<VkShaderModule> hatchFieldVert, hatchFieldSkinnedVert, weightsFieldVert,
+        weightsFieldSkinnedVert;
     /// Praun's per-vertex blend weights (ShadingPath::PerVertex).
     vk::Unique<VkShaderModule> weightsVert, weightsSkinnedVert, weightsFrag;
     vk::Unique<VkShaderModule> outlineVert, outlineSkinnedVert, outlineFrag;

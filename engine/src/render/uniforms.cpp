@@ -97,7 +97,8 @@ Result<MaterialRecord> packMaterial(const Material& m, const TamShape& tam, uint
     if (!(m.outlineWidth >= 0) || !std::isfinite(m.outlineWidth))
         return makeError(name + ": the outline width must be finite and not negative");
     if (uint32_t(m.lookup) > 2 || uint32_t(m.combine) > 1 || uint32_t(m.tone) > 3 ||
-        uint32_t(m.surface) > 2 || uint32_t(m.mapping) > 2 || uint32_t(m.boxFilterTransition) > 1)
+        uint32_t(m.surface) > 2 || uint32_t(m.mapping) > 3 || uint32_t(m.boxFilterTransition) > 1 ||
+        uint32_t(m.tilingUnit) > 1)
         return makeError(name + ": an option has a value outside its enum");
     if (m.lookup == LookupSource::Specular && m.specularStrength == 0.0f)
         return makeError(name + ": a specular lookup with specular strength 0 would draw "
@@ -125,7 +126,7 @@ Result<MaterialRecord> packMaterial(const Material& m, const TamShape& tam, uint
     return r;
 }
 
-Result<DrawPush> packDraw(const DrawItem& item, float defaultTiling) {
+Result<DrawPush> packDraw(const DrawItem& item, float defaultTiling, float unitScale) {
     DrawPush p{};
     std::memcpy(p.model, item.model, sizeof p.model);
     std::memcpy(p.objectColor, item.objectColor, sizeof p.objectColor);
@@ -153,7 +154,7 @@ Result<DrawPush> packDraw(const DrawItem& item, float defaultTiling) {
     }
     if (!std::isfinite(item.tiling) || item.tiling < 0)
         return makeError("draw item tiling must be finite and not negative (0: the material's)");
-    p.normalMatrix[3] = item.tiling == 0.0f ? defaultTiling : item.tiling;
+    p.normalMatrix[3] = (item.tiling == 0.0f ? defaultTiling : item.tiling) * unitScale;
     return p;
 }
 

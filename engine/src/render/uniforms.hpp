@@ -69,6 +69,6 @@ Result<MaterialRecord> packMaterial(const Material& material, const TamShape& ta
 
 /// Packs an item drawn with `defaultTiling` unless it has its own; a singular model matrix
 /// (no normal matrix) or a tiling that is not finite and positive is an error.
-Result<DrawPush> packDraw(const DrawItem& item, float defaultTiling);
+Result<DrawPush> packDraw(const DrawItem& item, float defaultTiling, float unitScale = 1.0f);
 
 } // namespace hatch::detail

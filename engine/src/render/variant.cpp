@@ -27,7 +27,8 @@ SpecializationValues specializationValues(const PipelineVariant& variant) {
             variant.lights.point,
             variant.lights.spot,
             variant.specular ? VK_TRUE : VK_FALSE,
-            variant.lightColors ? VK_TRUE : VK_FALSE};
+            variant.lightColors ? VK_TRUE : VK_FALSE,
+            variant.field ? VK_TRUE : VK_FALSE};
 }
 
 float boxFilterFirstMip(const Material& material, uint32_t finestSize) {
@@ -61,6 +62,9 @@ PipelineVariant chooseVariant(const Material& m, const LightCounts& lights,
     v.boxBlend = hatching && boxFirstMip - 1.0f < float(tamMipLevels) - 1.0f + m.lodBias;
     v.triplanar = hatching && (m.mapping == TextureMapping::Triplanar ||
                                (m.mapping == TextureMapping::Auto && !traits.meshHasUvs));
+    // Field mapping needs the mesh's patch coordinates (draw() refuses it otherwise; prepare()
+    // asks for meshes without them too and gets the plain variant).
+    v.field = hatching && m.mapping == TextureMapping::Field && traits.meshHasPatchCoords;
     v.lodBias = hatching && m.lodBias != 0.0f;
     v.specular = m.specularStrength != 0.0f && m.lookup != LookupSource::Diffuse;
     v.lightColors = m.showLightColors;

@@ -35,13 +35,14 @@ struct PipelineVariant {
     bool specular = true;     ///< a specular term can reach the image
     bool lightColors = false; ///< hatching tinted by the lights' colours
     bool skinned = false;     ///< the mesh is skinned (joints and weights, a joint palette)
+    bool field = false;       ///< TextureMapping::Field: lapped patch coordinates (binding 2)
 
     /// A key that tells variants apart.
     uint32_t key() const {
         return uint32_t(path) | (boxBlend ? 8u : 0u) | (triplanar ? 16u : 0u) |
                (lodBias ? 32u : 0u) | (uint32_t(surface) << 6) | lights.directional << 8 |
                lights.point << 12 | lights.spot << 16 | (specular ? 1u << 20 : 0u) |
-               (lightColors ? 1u << 21 : 0u) | (skinned ? 1u << 22 : 0u);
+               (lightColors ? 1u << 21 : 0u) | (skinned ? 1u << 22 : 0u) | (field ? 1u << 23 : 0u);
     }
 };
 
@@ -57,6 +58,7 @@ struct SpecializationValues {
     uint32_t spotLights;
     VkBool32 specular;
     VkBool32 lightColors;
+    VkBool32 field;
 };
 SpecializationValues specializationValues(const PipelineVariant& variant);
 
@@ -65,9 +67,11 @@ struct ItemTraits {
     bool meshHasUvs = true;
     bool meshIsSkinned = false;
     bool itemHasTexture = false;
-    /// Packed as a 3-bit index (for per-draw caches of variants).
+    bool meshHasPatchCoords = false;
+    /// Packed as a 4-bit index (for per-draw caches of variants).
     uint32_t index() const {
-        return (meshHasUvs ? 1u : 0u) | (meshIsSkinned ? 2u : 0u) | (itemHasTexture ? 4u : 0u);
+        return (meshHasUvs ? 1u : 0u) | (meshIsSkinned ? 2u : 0u) | (itemHasTexture ? 4u : 0u) |
+               (meshHasPatchCoords ? 8u : 0u);
     }
 };
 

@@ -2,6 +2,8 @@
 
 #include "hatch/vk/transfer.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -31,6 +33,17 @@ Result<StagedBuffer> stagedBuffer(const vk::MemoryContext& memory, std::span<con
     return StagedBuffer{std::move(*stage), std::move(*device)};
 }
 
+float boundingSize(const MeshData& mesh) {
+    float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
+    for (const Vertex& v : mesh.vertices)
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], v.position[a]);
+            hi[a] = std::max(hi[a], v.position[a]);
+        }
+    const float size = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    return size > 0 && std::isfinite(size) ? size : 1.0f;
+}
+
 } // namespace
 
 Result<GpuMesh> uploadGpuMesh(const vk::MemoryContext& memory, const vk::Dispatch& fn,
@@ -48,8 +61,17 @@ Result<GpuMesh> uploadGpuMesh(const vk::MemoryContext& memory, const vk::Dispatc
             return staged.error();
         skin = std::move(*staged);
     }
+    std::optional<StagedBuffer> patchCoords;
+    if (!mesh.patchCoords.empty()) {
+        auto staged =
+            stagedBuffer(memory, bytesOf(mesh.patchCoords), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        if (!staged)
+            return staged.error();
+        patchCoords = std::move(*staged);
+    }
     auto r = submit([&](VkCommandBuffer cmd) {
-        for (const StagedBuffer* b : {&*vertices, &*indices, skin ? &*skin : nullptr})
+        for (const StagedBuffer* b : {&*vertices, &*indices, skin ? &*skin : nullptr,
+                                      patchCoords ? &*patchCoords : nullptr})
             if (b) {
                 const VkBufferCopy all{0, 0, b->device.size()};
                 fn.vkCmdCopyBuffer(cmd, b->stage.get(), b->device.get(), 1, &all);
@@ -75,6 +97,9 @@ Result<GpuMesh> uploadGpuMesh(const vk::MemoryContext& memory, const vk::Dispatc
         gpu.skin = std::move(skin->device);
         gpu.jointCount = mesh.jointCount;
     }
+    if (patchCoords)
+        gpu.patchCoords = std::move(patchCoords->device);
+    gpu.boundingSize = boundingSize(mesh);
     return gpu;
 }
 

@@ -16,6 +16,9 @@ struct GpuMesh {
     bool hasUvs = true;
     vk::Buffer skin;         ///< VertexSkin per vertex (binding 1) when skinned
     uint32_t jointCount = 0; ///< 0: rigid
+    vk::Buffer patchCoords;  ///< VertexPatchCoords per vertex (binding 2) when the mesh has them
+    /// The largest side of the vertices' bounding box (TilingUnit::ObjectSize), > 0.
+    float boundingSize = 1;
 };
 
 /// Uploads a validated `mesh` (validateMesh) with `submit`, which records and waits; the
