@@ -3,6 +3,7 @@
 // near 1 everywhere) and its x axis runs along the cross field; skins and attributes are
 // carried through the vertex splits; bad options are refused.
 #include "hatch/form/stroke_mapping.hpp"
+#include "hatch/form/stroke_mapping_cache.hpp"
 
 #include <gtest/gtest.h>
 
@@ -185,6 +186,46 @@ TEST(FormStrokeMapping, RejectsBadOptions) {
     MeshData bad = hatch::makePlane(2);
     bad.patchCoords.resize(1);
     EXPECT_NE(hatch::validateMesh(bad), "");
+}
+
+} // namespace
+
+namespace {
+
+TEST(FormStrokeMappingCache, RoundTripsAndRefusesDamagedOrStaleBytes) {
+    MeshData mesh = hatch::makeTorus(32, 16);
+    const hatch::form::StrokeMappingOptions options;
+    auto mapping = hatch::form::buildStrokeMapping(mesh, options);
+    ASSERT_TRUE(mapping) << mapping.error().message;
+    const uint64_t key = hatch::form::strokeMappingKey(mesh, options);
+    const std::vector<uint8_t> bytes = hatch::form::encodeStrokeMapping(*mapping, key);
+    auto decoded = hatch::form::decodeStrokeMapping(bytes, key, mesh);
+    ASSERT_TRUE(decoded) << decoded.error().message;
+    EXPECT_EQ(decoded->sourceVertex, mapping->sourceVertex);
+    EXPECT_EQ(decoded->mesh.indices, mapping->mesh.indices);
+    ASSERT_EQ(decoded->mesh.patchCoords.size(), mapping->mesh.patchCoords.size());
+    EXPECT_EQ(std::memcmp(decoded->mesh.patchCoords.data(), mapping->mesh.patchCoords.data(),
+                          mapping->mesh.patchCoords.size() * sizeof(hatch::VertexPatchCoords)),
+              0);
+    EXPECT_EQ(std::memcmp(decoded->mesh.vertices.data(), mapping->mesh.vertices.data(),
+                          mapping->mesh.vertices.size() * sizeof(hatch::Vertex)),
+              0);
+    // Damaged: any flipped byte fails the checksum (or the header checks).
+    for (size_t at : {size_t(0), size_t(9), bytes.size() / 2, bytes.size() - 1}) {
+        std::vector<uint8_t> damaged = bytes;
+        damaged[at] ^= 0x40;
+        EXPECT_FALSE(hatch::form::decodeStrokeMapping(damaged, key, mesh)) << "byte " << at;
+    }
+    std::vector<uint8_t> truncated(bytes.begin(), bytes.end() - 12);
+    EXPECT_FALSE(hatch::form::decodeStrokeMapping(truncated, key, mesh));
+    // Stale: another mesh or other options give another key.
+    MeshData moved = mesh;
+    moved.vertices[3].position[0] += 0.01f;
+    EXPECT_NE(hatch::form::strokeMappingKey(moved, options), key);
+    hatch::form::StrokeMappingOptions other;
+    other.patchSpacing = 0.2f;
+    EXPECT_NE(hatch::form::strokeMappingKey(mesh, other), key);
+    EXPECT_FALSE(hatch::form::decodeStrokeMapping(bytes, key + 1, mesh));
 }
 
 } // namespace

@@ -21,7 +21,7 @@ add_library(hatch_render_scene STATIC ${HATCH_RENDER_CLI_SOURCES})
 list(TRANSFORM HATCH_RENDER_FOLDERS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 target_include_directories(hatch_render_scene PUBLIC ${HATCH_RENDER_FOLDERS})
 target_link_libraries(hatch_render_scene PUBLIC hatch_samples_common hatch_assets hatch::bake
-                                                hatch::context PkgConfig::OIIO
+                                                hatch::context hatch::form PkgConfig::OIIO
                                          PRIVATE nlohmann_json::nlohmann_json)
 hatch_warnings(hatch_render_scene)
 add_executable(hatch-render main.cpp)

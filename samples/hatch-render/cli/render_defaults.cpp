@@ -26,7 +26,7 @@ float defaultTiling(MeshKind mesh) {
     case MeshKind::Torus:
         return 4.0f; // u runs once around the whole mesh
     case MeshKind::Model:
-        return 4.0f; // commonly one UV unit over the whole model, or triplanar on its -1..1 box
+        return 4.0f; // commonly one UV unit over the whole model; triplanar and field: across it
     case MeshKind::Plane:
         return 2.0f; // the plane is 2 units wide
     case MeshKind::Knot:

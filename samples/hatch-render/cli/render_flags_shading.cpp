@@ -166,12 +166,19 @@ std::vector<RenderFlag> shadingFlags() {
          choice<SurfaceTexture>(&Material::surface, {{"off", SurfaceTexture::Off},
                                                      {"as-is", SurfaceTexture::AsIs},
                                                      {"hatched", SurfaceTexture::Hatched}})},
-        {"mapping", "auto|uv|triplanar",
+        {"mapping", "auto|uv|triplanar|field",
          "where the strokes' texture coordinates come from: UVs, or object-space triplanar for "
-         "meshes without UVs; always UVs; always triplanar (auto)",
+         "meshes without UVs; always UVs; always triplanar; lapped patches along the surface's "
+         "curvature field, computed once per mesh and cached next to the model (auto)",
          choice<TextureMapping>(&Material::mapping, {{"auto", TextureMapping::Auto},
                                                      {"uv", TextureMapping::Uv},
-                                                     {"triplanar", TextureMapping::Triplanar}})},
+                                                     {"triplanar", TextureMapping::Triplanar},
+                                                     {"field", TextureMapping::Field}})},
+        {"tiling-unit", "size|unit",
+         "what triplanar and field tiling counts against: the object's bounding size, or one "
+         "object-space unit (size)",
+         choice<TilingUnit>(&Material::tilingUnit,
+                            {{"size", TilingUnit::ObjectSize}, {"unit", TilingUnit::ObjectUnit}})},
         {"outline-width", "PX", "silhouette outline width in pixels, >= 0; 0 = none (0)",
          number(&Material::outlineWidth, kNonNegative)},
         {"outline-color", "R,G,B", "outline colour (0,0,0)", color(&Material::outlineColor)},

@@ -2,6 +2,7 @@
 // model the centring and scaling of its bounding box), colours, textures and tiling.
 #include "scene_objects.hpp"
 
+#include "field_mappings.hpp"
 #include "model_clip.hpp"
 #include "scene.hpp"
 
@@ -217,7 +218,11 @@ std::variant<SceneContent, RenderFailure> buildScene(const RenderOptions& option
     for (const SceneObject& object : options.objects)
         if (auto failure = builder.add(object))
             return *failure;
-    return builder.finish();
+    auto content = builder.finish();
+    if (auto* built = std::get_if<SceneContent>(&content))
+        if (auto failure = applyFieldMappings(options, *built))
+            return *failure;
+    return content;
 }
 
 } // namespace hatch::render_cli

@@ -17,8 +17,6 @@ namespace fs = std::filesystem;
 
 namespace hatch::render_cli {
 
-namespace {
-
 std::optional<fs::path> cacheFolder() {
     if (const char* dir = std::getenv("HATCH_CACHE_DIR"); dir && *dir)
         return std::string(dir) == "off" ? std::nullopt : std::optional<fs::path>(dir);
@@ -28,6 +26,8 @@ std::optional<fs::path> cacheFolder() {
         return fs::path(home) / ".cache" / "hatch";
     return std::nullopt;
 }
+
+namespace {
 
 /// FNV-1a, 64 bits: a name for the spec's text (and the library version that baked it).
 uint64_t hashOf(const std::string& text) {

@@ -10,10 +10,15 @@
 #include "hatch/bake/tam.hpp"
 #include "hatch/device.hpp"
 
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <variant>
 
 namespace hatch::render_cli {
+
+/// The cache folder (see above), or none when the cache is off or there is no home.
+std::optional<std::filesystem::path> cacheFolder();
 
 /// The cached bake of `spec` when there is a valid one, else a GPU bake of it (stored in the
 /// cache when the spec uses the built-in profile; a cache that cannot be written is skipped
