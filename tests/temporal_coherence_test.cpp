@@ -12,6 +12,7 @@
 // 1.7 on the smooth sweeps here, where a jump in the middle of the sweep measures only 2.0,
 // because the light at the front changes the least).
 #include "hatch/bake/baker.hpp"
+#include "hatch/form/stroke_mapping.hpp"
 #include "hatch/mesh.hpp"
 #include "scene_renderer.hpp"
 #include "vulkan_fixture.hpp"
@@ -23,6 +24,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
 namespace {
@@ -93,12 +95,30 @@ protected:
         scene_ = std::make_unique<test::SceneRenderer>(test::lavapipeContext(), *tam);
         ASSERT_TRUE(scene_->ok());
         sphere_ = scene_->upload(makeSphere(48, 24));
+        // The same sphere with field mapping (lapped patches), rigid and skinned: joint 1
+        // carries the upper half, blended over the equator.
+        MeshData skinned = makeSphere(48, 24);
+        skinned.jointCount = 2;
+        for (const Vertex& v : skinned.vertices) {
+            const float t = std::clamp((v.position[1] + 0.2f) / 0.4f, 0.0f, 1.0f);
+            VertexSkin s;
+            s.joints[1] = 1;
+            s.weights[0] = 1 - t;
+            s.weights[1] = t;
+            skinned.skin.push_back(s);
+        }
+        auto rigidField = form::buildStrokeMapping(makeSphere(48, 24));
+        auto skinnedField = form::buildStrokeMapping(skinned);
+        ASSERT_TRUE(rigidField.ok() && skinnedField.ok());
+        fieldSphere_ = scene_->upload(rigidField->mesh);
+        skinnedFieldSphere_ = scene_->upload(skinnedField->mesh);
     }
     static void TearDownTestSuite() { scene_.reset(); }
 
     /// The sphere lit by a directional light at `degrees` around the vertical axis, from the
     /// left (−70°) through the front (0°) to the right; a little from above.
-    static test::RgbaImage renderFrame(ToneEvaluation mode, double degrees, float ambient) {
+    static test::RgbaImage renderFrame(ToneEvaluation mode, double degrees, float ambient,
+                                       int clipFrame = -1, bool field = false) {
         const double a = degrees * std::numbers::pi / 180.0;
         const Light light =
             test::directionalLight({-float(std::sin(a)), -0.3f, -float(std::cos(a))}, 1.0f);
@@ -111,25 +131,44 @@ protected:
         material.tiling = 4;
         DrawItem item;
         item.mesh = sphere_;
+        std::vector<float> palette;
+        if (field) {
+            material.mapping = TextureMapping::Field;
+            material.tiling = 8; // across the sphere's size 2: 4 per unit, as the UV case
+            item.mesh = fieldSphere_;
+        }
+        if (clipFrame >= 0) {
+            // A clip: the upper half turns about the vertical axis by 1° per frame.
+            const double b = clipFrame * std::numbers::pi / 180.0;
+            const float c = float(std::cos(b)), s = float(std::sin(b));
+            palette = {1, 0, 0,  0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,
+                       c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, 0, 0, 0, 1};
+            item.mesh = skinnedFieldSphere_;
+            item.joints = palette;
+        }
         return scene_->render(frame, material, item, kSize, kSize);
     }
 
     /// Frame i shows the light at step position(i) of the sweep, with ambient(i).
     static std::vector<test::RgbaImage> sweep(ToneEvaluation mode,
                                               const std::function<double(int)>& position,
-                                              const std::function<float(int)>& ambient) {
+                                              const std::function<float(int)>& ambient,
+                                              bool field = false, bool clip = false) {
         std::vector<test::RgbaImage> frames;
         for (int i = 0; i < kFrames; ++i)
-            frames.push_back(renderFrame(mode, -70.0 + kStepDegrees * position(i), ambient(i)));
+            frames.push_back(renderFrame(mode, -70.0 + kStepDegrees * position(i), ambient(i),
+                                         clip ? i : -1, field));
         return frames;
     }
 
     static std::unique_ptr<test::SceneRenderer> scene_;
-    static MeshId sphere_;
+    static MeshId sphere_, fieldSphere_, skinnedFieldSphere_;
 };
 
 std::unique_ptr<test::SceneRenderer> TemporalCoherenceTest::scene_;
 MeshId TemporalCoherenceTest::sphere_ = 0;
+MeshId TemporalCoherenceTest::fieldSphere_ = 0;
+MeshId TemporalCoherenceTest::skinnedFieldSphere_ = 0;
 
 double steady(int frame) {
     return double(frame);
@@ -169,6 +208,28 @@ TEST_F(TemporalCoherenceTest, SlowLightSweepDoesNotPop) {
         EXPECT_GT(p.medianDiff, 1e-3) << "the sweep must change the image";
         EXPECT_LE(p.localRatio, kMaxRatio) << modeName(mode);
     }
+}
+
+// Field mapping (lapped patches): the same sweep, on the rigid sphere and on a skinned clip whose
+// upper half turns while the light sweeps.
+TEST_F(TemporalCoherenceTest, FieldMappingDoesNotPopRigidOrSkinned) {
+    ASSERT_TRUE(scene_ && scene_->ok());
+    for (bool clip : {false, true})
+        for (ToneEvaluation mode :
+             {ToneEvaluation::PerVertex, ToneEvaluation::PerFragment, ToneEvaluation::Filtered}) {
+            const Popping p = measurePopping(sweep(mode, steady, noAmbient, true, clip));
+            const std::string what =
+                std::string("field, ") + (clip ? "skinned clip, " : "") + modeName(mode);
+            report(what.c_str(), p);
+            EXPECT_GT(p.medianDiff, 1e-3) << "the sweep must change the image";
+            EXPECT_LE(p.localRatio, kMaxRatio) << what;
+        }
+    // And the measure still sees a jump with field mapping (on the rigid sphere: on the clip
+    // the joint's own motion changes the image more than the light's skip, measured 1.87).
+    const Popping skip = measurePopping(sweep(
+        ToneEvaluation::PerFragment, [](int i) { return i < 24 ? i : i + 2.0; }, noAmbient, true));
+    report("  field: light skips 3 steps", skip);
+    EXPECT_GT(skip.localRatio, kMaxRatio);
 }
 
 // The same measure rejects sequences in which the lookup jumps.

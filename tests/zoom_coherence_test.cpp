@@ -3,6 +3,7 @@
 // mipmapped texture of the same strokes (Material::boxFilterCellSize = the finest size:
 // ordinary box-filtered mips of the finest TAM level replace every level, thesis §6.2.5).
 #include "hatch/bake/baker.hpp"
+#include "hatch/form/stroke_mapping.hpp"
 #include "hatch/mesh.hpp"
 #include "scene_renderer.hpp"
 #include "stroke_width.hpp"
@@ -48,9 +49,27 @@ bake::Tam bakeParallelTam() {
 
 class ZoomCoherenceTest : public test::VulkanTest {};
 
+/// How the plane is drawn: UV-mapped with the TAM or with plain mipmaps; field-mapped (lapped
+/// patches), rigid or skinned (zoomed by its joint matrices instead of the model matrix).
+enum class PlaneDraw { Tam, PlainMipmaps, Field, FieldSkinned };
+
+const char* nameOf(PlaneDraw d) {
+    switch (d) {
+    case PlaneDraw::Tam:
+        return "tam";
+    case PlaneDraw::PlainMipmaps:
+        return "plain";
+    case PlaneDraw::Field:
+        return "field";
+    case PlaneDraw::FieldSkinned:
+        return "field_skinned";
+    }
+    return "?";
+}
+
 /// Renders the plane scaled by `scale` under the light that selects exactly the middle tone.
-test::RgbaImage renderPlane(test::SceneRenderer& scene, MeshId plane, float scale,
-                            bool plainMipmaps) {
+test::RgbaImage renderPlane(test::SceneRenderer& scene, MeshId plane, float scale, PlaneDraw how) {
+    const bool plainMipmaps = how == PlaneDraw::PlainMipmaps;
     FrameParams frame;
     frame.camera = test::cameraLookingAt({0, kCameraHeight, 0}, {0, 0, 0}, {0, 0, -1});
     // Appendix B with T = 3: u = (1 − lookup)(T + 1) − 1 = 2 at lookup 1/4, which shows tone
@@ -63,26 +82,36 @@ test::RgbaImage renderPlane(test::SceneRenderer& scene, MeshId plane, float scal
     material.tiling = kLargestScale * kPlaneSize * kImage / (visible * kFinest);
     if (plainMipmaps)
         material.boxFilterCellSize = kFinest;
+    // Field coordinates are lengths; counted across the plane's size (the default tiling unit)
+    // they repeat as often as its UVs, which run 0 … 1 across it.
+    if (how == PlaneDraw::Field || how == PlaneDraw::FieldSkinned)
+        material.mapping = TextureMapping::Field;
     DrawItem item;
     item.mesh = plane;
-    item.model[0] = item.model[10] = scale;
+    std::vector<float> palette;
+    if (how == PlaneDraw::FieldSkinned) {
+        palette = {scale, 0, 0, 0, 0, 1, 0, 0, 0, 0, scale, 0, 0, 0, 0, 1};
+        item.joints = palette;
+    } else {
+        item.model[0] = item.model[10] = scale;
+    }
     return scene.render(frame, material, item, kImage, kImage);
 }
 
 /// Stroke widths measured at zoom 1, √2, 2, …, 8 (every second one an octave step).
 std::vector<test::StrokeWidth> widthsOverZoom(test::SceneRenderer& scene, MeshId plane,
-                                              bool plainMipmaps, const std::string& outDir) {
+                                              PlaneDraw how, const std::string& outDir) {
     std::vector<test::StrokeWidth> widths;
     for (int step = 0; step <= 6; ++step) {
         const float zoom = std::exp2(float(step) / 2.0f);
-        const auto image = renderPlane(scene, plane, kLargestScale / zoom, plainMipmaps);
+        const auto image = renderPlane(scene, plane, kLargestScale / zoom, how);
         widths.push_back(test::measureStrokeWidth(image, test::StrokeDirection::Horizontal,
                                                   {0, 0, kImage, kImage}));
-        std::printf("%s zoom %.2fx: stroke width %.3f px (%zu runs), mean darkness %.3f\n",
-                    plainMipmaps ? "plain mipmaps" : "TAM          ", zoom, widths.back().meanWidth,
-                    widths.back().runs, widths.back().threshold);
+        std::printf("%-13s zoom %.2fx: stroke width %.3f px (%zu runs), mean darkness %.3f\n",
+                    nameOf(how), zoom, widths.back().meanWidth, widths.back().runs,
+                    widths.back().threshold);
         char name[48];
-        std::snprintf(name, sizeof name, "/%s_zoom%.2f.png", plainMipmaps ? "plain" : "tam", zoom);
+        std::snprintf(name, sizeof name, "/%s_zoom%.2f.png", nameOf(how), zoom);
         test::writePng(image, outDir + name);
     }
     return widths;
@@ -95,8 +124,8 @@ TEST_F(ZoomCoherenceTest, TamKeepsStrokeWidthPlainMipmapsDoNot) {
     const MeshId plane = scene.upload(makePlane(1, kPlaneSize));
     const std::string outDir = test::scratchDir("zoom_coherence");
     std::printf("images in %s\n", outDir.c_str());
-    const auto tamWidths = widthsOverZoom(scene, plane, false, outDir);
-    const auto plainWidths = widthsOverZoom(scene, plane, true, outDir);
+    const auto tamWidths = widthsOverZoom(scene, plane, PlaneDraw::Tam, outDir);
+    const auto plainWidths = widthsOverZoom(scene, plane, PlaneDraw::PlainMipmaps, outDir);
 
     // Same tone throughout, so that a width change cannot be a tone change.
     for (const auto& w : tamWidths)
@@ -123,6 +152,35 @@ TEST_F(ZoomCoherenceTest, TamKeepsStrokeWidthPlainMipmapsDoNot) {
         thinnest = std::min(thinnest, w.meanWidth);
     EXPECT_LT(thinnest / reference, 1.0 - kTolerance)
         << "plain mipmaps kept the stroke width: the test cannot tell them from a TAM";
+}
+
+// The same zoom with field mapping (lapped patches, their strokes along the plane's field,
+// which on a flat plane follows +X): rigid, and skinned with the zoom in the joint matrices.
+TEST_F(ZoomCoherenceTest, FieldMappingKeepsStrokeWidthRigidAndSkinned) {
+    const bake::Tam tam = bakeParallelTam();
+    test::SceneRenderer scene(context(), tam);
+    ASSERT_TRUE(scene.ok());
+    MeshData plane = makePlane(32, kPlaneSize);
+    auto rigid = form::buildStrokeMapping(plane);
+    ASSERT_TRUE(rigid.ok()) << rigid.error().message;
+    plane.jointCount = 1;
+    plane.skin.resize(plane.vertices.size());
+    auto skinned = form::buildStrokeMapping(plane);
+    ASSERT_TRUE(skinned.ok()) << skinned.error().message;
+    const MeshId rigidPlane = scene.upload(rigid->mesh), skinnedPlane = scene.upload(skinned->mesh);
+    const std::string outDir = test::scratchDir("zoom_coherence");
+    for (auto [how, mesh] : {std::pair{PlaneDraw::Field, rigidPlane},
+                             std::pair{PlaneDraw::FieldSkinned, skinnedPlane}}) {
+        const auto widths = widthsOverZoom(scene, mesh, how, outDir);
+        const double reference = widths[0].meanWidth;
+        ASSERT_GT(widths[0].runs, 300u) << nameOf(how);
+        for (size_t step = 0; step < widths.size(); ++step) {
+            EXPECT_NEAR(widths[step].threshold, 0.5, 0.05) << nameOf(how) << " step " << step;
+            const double limit = step % 2 == 0 ? kTolerance : 0.30;
+            EXPECT_NEAR(widths[step].meanWidth / reference, 1.0, limit)
+                << nameOf(how) << ", zoom step " << step << " of 6 (half octaves)";
+        }
+    }
 }
 
 } // namespace

@@ -1,9 +1,9 @@
 // hatch-bench-render: frame time of the sample scene (scenes/sample.json: a 65,536-triangle
 // trefoil knot over a ground plane, 3 lights) at 1280×720, in each tone-evaluation mode and in
-// plain Phong, plus outlines, triplanar mapping, the depth prepass and skinning, in one run, on the
-// device it runs on: GPU time from timestamps around draw(), and wall time per frame (record +
-// submit + wait + readback). The scene is loaded by hatch-render's own code, so this is the
-// scene `hatch-render --scene scenes/sample.json` draws. A benchmark, not a test.
+// plain Phong, plus outlines, triplanar and field mapping, the depth prepass and skinning, in one
+// run, on the device it runs on: GPU time from timestamps around draw(), and wall time per frame
+// (record + submit + wait + readback). The scene is loaded by hatch-render's own code, so this is
+// the scene `hatch-render --scene scenes/sample.json` draws. A benchmark, not a test.
 //
 //   hatch-bench-render [--device auto|lavapipe|gpu|NAME] [--frames N] [--size WxH]
 //                      [--scene FILE.json]
@@ -16,6 +16,7 @@
 
 #include "hatch/bake/baker.hpp"
 #include "hatch/context.hpp"
+#include "hatch/form/stroke_mapping.hpp"
 #include "hatch/offscreen.hpp"
 #include "hatch/renderer.hpp"
 #include "hatch/samples/frame_timer.hpp"
@@ -134,6 +135,26 @@ int main(int argc, char** argv) {
         skinnedItems[i].mesh = *id;
         skinnedItems[i].joints = chain;
     }
+    // The field modes draw the same meshes with their lapped-patch stroke mappings (computed
+    // here, timed: the preprocessing a model needs once).
+    std::vector<DrawItem> fieldItems = items;
+    for (size_t i = 0; i < items.size(); ++i) {
+        const MeshData& mesh = sceneContent.draws[i].mesh;
+        const auto start = std::chrono::steady_clock::now();
+        auto mapping = form::buildStrokeMapping(mesh);
+        if (!mapping)
+            return fail(mapping.error().message);
+        std::printf(
+            "field mapping of object %zu: %zu triangles, %u patches, %zu -> %zu vertices "
+            "in %.2f s\n",
+            i, triangleCount(mesh), mapping->patchCount, mesh.vertices.size(),
+            mapping->mesh.vertices.size(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        auto id = renderer->uploadMesh(mapping->mesh);
+        if (!id)
+            return fail(id.error().message);
+        fieldItems[i].mesh = *id;
+    }
     auto target = Offscreen::create(h, options.width, options.height);
     if (!target)
         return fail(target.error().message);
@@ -169,6 +190,9 @@ int main(int argc, char** argv) {
         {"hatch filtered (ours)", false, ToneEvaluation::Filtered},
         {"filtered + 2 px outline", false, ToneEvaluation::Filtered, TextureMapping::Auto, 2},
         {"filtered, triplanar", false, ToneEvaluation::Filtered, TextureMapping::Triplanar},
+        {"per-fragment, field", false, ToneEvaluation::PerFragment, TextureMapping::Field},
+        {"filtered, field", false, ToneEvaluation::Filtered, TextureMapping::Field},
+        {"per-vertex (Praun), field", false, ToneEvaluation::PerVertex, TextureMapping::Field},
         {"per-fragment, depth prepass", false, ToneEvaluation::PerFragment, TextureMapping::Auto, 0,
          true},
         {"filtered, depth prepass", false, ToneEvaluation::Filtered, TextureMapping::Auto, 0, true},
@@ -218,7 +242,9 @@ int main(int argc, char** argv) {
             auto pixels = target->render([&](VkCommandBuffer cmd) {
                 timer->begin(cmd);
                 drawn = renderer->draw(cmd, target->target(), frame,
-                                       modes[m].skinned ? skinnedItems : items);
+                                       modes[m].skinned                            ? skinnedItems
+                                       : modes[m].mapping == TextureMapping::Field ? fieldItems
+                                                                                   : items);
                 timer->end(cmd);
             });
             if (!drawn) // a mode that draws nothing must not be timed

@@ -130,12 +130,14 @@ float hatchTriplanar(float u, float filterWeight) {
 
 // Field mapping (docs/form_mapping.md): the triangle's two lapped patches, each a TAM lookup
 // in coordinates aligned with the surface's cross field, blended by their splotch weights
-// raised to the 4th power, so that one patch shows almost everywhere and the changeover
-// between two is short.
+// raised to the 16th power, so that one patch shows almost everywhere and the changeover
+// between two is short (lapped textures paste one patch over the other).
 float hatchField(float u, float filterWeight) {
     vec2 w = max(inPatchWeights, vec2(0.0));
-    w *= w;
-    w *= w;
+    w *= w; // ^2
+    w *= w; // ^4
+    w *= w; // ^8
+    w *= w; // ^16
     float second = w.y / max(w.x + w.y, 1e-20);
     float tiling = draw.normalMatrix[0].w;
     return mix(hatchAt(inPatchCoords.xy * tiling, u, filterWeight),
