@@ -72,8 +72,8 @@ struct MeshData {
     bool hasUvs = true;
     /// Empty for a rigid mesh. For a skinned mesh, one entry per vertex, and the vertices are
     /// the bind pose: each draw then passes a palette of `jointCount` joint matrices
-    /// (DrawItem::joints). Strokes stay on the surface as it deforms: UVs move with it, and
-    /// triplanar mapping projects the bind pose.
+    /// (DrawItem::joints). Strokes stay on the surface as it deforms: UVs and patch
+    /// coordinates move with it, and triplanar mapping projects the bind pose.
     std::vector<VertexSkin> skin;
     /// Joints of the skeleton (1 … kMaxJointsPerMesh) when skinned; every joint index is
     /// below it. 0 for a rigid mesh.
