@@ -19,9 +19,9 @@ inline constexpr int kPatchesPerVertex = 4;
 /// One patch's value at one vertex.
 struct PatchSample {
     uint32_t patch = kNoPatch;
-    float weight = 0;       ///< splotch weight, 0 … 1
-    Eigen::Vector2d coords; ///< position in the patch's parameterisation (length units)
-    Vec3 tangent;           ///< the patch's x axis carried to this vertex (unit, tangent)
+    float weight = 0;                                 ///< splotch weight, 0 … 1
+    Eigen::Vector2d coords = Eigen::Vector2d::Zero(); ///< in the patch's parameterisation (lengths)
+    Vec3 tangent = Vec3::UnitX(); ///< the patch's x axis carried to this vertex (unit, tangent)
 };
 
 /// The strongest patches of a vertex, strongest first (unused entries: kNoPatch).
