@@ -20,13 +20,14 @@ namespace hatch::render_cli {
 
 namespace {
 
-/// Where a mapping with `key` is cached: next to the model first, then the cache folder.
+/// Where a mapping with `key` is cached: in a folder next to the model (MODEL.hatch-field/, one
+/// file per mesh), then in the cache folder.
 std::vector<fs::path> cacheCandidates(const SceneObject& object, uint64_t key) {
     char name[40];
     std::snprintf(name, sizeof name, "%016" PRIx64 ".hfield", key);
     std::vector<fs::path> out;
     if (object.mesh == MeshKind::Model && !object.modelPath.empty())
-        out.push_back(fs::path(object.modelPath).string() + "." + name);
+        out.push_back(fs::path(object.modelPath + ".hatch-field") / name);
     if (auto folder = cacheFolder())
         out.push_back(*folder / "field" / name);
     return out;

@@ -1,5 +1,6 @@
 // The stroke mappings of the draws whose material maps by field (TextureMapping::Field):
-// loaded from the cache file next to the model (or in the TAM cache folder), else computed by
+// loaded from the cache next to the model (MODEL.hatch-field/KEY.hfield, one file per mesh) or in
+// the TAM cache folder (field/KEY.hfield), else computed by
 // hatch::form and cached; a cache that cannot be written is a warning, never a failure.
 #pragma once
 
