@@ -349,3 +349,41 @@ INSTANTIATE_TEST_SUITE_P(
     [](const testing::TestParamInfo<BadInputCase>& param) { return param.param.name; });
 
 } // namespace
+
+namespace {
+
+// --mapping field: the stroke mapping is computed once and cached in a folder next to the
+// model; the second run reads it and draws the same picture; a damaged cache is recomputed
+// with a warning, not trusted.
+TEST_F(RenderCli, FieldMappingIsCachedNextToTheModel) {
+    const std::string dir = hatch::test::scratchDir("render_cli_field");
+    const std::string model = dir + "/box.obj";
+    writeText(model, "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\n"
+                     "v -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+                     "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+                     "f 4 8 7\nf 4 7 3\nf 1 5 8\nf 1 8 4\nf 2 3 7\nf 2 7 6\n");
+    auto render = [&](const std::string& out) {
+        return runHatchRender(
+            withTinySpec({"--model", model, "--mapping", "field", "--out", dir + "/" + out}));
+    };
+    const RunResult first = render("a.png");
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    EXPECT_TRUE(contains(first.out, "field mapping of --model mesh 0: 12 triangles")) << first.out;
+    const std::string folder = model + ".hatch-field";
+    ASSERT_TRUE(fs::is_directory(folder)) << folder;
+    const std::set<std::string> cached = entriesOf(folder);
+    ASSERT_EQ(cached.size(), 1u) << "one cache file for the model's one mesh";
+    const RunResult second = render("b.png");
+    ASSERT_EQ(second.exitCode, 0) << second.err;
+    EXPECT_TRUE(contains(second.out, "field mapping of --model mesh 0: read " + folder))
+        << second.out;
+    EXPECT_EQ(readFile(dir + "/a.png"), readFile(dir + "/b.png"));
+    std::ofstream(folder + "/" + *cached.begin(), std::ios::binary | std::ios::trunc) << "damaged";
+    const RunResult third = render("c.png");
+    ASSERT_EQ(third.exitCode, 0) << third.err;
+    EXPECT_TRUE(contains(third.err, "recomputing")) << third.err;
+    EXPECT_TRUE(contains(third.out, "computed in")) << third.out;
+    EXPECT_EQ(readFile(dir + "/a.png"), readFile(dir + "/c.png"));
+}
+
+} // namespace
