@@ -31,6 +31,7 @@ endif()
 
 if(HATCH_BUILD_SAMPLES)
   add_subdirectory(samples)
+  add_subdirectory(tools/mapping-quality) # needs the samples' model loader and CLI plumbing
 endif()
 
 if(HATCH_BUILD_TESTS)

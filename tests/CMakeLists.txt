@@ -20,6 +20,9 @@ target_compile_definitions(hatch_test_support PUBLIC
 file(GLOB HATCH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${HATCH_TESTS})
   get_filename_component(name ${src} NAME_WE)
+  if(name MATCHES "^mapping_quality_" AND NOT TARGET hatch_mapping_quality)
+    continue() # the tool is built with the samples
+  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE hatch_test_support GTest::gtest_main)
   hatch_warnings(${name})
@@ -39,6 +42,15 @@ foreach(src ${HATCH_TESTS})
     find_package(assimp REQUIRED CONFIG)
     target_link_libraries(${name} PRIVATE hatch_assets assimp::assimp)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/samples/assets/src)
+  endif()
+  if(name MATCHES "^mapping_quality_")
+    find_package(nlohmann_json REQUIRED CONFIG) # the CLI test reads the JSON table
+    target_link_libraries(${name} PRIVATE hatch_mapping_quality nlohmann_json::nlohmann_json)
+    if(TARGET hatch-mapping-quality)
+      add_dependencies(${name} hatch-mapping-quality)
+      target_compile_definitions(${name} PRIVATE
+        HATCH_MAPPING_QUALITY_EXE="$<TARGET_FILE:hatch-mapping-quality>")
+    endif()
   endif()
   if(name STREQUAL "render_scene_test" AND TARGET hatch-render)
     add_dependencies(${name} hatch-render)
@@ -60,6 +72,7 @@ if(CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/bake/*.cpp ${PROJECT_SOURCE_DIR}/bake/*.hpp
     ${PROJECT_SOURCE_DIR}/samples/*.cpp ${PROJECT_SOURCE_DIR}/samples/*.hpp
     ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
+    ${PROJECT_SOURCE_DIR}/tools/mapping-quality/*.cpp ${PROJECT_SOURCE_DIR}/tools/mapping-quality/*.hpp
     ${PROJECT_SOURCE_DIR}/shaders/*.h)
   add_test(NAME ClangFormat.SourcesAreFormatted
     COMMAND ${CLANG_FORMAT} --dry-run --Werror ${HATCH_FORMATTED_SOURCES})

@@ -1,0 +1,47 @@
+// The command line of hatch-mapping-quality.
+#pragma once
+
+#include "hatch/mapping_quality/measure_scene.hpp"
+#include "hatch/samples/failure.hpp"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace hatch::mapping_quality {
+
+/// A mapping to measure, by the name the command line and the tables use.
+enum class MappingChoice { Uv, Triplanar, Field };
+const char* mappingName(MappingChoice mapping);
+
+struct QualityOptions {
+    std::vector<std::string> models; ///< files or builtin:NAME, in order
+    std::vector<MappingChoice> mappings{MappingChoice::Uv, MappingChoice::Triplanar};
+    uint32_t width = 512, height = 512;
+    uint32_t cellSize = 32;
+    double minCoverage = 0.95;
+    float tiling = 4.0f;
+    OrbitView view;
+    std::string jsonPath; ///< empty: no JSON file
+    std::string imageDir; ///< empty: no images
+    std::string device = "auto";
+    bool validation = false;
+};
+
+enum class QualityCommand { Measure, Help, Version };
+
+struct ParsedQuality {
+    QualityCommand command = QualityCommand::Measure;
+    QualityOptions options;
+};
+
+/// Parses the arguments after the program name; every mistake is a bad-input Failure.
+std::variant<ParsedQuality, samples::Failure>
+parseQualityCommandLine(const std::vector<std::string_view>& args);
+
+/// The --help text.
+std::string qualityUsage();
+
+} // namespace hatch::mapping_quality

@@ -1,0 +1,75 @@
+// textTable and jsonTable.
+#include "quality_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+namespace hatch::mapping_quality {
+
+namespace {
+
+nlohmann::json spreadJson(const Spread& s) {
+    return {{"median", s.median}, {"p90", s.p90}, {"ratio", s.ratio}};
+}
+
+} // namespace
+
+std::string textTable(const std::vector<QualityRow>& rows) {
+    std::string text;
+    char line[256];
+    std::snprintf(line, sizeof line, "%-24s %8s %-9s %5s | %6s %6s %5s | %6s %6s %5s | %6s %6s\n",
+                  "model", "tris", "mapping", "cells", "w.med", "w.p90", "ratio", "s.med", "s.p90",
+                  "ratio", "a.med", "a.p90");
+    text += line;
+    for (const QualityRow& row : rows) {
+        const std::string model = row.model.size() > 24 ? row.model.substr(0, 24) : row.model;
+        if (!row.skipped.empty()) {
+            std::snprintf(line, sizeof line, "%-24s %8zu %-9s skipped: %s\n", model.c_str(),
+                          row.triangles, row.mapping.c_str(), row.skipped.c_str());
+            text += line;
+            continue;
+        }
+        const QualitySummary& s = row.summary;
+        char angles[32] = "     -      -";
+        if (s.fieldCells > 0)
+            std::snprintf(angles, sizeof angles, "%6.1f %6.1f", s.angleToField.median,
+                          s.angleToField.p90);
+        std::snprintf(line, sizeof line,
+                      "%-24s %8zu %-9s %5zu | %6.2f %6.2f %5.2f | %6.2f %6.2f %5.2f | %s\n",
+                      model.c_str(), row.triangles, row.mapping.c_str(), s.cells, s.width.median,
+                      s.width.p90, s.width.ratio, s.spacing.median, s.spacing.p90, s.spacing.ratio,
+                      angles);
+        text += line;
+    }
+    return text;
+}
+
+std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& device,
+                      const std::string& tamDescription, uint32_t cellSize) {
+    nlohmann::json out;
+    out["device"] = device;
+    out["tam"] = tamDescription;
+    out["cell_size"] = cellSize;
+    out["rows"] = nlohmann::json::array();
+    for (const QualityRow& row : rows) {
+        nlohmann::json r = {
+            {"model", row.model}, {"triangles", row.triangles}, {"mapping", row.mapping}};
+        if (!row.skipped.empty()) {
+            r["skipped"] = row.skipped;
+        } else {
+            const QualitySummary& s = row.summary;
+            r["cells"] = s.cells;
+            r["width"] = spreadJson(s.width);
+            r["spacing"] = spreadJson(s.spacing);
+            r["coherence"] = spreadJson(s.coherence);
+            r["field_cells"] = s.fieldCells;
+            r["angle_to_field"] = s.fieldCells ? spreadJson(s.angleToField) : nlohmann::json();
+            r["mean_darkness"] = s.meanDarkness;
+        }
+        out["rows"].push_back(std::move(r));
+    }
+    return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+} // namespace hatch::mapping_quality

@@ -1,0 +1,27 @@
+// The table of hatch-mapping-quality: one row per model × mapping, as text and as JSON.
+#pragma once
+
+#include "hatch/mapping_quality/quality_summary.hpp"
+
+#include <string>
+#include <vector>
+
+namespace hatch::mapping_quality {
+
+struct QualityRow {
+    std::string model;
+    size_t triangles = 0;
+    std::string mapping;
+    std::string skipped; ///< not empty: why this mapping was not measured on this model
+    QualitySummary summary;
+};
+
+/// A fixed-width text table with a header line.
+std::string textTable(const std::vector<QualityRow>& rows);
+
+/// {"device": …, "tam": {…}, "rows": [{model, triangles, mapping, cells, width: {median, p90,
+/// ratio}, spacing: {…}, angle_to_field: {…} or null, coherence: {…}, mean_darkness} …]}.
+std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& device,
+                      const std::string& tamDescription, uint32_t cellSize);
+
+} // namespace hatch::mapping_quality

@@ -1,0 +1,54 @@
+// Per-cell measures against the projected field, and their summary over the visible surface:
+// medians, 90th percentiles and their ratio (the spread across cells).
+#pragma once
+
+#include "hatch/mapping_quality/screen_field.hpp"
+#include "hatch/mapping_quality/stroke_cells.hpp"
+
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace hatch::mapping_quality {
+
+struct CellQuality {
+    CellStrokes strokes;
+    /// Degrees in [0, 90]: the angle between the cell's stroke direction and the nearer arm of
+    /// the projected cross field (the field's arms averaged over the cell's pixels, each pixel
+    /// contributing the arm nearer the strokes). nullopt where no field covers the cell.
+    std::optional<double> angleToField;
+    std::optional<double> fieldAngle; ///< degrees in [0, 180), the averaged arm
+};
+
+/// The angle to the field of one cell (see CellQuality::angleToField).
+CellQuality compareWithField(const CellStrokes& strokes, const ScreenField& field);
+
+/// Median, 90th percentile and p90 / median (0 when the median is 0) of a sample.
+struct Spread {
+    double median = 0;
+    double p90 = 0;
+    double ratio = 0;
+};
+Spread spreadOf(const std::vector<double>& values);
+
+struct QualitySummary {
+    size_t cells = 0;        ///< measured cells
+    Spread width;            ///< of the cells' median stroke widths, pixels
+    Spread spacing;          ///< of the cells' median spacings, pixels
+    Spread coherence;        ///< of the cells' structure-tensor coherence
+    size_t fieldCells = 0;   ///< cells with a field angle
+    Spread angleToField;     ///< degrees
+    double meanDarkness = 0; ///< over the covered pixels
+};
+
+QualitySummary summarise(std::span<const CellQuality> cells, double meanDarkness);
+
+/// The whole measure of one rendered image: cells, their field angles and the summary.
+struct ImageQuality {
+    std::vector<CellQuality> cells;
+    QualitySummary summary;
+};
+ImageQuality measureImage(const DarknessImage& image, const ScreenField& field,
+                          const CellOptions& options = {});
+
+} // namespace hatch::mapping_quality
