@@ -73,7 +73,7 @@ Result<MeasureScene> builtin(const std::string& name) {
                      "unknown built-in mesh '" + name + "' (sphere, torus, knot, plane)"};
     scene.triangles = triangleCount(mesh);
     scene.hasUvs = mesh.hasUvs;
-    scene.meshes.push_back({std::move(mesh), {}});
+    scene.meshes.push_back(SceneMesh{std::move(mesh)});
     return scene;
 }
 
