@@ -1,6 +1,7 @@
 // The mapping-quality measures on real renderings (lavapipe, validation on): a UV-mapped plane
 // seen from above gives stable measures that match its layout, and a plane whose UVs are
 // stretched unevenly scores clearly worse on the spread of the stroke width.
+#include "hatch/mapping_quality/field_directions.hpp"
 #include "hatch/mapping_quality/measure_rendering.hpp"
 #include "hatch/mapping_quality/measure_scene.hpp"
 
@@ -119,6 +120,38 @@ TEST_F(MappingQualityRender, StretchedUvsScoreWorseOnWidthSpread) {
     EXPECT_GT(stretched.summary.width.ratio, even.summary.width.ratio + 0.25)
         << "even " << even.summary.width.ratio << ", stretched " << stretched.summary.width.ratio;
     EXPECT_GT(stretched.summary.spacing.ratio, even.summary.spacing.ratio + 0.25);
+}
+
+/// The trefoil knot's u runs along the tube, one of its principal directions: with its own UVs
+/// the strokes follow the form, with triplanar projection they do not, and the angle to the
+/// direction field (hatch::form's, computed from the mesh alone) tells the two apart.
+TEST_F(MappingQualityRender, AngleToTheFieldTellsFormFollowingStrokesApart) {
+    auto scene = loadMeasureScene("builtin:knot");
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    std::vector<std::vector<std::array<float, 3>>> fields;
+    for (const SceneMesh& mesh : scene->meshes) {
+        auto field = fieldDirections(mesh.mesh);
+        ASSERT_TRUE(field.ok()) << field.error().message;
+        fields.push_back(std::move(*field));
+    }
+    ASSERT_TRUE(renderer_->setScene(scene->meshes).ok());
+    auto measure = [&](TextureMapping mapping) {
+        ToneRequest request;
+        request.mapping = mapping;
+        request.width = request.height = 512;
+        request.camera = orbitCamera({}, 512, 512);
+        auto measured = measureRendering(*renderer_, scene->meshes, fields, request, {});
+        EXPECT_TRUE(measured.ok()) << measured.error().message;
+        return measured.ok() ? measured->quality.summary : QualitySummary{};
+    };
+    const QualitySummary uv = measure(TextureMapping::Uv);
+    const QualitySummary triplanar = measure(TextureMapping::Triplanar);
+    ASSERT_GE(uv.fieldCells, 15u);
+    ASSERT_GE(triplanar.fieldCells, 15u);
+    EXPECT_LT(uv.angleToField.median, 8.0);
+    EXPECT_GT(triplanar.angleToField.median, uv.angleToField.median + 6.0)
+        << "uv " << uv.angleToField.median << "°, triplanar " << triplanar.angleToField.median
+        << "°";
 }
 
 } // namespace

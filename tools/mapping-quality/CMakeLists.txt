@@ -5,20 +5,11 @@
 find_package(nlohmann_json REQUIRED CONFIG)
 
 file(GLOB HATCH_MAPPING_QUALITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-# Until the direction-field library (hatch::form) is part of the build, the field is reported
-# as unavailable and the angle columns stay empty.
-if(NOT TARGET hatch::form)
-  list(FILTER HATCH_MAPPING_QUALITY_SOURCES EXCLUDE REGEX "field_directions\\.cpp$")
-  list(APPEND HATCH_MAPPING_QUALITY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/no_form/field_directions.cpp)
-endif()
 add_library(hatch_mapping_quality STATIC ${HATCH_MAPPING_QUALITY_SOURCES})
 target_include_directories(hatch_mapping_quality PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hatch_mapping_quality PUBLIC hatch::hatch hatch::bake hatch::context
-                                                   hatch_assets)
-if(TARGET hatch::form)
-  target_link_libraries(hatch_mapping_quality PUBLIC hatch::form)
-endif()
+                                                   hatch_assets hatch::form)
 hatch_warnings(hatch_mapping_quality)
 
 add_executable(hatch-mapping-quality cli/main.cpp cli/quality_options.cpp cli/quality_report.cpp)
