@@ -96,6 +96,9 @@ TEST(MappingQualityEstimator, CellsBelowTheCoverageAreLeftOut) {
     options.minCoverage = 0.95;
     const std::vector<CellStrokes> cells = measureCells(image, mask, options);
     EXPECT_EQ(cells.size(), 4u * 3u);
+    EXPECT_EQ(countCoveredCells(mask, options), 4u * 3u);
+    options.minCoverage = 0.5; // the cells at x 64..96 are fully covered, 96.. not at all
+    EXPECT_EQ(countCoveredCells(mask, options), 4u * 3u);
     for (const CellStrokes& cell : cells)
         EXPECT_LT(cell.cell.x, 96u);
 }

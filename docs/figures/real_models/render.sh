@@ -4,7 +4,7 @@
 # the first argument) and three Debian packages: assimp-testmodels, glmark2-data and
 # libcgal-demo (only its mesh data is used: a few .off files unpacked into a temporary folder).
 #
-# Writes table.txt and table.json next to this script (512×512 renders, 32 px cells) and
+# Writes table.txt and table.json next to this script (768×768 renders, 32 px cells) and
 # docs/images/real_models/MODEL_MAPPING.png (256×256 renders of a few models, for the page).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -41,7 +41,7 @@ models=(
 args=()
 for m in "${models[@]}"; do args+=(--model "$m"); done
 
-"$tool" "${args[@]}" --mapping "$mappings" --size 512x512 --cell 32 \
+"$tool" "${args[@]}" --mapping "$mappings" --size 768x768 --cell 32 \
   --json "$work/table.json" > "$work/table.txt"
 # The device line differs between machines; keep it, it says what measured the table.
 cp "$work/table.txt" "$here/table.txt"

@@ -18,7 +18,7 @@ nlohmann::json spreadJson(const Spread& s) {
 std::string textTable(const std::vector<QualityRow>& rows) {
     std::string text;
     char line[256];
-    std::snprintf(line, sizeof line, "%-24s %8s %-9s %5s | %6s %6s %5s | %6s %6s %5s | %6s %6s\n",
+    std::snprintf(line, sizeof line, "%-24s %8s %-9s %7s | %6s %6s %5s | %6s %6s %5s | %6s %6s\n",
                   "model", "tris", "mapping", "cells", "w.med", "w.p90", "ratio", "s.med", "s.p90",
                   "ratio", "a.med", "a.p90");
     text += line;
@@ -31,15 +31,23 @@ std::string textTable(const std::vector<QualityRow>& rows) {
             continue;
         }
         const QualitySummary& s = row.summary;
+        if (s.cells == 0) {
+            std::snprintf(
+                line, sizeof line, "%-24s %8zu %-9s %3zu/%-3zu no cell with resolved strokes\n",
+                model.c_str(), row.triangles, row.mapping.c_str(), s.cells, s.coveredCells);
+            text += line;
+            continue;
+        }
+        char cells[32];
+        std::snprintf(cells, sizeof cells, "%zu/%zu", s.cells, s.coveredCells);
         char angles[32] = "     -      -";
         if (s.fieldCells > 0)
             std::snprintf(angles, sizeof angles, "%6.1f %6.1f", s.angleToField.median,
                           s.angleToField.p90);
-        std::snprintf(line, sizeof line,
-                      "%-24s %8zu %-9s %5zu | %6.2f %6.2f %5.2f | %6.2f %6.2f %5.2f | %s\n",
-                      model.c_str(), row.triangles, row.mapping.c_str(), s.cells, s.width.median,
-                      s.width.p90, s.width.ratio, s.spacing.median, s.spacing.p90, s.spacing.ratio,
-                      angles);
+        std::snprintf(
+            line, sizeof line, "%-24s %8zu %-9s %7s | %6.2f %6.2f %5.2f | %6.2f %6.2f %5.2f | %s\n",
+            model.c_str(), row.triangles, row.mapping.c_str(), cells, s.width.median, s.width.p90,
+            s.width.ratio, s.spacing.median, s.spacing.p90, s.spacing.ratio, angles);
         text += line;
     }
     return text;
@@ -60,6 +68,7 @@ std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& de
         } else {
             const QualitySummary& s = row.summary;
             r["cells"] = s.cells;
+            r["covered_cells"] = s.coveredCells;
             r["width"] = spreadJson(s.width);
             r["spacing"] = spreadJson(s.spacing);
             r["coherence"] = spreadJson(s.coherence);

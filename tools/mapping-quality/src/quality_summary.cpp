@@ -89,6 +89,7 @@ ImageQuality measureImage(const DarknessImage& image, const ScreenField& field,
                 ++covered;
             }
     result.summary = summarise(result.cells, covered ? sum / double(covered) : 0);
+    result.summary.coveredCells = countCoveredCells(field.mask, options);
     return result;
 }
 

@@ -144,6 +144,21 @@ CellStrokes measureCell(const DarknessImage& image, const CoverageMask& mask, Pi
     return result;
 }
 
+size_t countCoveredCells(const CoverageMask& mask, const CellOptions& options) {
+    const uint32_t size = std::max(options.cellSize, 4u);
+    size_t cells = 0;
+    for (uint32_t y = 0; y + size <= mask.height; y += size)
+        for (uint32_t x = 0; x + size <= mask.width; x += size) {
+            size_t covered = 0;
+            for (uint32_t j = y; j < y + size; ++j)
+                for (uint32_t i = x; i < x + size; ++i)
+                    covered += mask.at(i, j) ? 1 : 0;
+            if (double(covered) >= options.minCoverage * double(size) * double(size))
+                ++cells;
+        }
+    return cells;
+}
+
 std::vector<CellStrokes> measureCells(const DarknessImage& image, const CoverageMask& mask,
                                       const CellOptions& options) {
     std::vector<CellStrokes> cells;

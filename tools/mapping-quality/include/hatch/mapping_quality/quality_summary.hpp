@@ -32,7 +32,10 @@ struct Spread {
 Spread spreadOf(const std::vector<double>& values);
 
 struct QualitySummary {
-    size_t cells = 0;        ///< measured cells
+    size_t cells = 0; ///< measured cells (enough complete stroke runs)
+    /// Cells covered enough by the object, measured or not: where many are not measured, the
+    /// strokes there are not resolved (grey) or too sparse.
+    size_t coveredCells = 0;
     Spread width;            ///< of the cells' median stroke widths, pixels
     Spread spacing;          ///< of the cells' median spacings, pixels
     Spread coherence;        ///< of the cells' structure-tensor coherence

@@ -48,6 +48,9 @@ CellStrokes measureCell(const DarknessImage& image, const CoverageMask& mask, Pi
 
 /// Every cell of the grid whose coverage reaches options.minCoverage and that has at least
 /// options.minRuns runs, in row-major order of the grid.
+/// The cells of the grid whose coverage reaches options.minCoverage, measured or not.
+size_t countCoveredCells(const CoverageMask& mask, const CellOptions& options = {});
+
 std::vector<CellStrokes> measureCells(const DarknessImage& image, const CoverageMask& mask,
                                       const CellOptions& options = {});
 
