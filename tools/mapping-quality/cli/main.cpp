@@ -15,6 +15,7 @@
 #include "hatch/samples/message_text.hpp"
 #include "hatch/version.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cmath>
@@ -39,14 +40,14 @@ std::optional<TextureMapping> libraryMapping(MappingChoice choice) {
     case MappingChoice::Triplanar:
         return TextureMapping::Triplanar;
     case MappingChoice::Field:
-        break;
+        return TextureMapping::Field;
     }
-    return std::nullopt; // the field mapping is not in this build yet
+    return std::nullopt;
 }
 
 struct LoadedModel {
     MeasureScene scene;
-    std::vector<std::vector<std::array<float, 3>>> fields; ///< per mesh
+    PreparedField field;
 };
 
 /// A file name piece for the images: letters, digits, '-' and '_' only.
@@ -60,18 +61,17 @@ std::string fileStem(const std::string& name) {
 int measure(const QualityOptions& options) {
     // Every model is loaded (and its field computed) before any device work.
     std::vector<LoadedModel> models;
+    const bool withField = std::find(options.mappings.begin(), options.mappings.end(),
+                                     MappingChoice::Field) != options.mappings.end();
     for (const std::string& source : options.models) {
         auto scene = loadMeasureScene(source);
         if (!scene)
             return fail(samples::badInput(scene.error().message));
         LoadedModel model{std::move(*scene), {}};
-        for (const SceneMesh& mesh : model.scene.meshes) {
-            auto field = fieldDirections(mesh.mesh);
-            if (!field)
-                return fail(samples::runtimeError(model.scene.name +
-                                                  ": direction field: " + field.error().message));
-            model.fields.push_back(std::move(*field));
-        }
+        auto field = prepareField(model.scene.meshes, withField);
+        if (!field)
+            return fail(samples::runtimeError(model.scene.name + ": " + field.error().message));
+        model.field = std::move(*field);
         models.push_back(std::move(model));
     }
 
@@ -100,10 +100,10 @@ int measure(const QualityOptions& options) {
             return fail(samples::runtimeError(model.scene.name + ": " + uploaded.error().message));
         for (MappingChoice choice : options.mappings) {
             QualityRow row{model.scene.name, model.scene.triangles, mappingName(choice), {}, {}};
+            if (choice == MappingChoice::Field)
+                row.preprocessSeconds = model.field.seconds;
             const std::optional<TextureMapping> mapping = libraryMapping(choice);
-            if (!mapping) {
-                row.skipped = "not in this build";
-            } else if (*mapping == TextureMapping::Uv && !model.scene.hasUvs) {
+            if (*mapping == TextureMapping::Uv && !model.scene.hasUvs) {
                 row.skipped = "no UVs";
             }
             if (!row.skipped.empty()) {
@@ -112,12 +112,12 @@ int measure(const QualityOptions& options) {
             }
             ToneRequest request;
             request.mapping = *mapping;
-            request.tiling = options.tiling;
+            request.tiling = *mapping == TextureMapping::Uv ? options.tiling : options.objectTiling;
             request.width = options.width;
             request.height = options.height;
             request.camera = orbitCamera(options.view, options.width, options.height);
             auto measured =
-                measureRendering(*renderer, model.scene.meshes, model.fields, request, cells);
+                measureRendering(*renderer, model.scene.meshes, model.field.fields, request, cells);
             if (!measured)
                 return fail(samples::runtimeError(model.scene.name + " (" + row.mapping +
                                                   "): " + measured.error().message));

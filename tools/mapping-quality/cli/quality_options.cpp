@@ -106,6 +106,10 @@ std::optional<Failure> apply(const samples::FlagValue& flag, QualityOptions& o) 
         if (auto failure = numberIn(flag, 0.01, 1000, number))
             return failure;
         o.tiling = float(number);
+    } else if (flag.name == "object-tiling") {
+        if (auto failure = numberIn(flag, 0.01, 1000, number))
+            return failure;
+        o.objectTiling = float(number);
     } else if (flag.name == "distance") {
         if (auto failure = numberIn(flag, 1.8, 100, number))
             return failure;
@@ -137,8 +141,9 @@ std::optional<Failure> apply(const samples::FlagValue& flag, QualityOptions& o) 
 }
 
 std::optional<bool> takesValue(std::string_view name) {
-    for (const char* flag : {"model", "mapping", "size", "cell", "min-coverage", "tiling",
-                             "distance", "azimuth", "elevation", "json", "images", "device"})
+    for (const char* flag :
+         {"model", "mapping", "size", "cell", "min-coverage", "tiling", "object-tiling", "distance",
+          "azimuth", "elevation", "json", "images", "device"})
         if (name == flag)
             return true;
     if (name == "validation" || name == "help" || name == "version")
@@ -190,8 +195,11 @@ std::string qualityUsage() {
         {{flagColumn("model", "FILE"),
           "a model file (glTF, OBJ, Collada, PLY, ...) or builtin:sphere|torus|knot|plane; "
           "repeat for more models"},
-         {flagColumn("mapping", "LIST"), "comma-separated uv, triplanar, field (uv,triplanar)"},
-         {flagColumn("tiling", "N"), "TAM repetitions per UV unit or object unit (4)"},
+         {flagColumn("mapping", "LIST"),
+          "comma-separated uv, triplanar, field (uv,triplanar,field)"},
+         {flagColumn("tiling", "N"), "uv: TAM repetitions per UV unit (4)"},
+         {flagColumn("object-tiling", "N"),
+          "triplanar and field: TAM repetitions across the object's bounding size (8)"},
          {flagColumn("size", "WxH"), "image size (512x512)"},
          {flagColumn("distance", "D"), "camera distance from the origin (3)"},
          {flagColumn("azimuth", "DEG"), "camera azimuth from +Z towards +X (0)"},

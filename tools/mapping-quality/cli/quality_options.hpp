@@ -18,11 +18,13 @@ const char* mappingName(MappingChoice mapping);
 
 struct QualityOptions {
     std::vector<std::string> models; ///< files or builtin:NAME, in order
-    std::vector<MappingChoice> mappings{MappingChoice::Uv, MappingChoice::Triplanar};
+    std::vector<MappingChoice> mappings{MappingChoice::Uv, MappingChoice::Triplanar,
+                                        MappingChoice::Field};
     uint32_t width = 512, height = 512;
     uint32_t cellSize = 32;
     double minCoverage = 0.95;
-    float tiling = 4.0f;
+    float tiling = 4.0f;       ///< UV mapping: TAM repetitions per UV unit
+    float objectTiling = 8.0f; ///< triplanar and field: repetitions across the object's size
     OrbitView view;
     std::string jsonPath; ///< empty: no JSON file
     std::string imageDir; ///< empty: no images

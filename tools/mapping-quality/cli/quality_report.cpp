@@ -75,6 +75,8 @@ std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& de
             r["field_cells"] = s.fieldCells;
             r["angle_to_field"] = s.fieldCells ? spreadJson(s.angleToField) : nlohmann::json();
             r["mean_darkness"] = s.meanDarkness;
+            if (row.mapping == "field")
+                r["preprocess_seconds"] = row.preprocessSeconds;
         }
         out["rows"].push_back(std::move(r));
     }

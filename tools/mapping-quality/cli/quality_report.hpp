@@ -14,6 +14,7 @@ struct QualityRow {
     std::string mapping;
     std::string skipped; ///< not empty: why this mapping was not measured on this model
     QualitySummary summary;
+    double preprocessSeconds = 0; ///< field mapping: the stroke mapping's preprocessing
 };
 
 /// A fixed-width text table with a header line.
