@@ -4,7 +4,7 @@
 # the first argument) and three Debian packages: assimp-testmodels, glmark2-data and
 # libcgal-demo (only its mesh data is used: a few .off files unpacked into a temporary folder).
 #
-# Writes table.txt and table.json next to this script (768×768 renders, 32 px cells) and
+# Writes table.txt, table.json and table.md (the page's table) next to this script (768×768 renders, 32 px cells) and
 # docs/images/real_models/MODEL_MAPPING.png (256×256 renders of a few models, for the page).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -46,6 +46,7 @@ for m in "${models[@]}"; do args+=(--model "$m"); done
 # The device line differs between machines; keep it, it says what measured the table.
 cp "$work/table.txt" "$here/table.txt"
 cp "$work/table.json" "$here/table.json"
+python3 "$here/table_md.py" "$here/table.json" > "$here/table.md"
 cat "$here/table.txt"
 
 pictures=(/usr/share/assimp/models/Collada/duck.dae /usr/share/glmark2/models/bunny.obj

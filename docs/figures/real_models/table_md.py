@@ -1,0 +1,36 @@
+#!/usr/bin/env python3
+"""Turns hatch-mapping-quality's JSON table into the Markdown table of docs/real_models.md."""
+import json
+import sys
+
+
+def spread(row, key, digits):
+    s = row.get(key)
+    if not s:
+        return "–", "–", "–"
+    return (f"{s['median']:.{digits}f}", f"{s['p90']:.{digits}f}", f"{s['ratio']:.2f}")
+
+
+def main(path):
+    table = json.load(open(path))
+    print("| model | triangles | mapping | cells measured / covered | width median (px) "
+          "| width p90 | p90 / median | spacing median (px) | spacing p90 / median "
+          "| angle to field median (°) | angle p90 (°) |")
+    print("| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for row in table["rows"]:
+        head = f"| {row['model']} | {row['triangles']} | {row['mapping']} "
+        if "skipped" in row:
+            print(head + f"| {row['skipped']} | | | | | | | |")
+            continue
+        if row["cells"] == 0:
+            print(head + f"| 0 / {row['covered_cells']} | no strokes resolved | | | | | | |")
+            continue
+        wm, wp, wr = spread(row, "width", 2)
+        sm, _, sr = spread(row, "spacing", 2)
+        am, ap, _ = spread(row, "angle_to_field", 1)
+        print(head + f"| {row['cells']} / {row['covered_cells']} | {wm} | {wp} | {wr} "
+              f"| {sm} | {sr} | {am} | {ap} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
