@@ -12,6 +12,11 @@ packages=(
   libeigen3-dev
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
+# --model-data: also the public model files docs/real_models.md is measured on (not needed to
+# build or test; docs/figures/real_models/render.sh uses them).
+if [ "${1:-}" = "--model-data" ]; then
+  packages+=(assimp-testmodels glmark2-data libcgal-demo)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

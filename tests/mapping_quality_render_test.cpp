@@ -154,5 +154,29 @@ TEST_F(MappingQualityRender, AngleToTheFieldTellsFormFollowingStrokesApart) {
         << "°";
 }
 
+/// The field mapping measured end to end: its strokes follow the field they are built from,
+/// at an even width.
+TEST_F(MappingQualityRender, FieldMappingFollowsItsField) {
+    auto scene = loadMeasureScene("builtin:knot");
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    auto field = prepareField(scene->meshes, true);
+    ASSERT_TRUE(field.ok()) << field.error().message;
+    ASSERT_EQ(field->fields.size(), scene->meshes.size());
+    EXPECT_EQ(field->fields[0].size(), scene->meshes[0].mesh.vertices.size());
+    ASSERT_TRUE(renderer_->setScene(scene->meshes).ok());
+    ToneRequest request;
+    request.mapping = TextureMapping::Field;
+    request.tiling = 8.0f;
+    request.width = request.height = 512;
+    request.camera = orbitCamera({}, 512, 512);
+    auto measured = measureRendering(*renderer_, scene->meshes, field->fields, request, {});
+    ASSERT_TRUE(measured.ok()) << measured.error().message;
+    const QualitySummary& s = measured->quality.summary;
+    ASSERT_GE(s.fieldCells, 15u);
+    EXPECT_EQ(s.cells, s.coveredCells);
+    EXPECT_LT(s.angleToField.median, 8.0);
+    EXPECT_LT(s.width.ratio, 1.5);
+}
+
 } // namespace
 } // namespace hatch::mapping_quality

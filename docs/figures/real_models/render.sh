@@ -15,7 +15,7 @@ mappings=${MAPPINGS:-uv,triplanar,field}
 [ -x "$tool" ] || { echo "no $tool: build the hatch-mapping-quality target first" >&2; exit 1; }
 for f in /usr/share/assimp/models/Collada/duck.dae /usr/share/glmark2/models/bunny.obj \
          /usr/share/doc/libcgal-dev/data.tar.gz; do
-  [ -e "$f" ] || { echo "missing $f: apt-get install assimp-testmodels glmark2-data libcgal-demo" >&2; exit 1; }
+  [ -e "$f" ] || { echo "missing $f: run scripts/install-deps.sh --model-data" >&2; exit 1; }
 done
 
 work=$(mktemp -d)
