@@ -51,7 +51,8 @@ struct ToneRequest {
     uint32_t width = 512, height = 512;
 };
 
-/// A renderer, the measuring TAM and offscreen targets on the caller's context.
+/// A renderer, the measuring TAM and offscreen targets on the caller's context, which must
+/// outlive it. Each render() is one frame, submitted and waited for (Offscreen::render).
 class ToneRenderer {
 public:
     /// Creates the renderer and uploads `tam` (bake measureTamSpec() for the measures).
