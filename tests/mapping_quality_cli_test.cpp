@@ -32,6 +32,7 @@ TEST(MappingQualityCli, BadInputIsRefusedBeforeAnyWork) {
     expectBadInput(runTool({"--model", "builtin:plane", "--cell", "3"}), kProgram, "--cell");
     expectBadInput(runTool({"--model", "builtin:teapot"}), kProgram, "unknown built-in mesh");
     expectBadInput(runTool({"--model", "builtin:plane", "--frobnicate"}), kProgram, "frobnicate");
+    expectBadInput(runTool({"--model", "builtin:plane", "--per-cell"}), kProgram, "--json");
 }
 
 TEST(MappingQualityCli, HelpAndVersion) {
@@ -49,9 +50,10 @@ TEST(MappingQualityCli, MeasuresABuiltinMeshUnderValidation) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     const std::string json = (dir / "table.json").string();
-    const RunResult run = runTool({"--model", "builtin:torus", "--mapping", "uv,triplanar",
-                                   "--size", "256x256", "--device", "lavapipe", "--validation",
-                                   "--json", json, "--images", (dir / "images").string()});
+    const RunResult run =
+        runTool({"--model", "builtin:torus", "--mapping", "uv,triplanar", "--size", "256x256",
+                 "--device", "lavapipe", "--validation", "--json", json, "--per-cell", "--images",
+                 (dir / "images").string()});
     ASSERT_EQ(run.exitCode, 0) << run.err;
     EXPECT_TRUE(contains(run.out, "builtin:torus")) << run.out;
     EXPECT_TRUE(contains(run.out, "triplanar"));
@@ -66,6 +68,12 @@ TEST(MappingQualityCli, MeasuresABuiltinMeshUnderValidation) {
         EXPECT_GT(row["cells"].get<int>(), 4);
         EXPECT_GT(row["width"]["median"].get<double>(), 0.5);
         EXPECT_GE(row["width"]["ratio"].get<double>(), 1.0);
+        ASSERT_EQ(row["cell_records"].size(), row["cells"].get<size_t>());
+        for (const nlohmann::json& cell : row["cell_records"]) {
+            EXPECT_GE(cell["coverage"].get<double>(), 0.95);
+            EXPECT_GT(cell["width"].get<double>(), 0.0);
+            EXPECT_LE(cell["angle_to_field"].get<double>(), 90.0);
+        }
     }
     EXPECT_EQ(entriesOf((dir / "images").string()),
               (std::set<std::string>{"builtin_torus_uv.png", "builtin_torus_triplanar.png"}));

@@ -122,6 +122,8 @@ int measure(const QualityOptions& options) {
                 return fail(samples::runtimeError(model.scene.name + " (" + row.mapping +
                                                   "): " + measured.error().message));
             row.summary = measured->quality.summary;
+            if (options.perCell)
+                row.cells = measured->quality.cells;
             rows.push_back(row);
             if (!options.imageDir.empty()) {
                 // One grey channel: the measured darkness, as it was measured.

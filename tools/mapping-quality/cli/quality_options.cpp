@@ -136,6 +136,8 @@ std::optional<Failure> apply(const samples::FlagValue& flag, QualityOptions& o) 
         o.device = flag.value;
     } else if (flag.name == "validation") {
         o.validation = true;
+    } else if (flag.name == "per-cell") {
+        o.perCell = true;
     }
     return std::nullopt;
 }
@@ -146,7 +148,7 @@ std::optional<bool> takesValue(std::string_view name) {
           "azimuth", "elevation", "json", "images", "device"})
         if (name == flag)
             return true;
-    if (name == "validation" || name == "help" || name == "version")
+    if (name == "validation" || name == "per-cell" || name == "help" || name == "version")
         return false;
     return std::nullopt;
 }
@@ -179,6 +181,8 @@ parseQualityCommandLine(const std::vector<std::string_view>& args) {
         [](const QualityOptions& options) -> std::optional<Failure> {
             if (options.models.empty())
                 return badInput("no --model given (a model file or builtin:NAME)");
+            if (options.perCell && options.jsonPath.empty())
+                return badInput("--per-cell needs --json FILE");
             return std::nullopt;
         });
 }
@@ -210,6 +214,7 @@ std::string qualityUsage() {
                                     "cells less covered by the object are left out (0.95)"}});
     text += samples::usageSection(
         "Output", {{flagColumn("json", "FILE"), "also write the table as JSON"},
+                   {flagColumn("per-cell", ""), "with --json: every measured cell as well"},
                    {flagColumn("images", "DIR"), "write each rendering as MODEL_MAPPING.png"},
                    {flagColumn("device", "NAME"), "auto, lavapipe, gpu or a device name (auto)"},
                    {flagColumn("validation", ""),

@@ -30,6 +30,7 @@ struct QualityOptions {
     std::string imageDir; ///< empty: no images
     std::string device = "auto";
     bool validation = false;
+    bool perCell = false; ///< every measured cell in the JSON too
 };
 
 enum class QualityCommand { Measure, Help, Version };

@@ -75,6 +75,25 @@ std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& de
             r["field_cells"] = s.fieldCells;
             r["angle_to_field"] = s.fieldCells ? spreadJson(s.angleToField) : nlohmann::json();
             r["mean_darkness"] = s.meanDarkness;
+            if (!row.cells.empty()) {
+                nlohmann::json records = nlohmann::json::array();
+                for (const CellQuality& cell : row.cells) {
+                    const CellStrokes& c = cell.strokes;
+                    records.push_back(
+                        {{"x", c.cell.x},
+                         {"y", c.cell.y},
+                         {"coverage", c.coverage},
+                         {"stroke_angle", c.strokeAngle},
+                         {"coherence", c.coherence},
+                         {"width", c.width},
+                         {"spacing", c.spacing},
+                         {"field_angle",
+                          cell.fieldAngle ? nlohmann::json(*cell.fieldAngle) : nlohmann::json()},
+                         {"angle_to_field", cell.angleToField ? nlohmann::json(*cell.angleToField)
+                                                              : nlohmann::json()}});
+                }
+                r["cell_records"] = std::move(records);
+            }
             if (row.mapping == "field")
                 r["preprocess_seconds"] = row.preprocessSeconds;
         }

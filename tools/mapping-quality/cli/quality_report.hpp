@@ -14,14 +14,17 @@ struct QualityRow {
     std::string mapping;
     std::string skipped; ///< not empty: why this mapping was not measured on this model
     QualitySummary summary;
-    double preprocessSeconds = 0; ///< field mapping: the stroke mapping's preprocessing
+    double preprocessSeconds = 0;   ///< field mapping: the stroke mapping's preprocessing
+    std::vector<CellQuality> cells; ///< --per-cell: every measured cell
 };
 
 /// A fixed-width text table with a header line.
 std::string textTable(const std::vector<QualityRow>& rows);
 
 /// {"device": …, "tam": {…}, "rows": [{model, triangles, mapping, cells, width: {median, p90,
-/// ratio}, spacing: {…}, angle_to_field: {…} or null, coherence: {…}, mean_darkness} …]}.
+/// ratio}, spacing: {…}, angle_to_field: {…} or null, coherence: {…}, mean_darkness, and with
+/// per-cell records "cell_records": [{x, y, coverage, stroke_angle, coherence, width, spacing,
+/// field_angle, angle_to_field}]} …]}.
 std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& device,
                       const std::string& tamDescription, uint32_t cellSize);
 
