@@ -45,7 +45,8 @@ double lineAngleBetween(double a, double b) {
 
 TEST(MappingQualityEstimator, AngleWidthAndSpacingOfStraightBands) {
     for (double angle : {0.0, 17.0, 45.0, 80.0, 123.0, 160.0}) {
-        for (auto [width, spacing] : {std::pair{2.0, 6.0}, std::pair{3.0, 9.0}}) {
+        for (auto [width, spacing] :
+             {std::pair{1.5, 5.0}, std::pair{2.0, 6.0}, std::pair{3.0, 9.0}}) {
             SCOPED_TRACE(testing::Message()
                          << "angle " << angle << " width " << width << " spacing " << spacing);
             const DarknessImage image = bands(64, angle, width, spacing);
