@@ -14,6 +14,7 @@ Result<Measured> measureRendering(ToneRenderer& renderer, std::span<const SceneM
         FieldMesh mesh;
         mesh.mesh = &meshes[i].mesh;
         mesh.model = meshes[i].model;
+        mesh.doubleSided = request.doubleSided;
         if (i < fields.size())
             mesh.directions = fields[i];
         placed.push_back(mesh);

@@ -99,11 +99,12 @@ public:
         field_.angleB = field_.angleA;
     }
 
-    void triangle(std::array<WorldVertex, 3> v) {
+    void triangle(std::array<WorldVertex, 3> v, bool doubleSided) {
         const Vec3 faceNormal =
             cross(sub(v[1].position, v[0].position), sub(v[2].position, v[0].position));
-        if (dot(faceNormal, sub(eye_, v[0].position)) <= 0)
-            return; // back face (or seen edge-on)
+        const double facing = dot(faceNormal, sub(eye_, v[0].position));
+        if (facing == 0 || (!doubleSided && facing < 0))
+            return; // seen edge-on, or a culled back face
         std::array<Vec4, 3> clip;
         std::array<std::array<double, 2>, 3> screen;
         for (size_t i = 0; i < 3; ++i) {
@@ -229,7 +230,7 @@ ScreenField rasteriseField(std::span<const FieldMesh> meshes, const Camera& came
             const uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
             if (a >= world.size() || b >= world.size() || c >= world.size())
                 continue;
-            rasteriser.triangle({world[a], world[b], world[c]});
+            rasteriser.triangle({world[a], world[b], world[c]}, placed.doubleSided);
         }
     }
     return rasteriser.take();

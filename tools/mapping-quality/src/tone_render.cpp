@@ -79,6 +79,7 @@ Result<std::vector<uint8_t>> ToneRenderer::render(const ToneRequest& request) {
     material.ambientScale = 1.0f;
     material.specularStrength = 0.0f;
     material.surface = SurfaceTexture::Off;
+    material.doubleSided = request.doubleSided;
     FrameParams frame;
     frame.camera = request.camera;
     frame.ambientStrength = tone_.lookup;

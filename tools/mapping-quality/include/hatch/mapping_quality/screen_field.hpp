@@ -6,7 +6,8 @@
 // (of d, -d, n × d, -n × d the one nearest the first vertex's d), then interpolated
 // perspective-correctly with the position and the normal; the pixel's screen directions are
 // those of the short segments from the interpolated point along d and along n × d, projected
-// with the same view and projection. Depth-tested, back faces culled like the renderer's.
+// with the same view and projection. Depth-tested; back faces culled unless the mesh is drawn
+// double-sided (Material::doubleSided), as the renderer does.
 #pragma once
 
 #include "hatch/mapping_quality/screen_image.hpp"
@@ -25,6 +26,7 @@ struct FieldMesh {
     const MeshData* mesh = nullptr;
     std::span<const std::array<float, 3>> directions;
     std::array<float, 16> model{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    bool doubleSided = false; ///< back faces drawn too
 };
 
 struct ScreenField {

@@ -49,6 +49,10 @@ struct ToneRequest {
     float tiling = 4.0f; ///< Material::tiling
     Camera camera;
     uint32_t width = 512, height = 512;
+    /// Draw back faces too (Material::doubleSided), so that a file whose triangles wind
+    /// inconsistently is measured over all of its visible surface, not only where it winds
+    /// the right way.
+    bool doubleSided = true;
 };
 
 /// A renderer, the measuring TAM and offscreen targets on the caller's context, which must
