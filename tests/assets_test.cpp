@@ -488,11 +488,11 @@ struct BadModel {
 /// Loads `file`, expecting an error that starts with its path and contains `messagePart`,
 /// with nothing on stdout or stderr.
 void expectLoadError(const std::string& file, const std::string& messagePart,
-                     const LoadLimits& limits = {}) {
+                     const LoadLimits& limits = {}, const ImportOptions& options = {}) {
     SCOPED_TRACE(file);
     testing::internal::CaptureStdout();
     testing::internal::CaptureStderr();
-    auto model = loadModel(file, limits);
+    auto model = loadModel(file, limits, options);
     const std::string out = testing::internal::GetCapturedStdout();
     const std::string err = testing::internal::GetCapturedStderr();
     ASSERT_FALSE(model.ok());
@@ -714,15 +714,20 @@ TEST(AssetsSkin, EveryTruncatedPrefixOfTheSkinnedModelFailsCleanly) {
     EXPECT_EQ(err, "");
 }
 
+// Strict: a missing or undecodable texture fails the load (without strictTextures it is a
+// warning: assets_import_test). A texture beyond the limits fails it either way.
 TEST(Assets, TextureProblemsAreErrorsNamingTheTexture) {
-    expectLoadError(modelPath("missing_texture.obj"), "textures/nothere.png': no such file");
+    ImportOptions strict;
+    strict.strictTextures = true;
+    expectLoadError(modelPath("missing_texture.obj"), "textures/nothere.png': no such file", {},
+                    strict);
     expectLoadError(modelPath("huge_texture.obj"), "huge.ppm': 30000x30000 is larger than");
 
     const std::string dir = test::scratchDir("assets_bad_texture");
     fs::copy_file(modelPath("quad.obj"), dir + "/quad.obj");
     fs::copy_file(modelPath("quad.mtl"), dir + "/quad.mtl");
     writeText(dir + "/rgby.png", "not a PNG\n");
-    expectLoadError(dir + "/quad.obj", "rgby.png'");
+    expectLoadError(dir + "/quad.obj", "rgby.png'", {}, strict);
 }
 
 TEST(Assets, LimitsRefuseLargeModels) {

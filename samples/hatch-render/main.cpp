@@ -2,6 +2,7 @@
 // (and, for an animation, numbered PNGs and a GIF). Every input is checked, and every model
 // and texture file loaded, before the device work; files are written only after every frame
 // has rendered.
+#include "import_report.hpp"
 #include "output_plan.hpp"
 #include "render_options.hpp"
 #include "render_session.hpp"
@@ -69,6 +70,13 @@ int renderAndWrite(const RenderOptions& options) {
     if (auto* failure = std::get_if<RenderFailure>(&scene))
         return fail(*failure);
     const SceneContent& content = std::get<SceneContent>(scene);
+    if (options.importing.info) {
+        std::fputs(importReport(options, content).c_str(), stdout);
+        return kExitOk;
+    }
+    for (const std::string& warning : content.warnings)
+        std::fprintf(stderr, "hatch-render: warning: %s\n",
+                     samples::escapedText(warning, PATH_MAX).c_str());
 
     auto rendered = renderFrames(options, std::move(std::get<TamInput>(tam)), content);
     if (auto* failure = std::get_if<RenderFailure>(&rendered))

@@ -44,7 +44,10 @@ enum class SurfaceTexture : uint32_t {
 
 /// Where the TAM's texture coordinates come from.
 enum class TextureMapping : uint32_t {
-    Auto = 0,      ///< the mesh's UVs, or triplanar for meshes without them (MeshData::hasUvs)
+    /// The mesh's UVs, or triplanar for meshes without them (MeshData::hasUvs) or whose UVs
+    /// measureUvQuality finds unfit (UvQuality::fitForAuto: stretched, atlased at mixed
+    /// scales, degenerate), as uploadMesh measured them.
+    Auto = 0,
     Uv = 1,        ///< always the mesh's UVs (draw() refuses a mesh without UVs)
     Triplanar = 2, ///< always object-space triplanar projection (three planar lookups
                    ///< blended by the normal; strokes stay fixed to the object as it moves)

@@ -132,6 +132,47 @@ void computeTangents(MeshData& mesh);
 /// The number of triangles, indices.size() / 3.
 size_t triangleCount(const MeshData& mesh);
 
+/// How well a mesh's UVs parameterise its surface, per triangle from the Jacobian J of the map
+/// from UV to the surface (3×2: the surface's dP/du and dP/dv) and its singular values
+/// σmax ≥ σmin (surface length per UV unit along the UV directions that stretch most and
+/// least). A triangle's scale is sqrt(σmax σmin) (its surface area per UV area, square
+/// rooted); the mesh's median scale m is the area-weighted median of them. Per triangle:
+///  - stretch: sqrt((σmax² + σmin²) / 2) / m (Sander et al.'s L2 stretch, normalised by m):
+///    1 where the triangle is mapped like the median, 2 where strokes come out twice as
+///    long;
+///  - anisotropy: σmax / σmin (1: square texels);
+///  - scale against the median: sqrt(σmax σmin) / m.
+/// Medians, percentiles and fractions are weighted by surface area (what shows on screen).
+/// Triangles without surface area are not measured.
+struct UvQuality {
+    size_t triangles = 0;  ///< all of the mesh's triangles
+    size_t measured = 0;   ///< with surface area and non-degenerate UVs
+    size_t degenerate = 0; ///< with surface area but UVs of (nearly) no area
+    size_t flipped = 0;    ///< measured, and wound against the UV orientation of most area
+    float medianScale = 0; ///< m: surface length per UV unit
+    float medianStretch = 0, p90Stretch = 0;
+    float medianAnisotropy = 0, p90Anisotropy = 0;
+    float anisotropicArea = 0; ///< the fraction of area with anisotropy > 2
+    float offScaleArea = 0;    ///< the fraction of area whose scale is not within m/2 … 2m
+    float flippedArea = 0;     ///< the fraction of area of the flipped triangles
+    float degenerateArea = 0;  ///< the fraction of area of the degenerate triangles
+    /// Whether TextureMapping::Auto maps by these UVs: the mesh has UVs and at most
+    /// kUvAutoMaxBadArea of its area is off scale, anisotropic beyond 2 or degenerate (each
+    /// counted once). Flipped triangles alone do not disqualify: mirrored UV halves, common
+    /// on symmetric models, hatch as well as unmirrored ones.
+    bool fitForAuto = false;
+};
+
+/// The most area (a fraction) whose UVs may be off scale, anisotropic or degenerate for
+/// TextureMapping::Auto to use them: beyond it strokes change size or shape visibly over the
+/// surface, and the object-space triplanar mapping is the better choice.
+inline constexpr float kUvAutoMaxBadArea = 0.25f;
+
+/// Measures the UVs (see UvQuality); a mesh without UVs (hasUvs false) gives fitForAuto false
+/// and only the triangle count. Out-of-range indices are skipped. Renderer::uploadMesh calls
+/// it to decide TextureMapping::Auto.
+UvQuality measureUvQuality(const MeshData& mesh);
+
 /// Checks the mesh; returns an empty string when it is valid, otherwise a one-line
 /// description of the first problem found: no vertices or no indices, an index count that is
 /// not a multiple of 3, an index out of range, a non-finite position, normal or (when

@@ -93,7 +93,8 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
         const bool skinned = mesh->jointCount > 0;
         if (auto palette = checkPalette(item, mesh->jointCount); !palette)
             return palette.error();
-        const ItemTraits traits{mesh->hasUvs, skinned, item.texture != kNoTexture};
+        const ItemTraits traits{mesh->hasUvs, skinned, item.texture != kNoTexture,
+                                mesh->uvsFitAuto};
         VkPipeline& pipeline = use.pipelines[traits.index()];
         if (pipeline == VK_NULL_HANDLE) {
             const PipelineVariant variant =
@@ -166,13 +167,17 @@ Result<void> preparePipelines(const PlanResources& r, std::span<const Material> 
             if (skinned && !skinnedToo)
                 break;
             for (bool hasUvs : {true, false})
-                for (bool hasTexture : {false, true}) {
-                    const ItemTraits traits{hasUvs, skinned, hasTexture};
-                    const PipelineVariant v =
-                        chooseVariant(m, counts, traits, (*tam)->shape.mipLevels, boxFirstMip);
-                    if (auto p = r.pipelines.hatch(v, false); !p)
-                        return p.error();
-                }
+                for (bool hasTexture : {false, true})
+                    for (bool uvsFitAuto : {true, false}) {
+                        // Only Auto on a mesh with UVs tells the two apart.
+                        if (!uvsFitAuto && !(hasUvs && m.mapping == TextureMapping::Auto))
+                            continue;
+                        const ItemTraits traits{hasUvs, skinned, hasTexture, uvsFitAuto};
+                        const PipelineVariant v =
+                            chooseVariant(m, counts, traits, (*tam)->shape.mipLevels, boxFirstMip);
+                        if (auto p = r.pipelines.hatch(v, false); !p)
+                            return p.error();
+                    }
             if (m.outlineWidth > 0)
                 if (auto p = r.pipelines.outline(skinned); !p)
                     return p.error();

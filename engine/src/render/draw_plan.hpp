@@ -21,8 +21,8 @@ struct MaterialUseSlot {
     bool ready = false;
     const TamImages* tam = nullptr;
     float boxFirstMip = 0;
-    std::array<VkPipeline, 8> pipelines{}; ///< by ItemTraits::index()
-    std::array<bool, 8> surfaceOn{};       ///< the variant samples the surface texture
+    std::array<VkPipeline, kItemTraitCombinations> pipelines{}; ///< by ItemTraits::index()
+    std::array<bool, kItemTraitCombinations> surfaceOn{};       ///< the variant samples the texture
 };
 
 struct PlannedItem {

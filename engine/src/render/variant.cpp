@@ -59,8 +59,10 @@ PipelineVariant chooseVariant(const Material& m, const LightCounts& lights,
     // The box weight can only be non-zero where the LOD (at most (mips - 1) + lodBias)
     // reaches a crossfade that starts one level above the first replaced mip.
     v.boxBlend = hatching && boxFirstMip - 1.0f < float(tamMipLevels) - 1.0f + m.lodBias;
-    v.triplanar = hatching && (m.mapping == TextureMapping::Triplanar ||
-                               (m.mapping == TextureMapping::Auto && !traits.meshHasUvs));
+    v.triplanar =
+        hatching &&
+        (m.mapping == TextureMapping::Triplanar ||
+         (m.mapping == TextureMapping::Auto && (!traits.meshHasUvs || !traits.meshUvsFitAuto)));
     v.lodBias = hatching && m.lodBias != 0.0f;
     v.specular = m.specularStrength != 0.0f && m.lookup != LookupSource::Diffuse;
     v.lightColors = m.showLightColors;

@@ -65,11 +65,15 @@ struct ItemTraits {
     bool meshHasUvs = true;
     bool meshIsSkinned = false;
     bool itemHasTexture = false;
-    /// Packed as a 3-bit index (for per-draw caches of variants).
+    /// TextureMapping::Auto may map by the mesh's UVs (GpuMesh::uvsFitAuto).
+    bool meshUvsFitAuto = true;
+    /// Packed as a 4-bit index (for per-draw caches of variants).
     uint32_t index() const {
-        return (meshHasUvs ? 1u : 0u) | (meshIsSkinned ? 2u : 0u) | (itemHasTexture ? 4u : 0u);
+        return (meshHasUvs ? 1u : 0u) | (meshIsSkinned ? 2u : 0u) | (itemHasTexture ? 4u : 0u) |
+               (meshUvsFitAuto ? 8u : 0u);
     }
 };
+inline constexpr size_t kItemTraitCombinations = 16;
 
 /// The variant that draws an item with `traits` in `material` under `lights`, for a TAM of
 /// `tamMipLevels` mips whose box-filter switch starts at mip `boxFirstMip` (see

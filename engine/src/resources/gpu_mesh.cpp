@@ -71,6 +71,7 @@ Result<GpuMesh> uploadGpuMesh(const vk::MemoryContext& memory, const vk::Dispatc
     gpu.indices = std::move(indices->device);
     gpu.indexCount = uint32_t(mesh.indices.size());
     gpu.hasUvs = mesh.hasUvs;
+    gpu.uvsFitAuto = measureUvQuality(mesh).fitForAuto;
     if (skin) {
         gpu.skin = std::move(skin->device);
         gpu.jointCount = mesh.jointCount;

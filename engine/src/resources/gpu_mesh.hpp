@@ -14,6 +14,8 @@ struct GpuMesh {
     vk::Buffer indices;
     uint32_t indexCount = 0;
     bool hasUvs = true;
+    /// TextureMapping::Auto maps by the UVs (measureUvQuality's fitForAuto), else triplanar.
+    bool uvsFitAuto = true;
     vk::Buffer skin;         ///< VertexSkin per vertex (binding 1) when skinned
     uint32_t jointCount = 0; ///< 0: rigid
 };

@@ -79,9 +79,32 @@ Result<std::vector<RotationKey>> rotationTrack(const aiQuatKey* keys, unsigned c
     return track;
 }
 
-Result<NodeChannel> readChannel(const aiNodeAnim& source, uint32_t node, const Node& target,
-                                double rate, const std::string& what) {
-    const RestValues rest = restValues(target);
+template <size_t N> bool near(const std::array<float, N>& a, const std::array<float, N>& b) {
+    for (size_t i = 0; i < N; ++i)
+        if (std::abs(a[i] - b[i]) > 1e-6f)
+            return false;
+    return true;
+}
+
+/// A track of one key that holds a namesake's rest value but not the node's own: the importer
+/// filled in a track the file does not animate from the first node of that name (assimp's
+/// glTF importer does), so it gets the node's own rest value.
+template <class Key, size_t N>
+void restoreOwnRest(std::vector<Key>& track, const std::array<float, N>& own,
+                    const std::vector<std::array<float, N>>& namesakes) {
+    if (track.size() != 1 || near(track[0].value, own))
+        return;
+    for (const auto& other : namesakes)
+        if (near(track[0].value, other)) {
+            track[0].value = own;
+            return;
+        }
+}
+
+Result<NodeChannel> readChannel(const aiNodeAnim& source, uint32_t node,
+                                const std::vector<Node>& nodes, double rate,
+                                const std::string& what) {
+    const RestValues rest = restValues(nodes[node]);
     NodeChannel channel;
     channel.node = node;
     auto positions = vectorTrack(source.mPositionKeys, source.mNumPositionKeys, rate, rest.position,
@@ -99,11 +122,24 @@ Result<NodeChannel> readChannel(const aiNodeAnim& source, uint32_t node, const N
     channel.positions = std::move(*positions);
     channel.rotations = std::move(*rotations);
     channel.scalings = std::move(*scalings);
+    std::vector<std::array<float, 3>> positionsOfNamesakes, scalingsOfNamesakes;
+    std::vector<std::array<float, 4>> rotationsOfNamesakes;
+    for (size_t i = 0; i < nodes.size(); ++i)
+        if (i != node && nodes[i].name == nodes[node].name) {
+            const RestValues other = restValues(nodes[i]);
+            positionsOfNamesakes.push_back(other.position);
+            rotationsOfNamesakes.push_back(other.rotation);
+            scalingsOfNamesakes.push_back(other.scaling);
+        }
+    restoreOwnRest(channel.positions, rest.position, positionsOfNamesakes);
+    restoreOwnRest(channel.rotations, rest.rotation, rotationsOfNamesakes);
+    restoreOwnRest(channel.scalings, rest.scaling, scalingsOfNamesakes);
     return channel;
 }
 
 Result<Animation> readAnimation(const aiAnimation& source, unsigned index,
-                                const std::vector<Node>& nodes, const NodeNames& names) {
+                                const std::vector<Node>& nodes, const std::vector<bool>& isJoint,
+                                const std::vector<bool>& holdsMesh) {
     Animation clip;
     clip.name = source.mName.C_Str();
     const std::string what = "animation " + std::to_string(index) + " ('" + clip.name + "')";
@@ -120,10 +156,11 @@ Result<Animation> readAnimation(const aiAnimation& source, unsigned index,
         const aiNodeAnim* channel = source.mChannels[c];
         if (!channel)
             return makeError(what + " channel " + std::to_string(c) + " is missing");
-        const auto node = names.find(channel->mNodeName.C_Str());
-        if (node == names.end())
+        const std::optional<uint32_t> node =
+            channelNode(channel->mNodeName.C_Str(), nodes, isJoint, holdsMesh);
+        if (!node)
             continue; // it animates nothing
-        auto read = readChannel(*channel, node->second, nodes[node->second], rate,
+        auto read = readChannel(*channel, *node, nodes, rate,
                                 what + " node '" + channel->mNodeName.C_Str() + "'");
         if (!read)
             return read.error();
@@ -135,14 +172,15 @@ Result<Animation> readAnimation(const aiAnimation& source, unsigned index,
 } // namespace
 
 Result<std::vector<Animation>> readAnimations(const aiScene& scene, const std::vector<Node>& nodes,
-                                              const NodeNames& names) {
+                                              const std::vector<bool>& isJoint,
+                                              const std::vector<bool>& holdsMesh) {
     std::vector<Animation> clips;
     if (scene.mNumAnimations > 0 && !scene.mAnimations)
         return makeError("the animation array is missing");
     for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
         if (!scene.mAnimations[a])
             return makeError("animation " + std::to_string(a) + " is missing");
-        auto clip = readAnimation(*scene.mAnimations[a], a, nodes, names);
+        auto clip = readAnimation(*scene.mAnimations[a], a, nodes, isJoint, holdsMesh);
         if (!clip)
             return clip.error();
         clips.push_back(std::move(*clip));

@@ -19,7 +19,10 @@ namespace hatch::assets {
 /// value. Rotation keys are normalised. Fails, naming the clip, on a missing clip, channel
 /// or key array, a negative or non-finite rate or duration, a key time or value that is not
 /// finite, or a rotation key of no length.
+/// Every clip; each channel drives the node channelNode picks for its name (`isJoint` and
+/// `holdsMesh` indexed by node), channels of names no node has are dropped.
 Result<std::vector<Animation>> readAnimations(const aiScene& scene, const std::vector<Node>& nodes,
-                                              const NodeNames& names);
+                                              const std::vector<bool>& isJoint,
+                                              const std::vector<bool>& holdsMesh);
 
 } // namespace hatch::assets

@@ -1,6 +1,8 @@
 // readMaterial: assimp material keys to MaterialInfo.
 #include "material_read.hpp"
 
+#include <assimp/GltfMaterial.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -38,6 +40,15 @@ MaterialInfo readMaterial(const aiMaterial& material) {
     }
     info.baseColor = {unit(color.r), unit(color.g), unit(color.b), unit(color.a)};
     info.texture = firstTexture(material);
+    int twoSided = 0;
+    if (material.Get(AI_MATKEY_TWOSIDED, twoSided) == AI_SUCCESS)
+        info.twoSided = twoSided != 0;
+    aiString mode;
+    if (material.Get(AI_MATKEY_GLTF_ALPHAMODE, mode) == AI_SUCCESS)
+        info.alphaMode = mode.C_Str();
+    float cutoff = 0.5f;
+    if (material.Get(AI_MATKEY_GLTF_ALPHACUTOFF, cutoff) == AI_SUCCESS)
+        info.alphaCutoff = std::isfinite(cutoff) ? std::clamp(cutoff, 0.0f, 1.0f) : 0.5f;
     return info;
 }
 

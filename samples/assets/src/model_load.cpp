@@ -3,16 +3,19 @@
 // check the result.
 #include "hatch/assets/model.hpp"
 
+#include "ai_matrix.hpp"
 #include "animation_read.hpp"
 #include "material_read.hpp"
 #include "mesh_convert.hpp"
 #include "node_walk.hpp"
+#include "pose_bounds.hpp"
 #include "pose_math.hpp"
 #include "scene_import.hpp"
 #include "skin_convert.hpp"
 #include "texture_set.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace fs = std::filesystem;
@@ -38,32 +41,68 @@ Result<void> checkTotals(const aiScene& scene, const std::vector<MeshInstance>& 
     return {};
 }
 
-/// Rigid parts' positions as they are, skinned parts' in the rest pose.
-Bounds boundsOf(const Model& model) {
-    constexpr float kHuge = std::numeric_limits<float>::max();
-    Bounds bounds{{kHuge, kHuge, kHuge}, {-kHuge, -kHuge, -kHuge}};
-    const std::vector<std::vector<float>> palettes = posePalettes(model, std::nullopt, 0);
-    for (size_t p = 0; p < model.parts.size(); ++p) {
-        const MeshData& mesh = model.parts[p].mesh;
-        for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-            const Vertex& v = mesh.vertices[i];
-            const std::array<float, 3> position =
-                mesh.skin.empty()
-                    ? std::array<float, 3>{v.position[0], v.position[1], v.position[2]}
-                    : skinnedPosition(v, mesh.skin[i], palettes[p]);
-            for (size_t c = 0; c < 3; ++c) {
-                bounds.min[c] = std::min(bounds.min[c], position[c]);
-                bounds.max[c] = std::max(bounds.max[c], position[c]);
-            }
-        }
+/// The up axis the file says (FBX and others: assimp's UpAxis / UpAxisSign metadata; Collada:
+/// <up_axis>), and the rotation still to apply above the root for `options`.
+struct Upright {
+    UpAxis up;
+    std::string source = "default";
+    aiMatrix4x4 rootFix;
+};
+
+Upright uprightFor(const ImportedScene& imported, const ImportOptions& options) {
+    Upright upright;
+    if (options.up) { // assimp was told to leave Collada's root alone
+        upright.up = *options.up;
+        upright.source = "ImportOptions::up";
+        upright.rootFix = toAiMatrix(uprightRotation(*options.up));
+        return upright;
     }
-    return bounds;
+    if (imported.colladaUp) { // assimp's Collada importer has turned the root already
+        upright.up = *imported.colladaUp;
+        upright.source = "the file (<up_axis>)";
+        return upright;
+    }
+    const aiMetadata* meta = imported.scene->mMetaData;
+    int32_t axis = 1, sign = 1;
+    if (meta && meta->Get("UpAxis", axis) && axis >= 0 && axis <= 2) {
+        if (!meta->Get("UpAxisSign", sign))
+            sign = 1;
+        upright.up = UpAxis{uint32_t(axis), sign < 0};
+        upright.source = "the file (UpAxis metadata)";
+        upright.rootFix = toAiMatrix(uprightRotation(upright.up));
+    }
+    return upright;
+}
+
+/// The mean of the mesh's first vertex-colour set, linear RGBA clamped to [0, 1]; nullopt
+/// without one (or when no colour is finite).
+std::optional<std::array<float, 4>> meanVertexColor(const aiMesh& mesh) {
+    if (!mesh.HasVertexColors(0) || mesh.mNumVertices == 0)
+        return std::nullopt;
+    std::array<double, 4> sum{0, 0, 0, 0};
+    size_t counted = 0;
+    for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+        const aiColor4D& c = mesh.mColors[0][i];
+        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) ||
+            !std::isfinite(c.a))
+            continue;
+        sum[0] += std::clamp(c.r, 0.0f, 1.0f);
+        sum[1] += std::clamp(c.g, 0.0f, 1.0f);
+        sum[2] += std::clamp(c.b, 0.0f, 1.0f);
+        sum[3] += std::clamp(c.a, 0.0f, 1.0f);
+        ++counted;
+    }
+    if (counted == 0)
+        return std::nullopt;
+    return std::array<float, 4>{float(sum[0] / double(counted)), float(sum[1] / double(counted)),
+                                float(sum[2] / double(counted)), float(sum[3] / double(counted))};
 }
 
 /// The instance's mesh: flattened into model space, or for a mesh with bones in its bind
 /// pose with its skin and joints.
-Result<Part> convertPart(const aiMesh& source, const MeshInstance& instance,
-                         const std::vector<Node>& nodes, const NodeNames& names) {
+Result<Part> convertPart(const aiMesh& source, const MeshInstance& instance, const NodeWalk& walk,
+                         const NodeNames& names) {
+    const std::vector<Node>& nodes = walk.nodes;
     Part part;
     part.name = instance.name;
     part.node = instance.node;
@@ -72,7 +111,7 @@ Result<Part> convertPart(const aiMesh& source, const MeshInstance& instance,
         return part;
     }
     part.mesh = convertMesh(source, aiMatrix4x4());
-    auto skin = convertSkin(source, nodes, names, instance.node);
+    auto skin = convertSkin(source, nodes, names, instance.node, &walk.indexOf);
     if (!skin)
         return skin.error();
     part.mesh.skin = std::move(skin->skin);
@@ -81,8 +120,40 @@ Result<Part> convertPart(const aiMesh& source, const MeshInstance& instance,
     return part;
 }
 
-Result<Model> buildModel(const fs::path& path, const aiScene& scene, const LoadLimits& limits) {
-    auto walk = walkNodes(scene);
+/// The material's colour, texture, sides and alpha on `part`; a texture that cannot be read is
+/// a warning (or, strict, an error).
+Result<void> applyMaterial(const MaterialInfo& material, Part& part, TextureSet& textures,
+                           const ImportOptions& options, std::vector<std::string>& warnings) {
+    for (size_t c = 0; c < 4; ++c)
+        part.baseColor[c] *= material.baseColor[c];
+    part.doubleSided = material.twoSided;
+    part.alphaCutoff = material.alphaCutoff;
+    if (material.alphaMode == "MASK") {
+        part.alphaMode = AlphaMode::Mask;
+    } else if (material.alphaMode == "BLEND") {
+        part.alphaMode = AlphaMode::Blend;
+        part.alphaCutoff = 0.5f;
+        warnings.push_back("mesh '" + part.name +
+                           "': alpha blending is drawn as a cutout at alpha 0.5");
+    }
+    if (!material.texture)
+        return {};
+    auto index = textures.indexOf(*material.texture);
+    if (index) {
+        part.texture = *index;
+        return {};
+    }
+    if (options.strictTextures || !TextureSet::tolerable(index.error()))
+        return index.error();
+    warnings.push_back(index.error().message + " (mesh '" + part.name + "' is drawn without it)");
+    return {};
+}
+
+Result<Model> buildModel(const fs::path& path, const ImportedScene& imported,
+                         const LoadLimits& limits, const ImportOptions& options) {
+    const aiScene& scene = *imported.scene;
+    const Upright upright = uprightFor(imported, options);
+    auto walk = walkNodes(scene, upright.rootFix);
     if (!walk)
         return modelError(path, walk.error().message);
     if (auto totals = checkTotals(scene, walk->instances, limits); !totals)
@@ -90,10 +161,14 @@ Result<Model> buildModel(const fs::path& path, const aiScene& scene, const LoadL
     const NodeNames names = nodeNames(walk->nodes);
 
     Model model;
+    model.up = upright.up;
+    model.upSource = upright.source;
     TextureSet textures(scene, path, limits);
+    std::vector<bool> isJoint(walk->nodes.size(), false), holdsMesh(walk->nodes.size(), false);
     for (const MeshInstance& instance : walk->instances) {
+        holdsMesh[instance.node] = true;
         const aiMesh& source = *scene.mMeshes[instance.mesh];
-        auto converted = convertPart(source, instance, walk->nodes, names);
+        auto converted = convertPart(source, instance, *walk, names);
         if (!converted)
             return modelError(path, std::string("mesh '")
                                         .append(instance.name)
@@ -105,38 +180,41 @@ Result<Model> buildModel(const fs::path& path, const aiScene& scene, const LoadL
         if (const std::string problem = validateMesh(part.mesh); !problem.empty())
             return modelError(
                 path, std::string("mesh '").append(part.name).append("': ").append(problem));
+        if (const auto mean = meanVertexColor(source)) {
+            part.baseColor = *mean;
+            part.vertexColors = source.mNumVertices;
+        }
         if (source.mMaterialIndex < scene.mNumMaterials) {
             const MaterialInfo material = readMaterial(*scene.mMaterials[source.mMaterialIndex]);
-            part.baseColor = material.baseColor;
-            if (material.texture) {
-                auto index = textures.indexOf(*material.texture);
-                if (!index)
-                    return modelError(path, index.error().message);
-                part.texture = *index;
-            }
+            if (auto applied = applyMaterial(material, part, textures, options, model.warnings);
+                !applied)
+                return modelError(path, applied.error().message);
         }
+        for (const Joint& joint : part.joints)
+            isJoint[joint.node] = true;
         model.parts.push_back(std::move(part));
     }
     if (model.parts.empty())
         return modelError(path, "the model has no triangles");
-    auto animations = readAnimations(scene, walk->nodes, names);
+    auto animations = readAnimations(scene, walk->nodes, isJoint, holdsMesh);
     if (!animations)
         return modelError(path, animations.error().message);
     model.textures = textures.take();
     model.skeleton.nodes = std::move(walk->nodes);
     model.skeleton.animations = std::move(*animations);
-    model.bounds = boundsOf(model);
+    model.bounds = poseBounds(model, posePalettes(model, std::nullopt, 0));
     return model;
 }
 
 } // namespace
 
-Result<Model> loadModel(const fs::path& path, const LoadLimits& limits) {
-    auto imported = importScene(path, limits);
+Result<Model> loadModel(const fs::path& path, const LoadLimits& limits,
+                        const ImportOptions& options) {
+    auto imported = importScene(path, limits, options);
     if (!imported)
         return imported.error();
     try {
-        return buildModel(path, *imported->scene, limits);
+        return buildModel(path, *imported, limits, options);
     } catch (const std::exception& e) { // std::bad_alloc on a huge but valid model
         return modelError(path, std::string("cannot load the model: ").append(e.what()));
     }

@@ -22,7 +22,7 @@ struct Pending {
 
 } // namespace
 
-Result<NodeWalk> walkNodes(const aiScene& scene) {
+Result<NodeWalk> walkNodes(const aiScene& scene, const aiMatrix4x4& rootFix) {
     NodeWalk walk;
     if (!scene.mRootNode)
         return walk;
@@ -37,8 +37,11 @@ Result<NodeWalk> walkNodes(const aiScene& scene) {
             return makeError("the node hierarchy is deeper than " + std::to_string(kMaxDepth));
         const aiNode& node = *pending.node;
         const auto index = static_cast<uint32_t>(walk.nodes.size());
-        walk.nodes.push_back({node.mName.C_Str(), pending.parent, toMatrix4(node.mTransformation)});
-        const aiMatrix4x4 world = pending.parentWorld * node.mTransformation;
+        const aiMatrix4x4 local =
+            pending.parent ? node.mTransformation : rootFix * node.mTransformation;
+        walk.nodes.push_back({node.mName.C_Str(), pending.parent, toMatrix4(local)});
+        walk.indexOf.emplace(&node, index); // keeps the first
+        const aiMatrix4x4 world = pending.parentWorld * local;
         for (unsigned i = 0; i < node.mNumMeshes; ++i) {
             const unsigned mesh = node.mMeshes[i];
             if (mesh >= scene.mNumMeshes)
@@ -63,6 +66,28 @@ NodeNames nodeNames(const std::vector<Node>& nodes) {
     for (size_t i = 0; i < nodes.size(); ++i)
         names.emplace(nodes[i].name, static_cast<uint32_t>(i)); // keeps the first
     return names;
+}
+
+} // namespace hatch::assets
+
+namespace hatch::assets {
+
+std::optional<uint32_t> channelNode(const std::string& name, const std::vector<Node>& nodes,
+                                    const std::vector<bool>& isJoint,
+                                    const std::vector<bool>& holdsMesh) {
+    std::optional<uint32_t> first, meshless;
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        if (nodes[i].name != name)
+            continue;
+        const auto index = static_cast<uint32_t>(i);
+        if (i < isJoint.size() && isJoint[i])
+            return index;
+        if (!meshless && !(i < holdsMesh.size() && holdsMesh[i]))
+            meshless = index;
+        if (!first)
+            first = index;
+    }
+    return meshless ? meshless : first;
 }
 
 } // namespace hatch::assets

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace hatch::assets {
 
@@ -17,9 +18,13 @@ namespace hatch::assets {
 struct ImportedScene {
     std::unique_ptr<Assimp::Importer> importer;
     const aiScene* scene = nullptr;
+    /// A Collada file's <up_axis>, which assimp has already applied to the root node (unless
+    /// ImportOptions::up replaced it: then assimp was told to ignore it).
+    std::optional<UpAxis> colladaUp;
 };
 
-Result<ImportedScene> importScene(const std::filesystem::path& path, const LoadLimits& limits);
+Result<ImportedScene> importScene(const std::filesystem::path& path, const LoadLimits& limits,
+                                  const ImportOptions& options = {});
 
 /// "PATH: WHAT", the form of every loadModel error.
 Error modelError(const std::filesystem::path& path, const std::string& what);

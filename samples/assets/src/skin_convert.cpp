@@ -69,21 +69,35 @@ Result<void> checkWeights(const aiBone& bone, unsigned index, unsigned vertexCou
     return {};
 }
 
-Result<std::vector<Joint>> readJoints(const aiMesh& mesh, const NodeNames& names) {
+/// The bone's node: the node assimp bound it to (aiBone::mNode, filled by
+/// aiProcess_PopulateArmatureData, which never binds a bone to a node holding meshes), else
+/// the first node of its name.
+std::optional<uint32_t> boneNode(const aiBone& bone, const NodeNames& names,
+                                 const NodeIndices* indexOf) {
+    if (bone.mNode && indexOf)
+        if (const auto found = indexOf->find(bone.mNode); found != indexOf->end())
+            return found->second;
+    if (const auto found = names.find(bone.mName.C_Str()); found != names.end())
+        return found->second;
+    return std::nullopt;
+}
+
+Result<std::vector<Joint>> readJoints(const aiMesh& mesh, const NodeNames& names,
+                                      const NodeIndices* indexOf) {
     std::vector<Joint> joints;
     for (unsigned b = 0; b < mesh.mNumBones; ++b) {
         if (!mesh.mBones[b])
             return makeError("bone " + std::to_string(b) + " is missing");
         const aiBone& bone = *mesh.mBones[b];
-        const auto node = names.find(bone.mName.C_Str());
-        if (node == names.end())
+        const std::optional<uint32_t> node = boneNode(bone, names, indexOf);
+        if (!node)
             return makeError(boneLabel(bone, b) + " has no node of its name");
         const Matrix4 offset = toMatrix4(bone.mOffsetMatrix);
         if (!std::all_of(offset.begin(), offset.end(), [](float v) { return std::isfinite(v); }))
             return makeError(boneLabel(bone, b) + " has an offset matrix that is not finite");
         if (auto checked = checkWeights(bone, b, mesh.mNumVertices); !checked)
             return checked.error();
-        joints.push_back({node->second, offset});
+        joints.push_back({*node, offset});
     }
     return joints;
 }
@@ -113,13 +127,14 @@ VertexSkin strongest(std::span<Influence> influences, uint16_t fallback) {
 } // namespace
 
 Result<SkinConversion> convertSkin(const aiMesh& mesh, const std::vector<Node>& nodes,
-                                   const NodeNames& names, uint32_t meshNode) {
+                                   const NodeNames& names, uint32_t meshNode,
+                                   const NodeIndices* indexOf) {
     if (mesh.mNumBones > kMaxJointsPerMesh)
         return makeError(std::to_string(mesh.mNumBones) + " bones is more than the limit of " +
                          std::to_string(kMaxJointsPerMesh));
     if (!mesh.mBones)
         return makeError("the bone array is missing");
-    auto joints = readJoints(mesh, names);
+    auto joints = readJoints(mesh, names, indexOf);
     if (!joints)
         return joints.error();
 

@@ -27,6 +27,7 @@ struct SkinConversion {
 /// matrix that is not finite, or a weight that is negative, not finite or on a vertex out
 /// of range.
 Result<SkinConversion> convertSkin(const aiMesh& mesh, const std::vector<Node>& nodes,
-                                   const NodeNames& names, uint32_t meshNode);
+                                   const NodeNames& names, uint32_t meshNode,
+                                   const NodeIndices* indexOf = nullptr);
 
 } // namespace hatch::assets

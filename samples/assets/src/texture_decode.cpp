@@ -18,6 +18,12 @@ Error textureError(const std::string& source, const std::string& what) {
     return makeError(std::string("texture '").append(source).append("': ").append(what));
 }
 
+/// A texture refused for its size (ErrorCode::OutOfMemory: see texture_decode.hpp).
+Error limitError(const std::string& source, const std::string& what) {
+    return makeError(ErrorCode::OutOfMemory,
+                     std::string("texture '").append(source).append("': ").append(what));
+}
+
 std::string oneLine(std::string text) {
     for (char& c : text)
         if (c == '\n' || c == '\r')
@@ -38,10 +44,10 @@ Result<void> checkSize(int64_t width, int64_t height, uint64_t bytesPerPixel,
         return textureError(source, "the image is empty");
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     if (width > int64_t(budget.maxSide) || height > int64_t(budget.maxSide))
-        return textureError(source, size + " is larger than the limit of " +
-                                        std::to_string(budget.maxSide) + " pixels a side");
+        return limitError(source, size + " is larger than the limit of " +
+                                      std::to_string(budget.maxSide) + " pixels a side");
     if (uint64_t(width) * uint64_t(height) * bytesPerPixel > budget.bytesLeft)
-        return textureError(source, size + " exceeds what is left of the texture memory limit");
+        return limitError(source, size + " exceeds what is left of the texture memory limit");
     return {};
 }
 

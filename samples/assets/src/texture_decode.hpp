@@ -14,6 +14,9 @@
 
 namespace hatch::assets {
 
+/// Every decoder refuses a texture beyond its budget with ErrorCode::OutOfMemory (a limit, never
+/// left out quietly); other failures (no such file, not an image) have other codes.
+
 /// What one more texture may still take.
 struct TextureBudget {
     uint32_t maxSide = 0;

@@ -58,6 +58,10 @@ Result<uint32_t> TextureSet::indexOf(const std::string& reference) {
     return index;
 }
 
+bool TextureSet::tolerable(const Error& error) {
+    return error.code != ErrorCode::OutOfMemory && error.code != ErrorCode::InvalidState;
+}
+
 Result<Texture> TextureSet::decode(const std::string& reference) {
     const TextureBudget budget{maxSide_, bytesLeft_};
     const auto [embedded, index] = scene_.GetEmbeddedTextureAndIndex(reference.c_str());
@@ -82,10 +86,10 @@ Result<Texture> TextureSet::decode(const std::string& reference) {
             file = decoded;
     }
     if (!baseDir_.empty() && !pathIsUnder(baseDir_, file))
-        return makeError(std::string("texture '")
-                             .append(reference)
-                             .append("': outside the base folder ")
-                             .append(baseDir_.string()));
+        return makeError(ErrorCode::InvalidState, std::string("texture '")
+                                                      .append(reference)
+                                                      .append("': outside the base folder ")
+                                                      .append(baseDir_.string()));
     return decodeImageFile(file, budget);
 }
 

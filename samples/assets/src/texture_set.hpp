@@ -22,6 +22,10 @@ public:
     /// it on first use. Errors name the texture.
     Result<uint32_t> indexOf(const std::string& reference);
 
+    /// Whether a failure of indexOf may be left out with a warning: a texture that is missing
+    /// or cannot be decoded, not one refused by a limit or the base folder.
+    static bool tolerable(const Error& error);
+
     std::vector<Texture> take() { return std::move(textures_); }
 
 private:

@@ -9,6 +9,7 @@ const std::vector<FlagSection>& flagSections() {
         {"Camera and animation", cameraFlags()},
         {"Lights", lightFlags()},
         {"Shading (defaults in parentheses)", shadingFlags()},
+        {"Model import (docs/import.md)", importFlags()},
     };
     return sections;
 }

@@ -48,5 +48,6 @@ std::vector<RenderFlag> outputFlags();
 std::vector<RenderFlag> cameraFlags();
 std::vector<RenderFlag> lightFlags();
 std::vector<RenderFlag> shadingFlags();
+std::vector<RenderFlag> importFlags();
 
 } // namespace hatch::render_cli

@@ -4,6 +4,7 @@
 
 #include "render_failure.hpp"
 
+#include "hatch/assets/up_axis.hpp"
 #include "hatch/bake/tam_spec.hpp"
 #include "hatch/renderer.hpp"
 
@@ -62,6 +63,18 @@ struct SceneObject {
     /// line; switches "true" or "false") applied over the scene's shading, in order.
     std::vector<std::pair<std::string, std::string>> shading;
     std::string tam; ///< the name of one of RenderOptions::tams; empty: the scene's TAM
+    /// Model: its up axis, replacing the file's (RenderOptions::up replaces this).
+    std::optional<assets::UpAxis> up;
+    /// Model: a texture it cannot read fails the render instead of a warning.
+    bool strictTextures = false;
+};
+
+/// How model files are imported (the "Model import" flags): they apply to every model object.
+struct ImportFlags {
+    std::optional<assets::UpAxis> up;           ///< --up: replaces the files' and objects'
+    std::optional<std::array<float, 3>> rotate; ///< --rotate: replaces every object's rotate
+    bool strictTextures = false;                ///< --strict-textures
+    bool info = false; ///< --info: print each mesh's import report and stop, rendering nothing
 };
 
 /// A TAM besides the scene's own (RenderOptions::tamPath / spec), by name: a file, or a spec to
@@ -136,6 +149,7 @@ struct RenderOptions {
     /// replacing the scene's.
     std::optional<ClipChoice> modelClip;
     std::optional<float> modelClipTime;
+    ImportFlags importing;
     Animation animation;
     std::string device = "auto"; ///< ContextOptions::device
     bool validation = false;     ///< any validation message fails the run

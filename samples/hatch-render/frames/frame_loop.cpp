@@ -2,6 +2,7 @@
 // frame (each object carries its own tiling in its DrawItem, and each skinned mesh the joint
 // palette of the frame's time in its clip).
 #include "object_materials.hpp"
+#include "part_materials.hpp"
 #include "render_session.hpp"
 #include "scene.hpp"
 #include "scene_objects.hpp"
@@ -50,9 +51,11 @@ std::variant<Scene, RenderFailure> makeScene(const DeviceHandles& device,
     auto items = uploadScene(*renderer, content);
     if (auto* failure = std::get_if<RenderFailure>(&items))
         return *failure;
-    return Scene{std::move(*renderer), std::move(std::get<std::vector<DrawItem>>(items)),
-                 std::vector<std::vector<float>>(content.draws.size()),
-                 std::move(std::get<std::vector<Material>>(materials))};
+    auto& list = std::get<std::vector<Material>>(materials);
+    auto& drawItems = std::get<std::vector<DrawItem>>(items);
+    applyPartSides(list, drawItems, content);
+    return Scene{std::move(*renderer), std::move(drawItems),
+                 std::vector<std::vector<float>>(content.draws.size()), std::move(list)};
 }
 
 /// Points each skinned item at its palette `seconds` after frame 0.

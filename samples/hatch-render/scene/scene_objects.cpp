@@ -3,6 +3,7 @@
 #include "scene_objects.hpp"
 
 #include "model_clip.hpp"
+#include "object_materials.hpp"
 #include "scene.hpp"
 
 #include <algorithm>
@@ -86,7 +87,10 @@ public:
     explicit SceneBuilder(const RenderOptions& options) : options_(options) {}
 
     std::optional<RenderFailure> add(const SceneObject& object) {
-        const Mat4 model = objectMatrix(object.transform);
+        Transform transform = object.transform;
+        if (options_.importing.rotate)
+            transform.rotateDegrees = *options_.importing.rotate;
+        const Mat4 model = objectMatrix(transform);
         const std::array<float, 4> color =
             options_.objectColor ? *options_.objectColor : object.color;
         const float tiling = options_.tilingGiven
@@ -108,16 +112,26 @@ public:
                            model, color, tiling};
             return push(std::move(draw), object);
         }
-        auto loaded = assets::loadModel(object.modelPath, limitsLeft());
+        assets::ImportOptions importing;
+        importing.up = options_.importing.up ? options_.importing.up : object.up;
+        importing.strictTextures = options_.importing.strictTextures || object.strictTextures;
+        auto loaded = assets::loadModel(object.modelPath, limitsLeft(), importing);
         if (!loaded)
             return badInput(object.origin + ": " + loaded.error().message);
+        for (const std::string& warning : loaded->warnings)
+            content_.warnings.push_back(object.origin + ": " + warning);
         for (const assets::Texture& texture : loaded->textures)
             spendTextureBytes(texture.rgba.size());
         auto clip = clipOf(object, loaded->skeleton);
         if (auto* failure = std::get_if<RenderFailure>(&clip))
             return *failure;
-        const Mat4 placed =
-            object.normalize ? multiply(model, normalization(loaded->bounds)) : model;
+        const std::optional<size_t> playing = std::get<std::optional<size_t>>(clip);
+        const assets::Bounds framed = assets::clipBounds(*loaded, playing);
+        const Mat4 placed = object.normalize ? multiply(model, normalization(framed)) : model;
+        addBox(framed, placed);
+        content_.models.push_back({uint32_t(&object - options_.objects.data()), loaded->up,
+                                   loaded->upSource, playing, content_.draws.size(),
+                                   loaded->parts.size()});
         const size_t firstTexture = content_.textures.size();
         for (assets::Texture& texture : loaded->textures)
             content_.textures.push_back(std::move(texture));
@@ -130,6 +144,11 @@ public:
                 texture = firstTexture + *part.texture;
             SceneDraw draw{std::move(part.mesh), texture, placed, times(color, part.baseColor),
                            tiling};
+            draw.part = part.name;
+            draw.doubleSided = part.doubleSided;
+            draw.alpha = part.alphaMode;
+            draw.alphaCutoff = part.alphaCutoff;
+            draw.vertexColors = part.vertexColors;
             if (!part.joints.empty()) {
                 const double start = options_.modelClipTime.value_or(object.animationTime);
                 draw.pose = DrawPose{skeleton, std::move(part.joints),
@@ -139,6 +158,7 @@ public:
             if (auto failure = push(std::move(draw), object))
                 return failure;
         }
+        content_.models.back().draws = content_.draws.size() - content_.models.back().firstDraw;
         return std::nullopt;
     }
 
@@ -148,10 +168,29 @@ public:
     }
 
 private:
-    /// The bounding box of every vertex at rest, placed, and the sphere around it.
+    /// A model's box (over its clip), placed: its corners count in the scene's bounds.
+    void addBox(const assets::Bounds& box, const Mat4& placed) {
+        for (int corner = 0; corner < 8; ++corner) {
+            const std::array<float, 3> p = {(corner & 1) ? box.max[0] : box.min[0],
+                                            (corner & 2) ? box.max[1] : box.min[1],
+                                            (corner & 4) ? box.max[2] : box.min[2]};
+            for (int r = 0; r < 3; ++r) {
+                const float q =
+                    placed[r] * p[0] + placed[4 + r] * p[1] + placed[8 + r] * p[2] + placed[12 + r];
+                low_[r] = std::min(low_[r], q);
+                high_[r] = std::max(high_[r], q);
+            }
+        }
+    }
+
+    /// The bounding box of every rigid vertex, placed, and of every model's box over its clip
+    /// (skinned vertices are in their bind pose: the model's box stands for them), and the
+    /// sphere around it.
     void boundScene() {
-        std::array<float, 3> low{1e30f, 1e30f, 1e30f}, high{-1e30f, -1e30f, -1e30f};
-        for (const SceneDraw& draw : content_.draws)
+        std::array<float, 3> low = low_, high = high_;
+        for (const SceneDraw& draw : content_.draws) {
+            if (draw.pose)
+                continue;
             for (const Vertex& v : draw.mesh.vertices)
                 for (int r = 0; r < 3; ++r) {
                     const float p = draw.model[r] * v.position[0] +
@@ -160,6 +199,7 @@ private:
                     low[r] = std::min(low[r], p);
                     high[r] = std::max(high[r], p);
                 }
+        }
         if (low[0] > high[0])
             return;
         float radiusSquared = 0;
@@ -207,8 +247,30 @@ private:
 
     const RenderOptions& options_;
     SceneContent content_;
+    std::array<float, 3> low_{1e30f, 1e30f, 1e30f}, high_{-1e30f, -1e30f, -1e30f};
     uint64_t textureBytesLeft_ = assets::LoadLimits{}.maxTextureBytes;
 };
+
+/// A hatching material that maps by UVs needs a mesh with UVs (the renderer would refuse it
+/// at the first frame).
+std::optional<RenderFailure> checkMappings(const RenderOptions& options,
+                                           const SceneContent& content) {
+    auto materials = objectMaterials(options, 0, std::vector<TamId>(options.tams.size(), 0));
+    if (auto* failure = std::get_if<RenderFailure>(&materials))
+        return *failure;
+    const auto& list = std::get<std::vector<Material>>(materials);
+    for (const SceneDraw& draw : content.draws) {
+        const Material& material = list[std::min<size_t>(draw.object, list.size() - 1)];
+        if (material.hatching && material.mapping == TextureMapping::Uv && !draw.mesh.hasUvs) {
+            const SceneObject& object = options.objects[draw.object];
+            return badInput(object.origin + ": " + object.modelPath + ": mesh " +
+                            quoted(draw.part) +
+                            " has no UVs, so the TAM cannot be mapped by UVs (--mapping uv); "
+                            "use --mapping auto or triplanar");
+        }
+    }
+    return std::nullopt;
+}
 
 } // namespace
 
@@ -217,7 +279,11 @@ std::variant<SceneContent, RenderFailure> buildScene(const RenderOptions& option
     for (const SceneObject& object : options.objects)
         if (auto failure = builder.add(object))
             return *failure;
-    return builder.finish();
+    auto content = builder.finish();
+    if (auto* built = std::get_if<SceneContent>(&content))
+        if (auto failure = checkMappings(options, *built))
+            return *failure;
+    return content;
 }
 
 } // namespace hatch::render_cli

@@ -28,6 +28,21 @@ struct SceneDraw {
     std::optional<DrawPose> pose;
     std::vector<float> joints;
     uint32_t object = 0; ///< index into RenderOptions::objects: its material
+    // What the import said of a model's part (defaults for procedural meshes).
+    std::string part;         ///< the part's name
+    bool doubleSided = false; ///< drawn with its object's material made double-sided
+    assets::AlphaMode alpha = assets::AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    size_t vertexColors = 0; ///< vertex colours averaged into `color`
+};
+
+/// What the import made of one model object (for --info).
+struct ImportedModel {
+    uint32_t object = 0; ///< index into RenderOptions::objects
+    assets::UpAxis up;
+    std::string upSource;
+    std::optional<size_t> clip;      ///< the clip it plays, framed over its whole length
+    size_t firstDraw = 0, draws = 0; ///< its parts in SceneContent::draws
 };
 
 struct SceneContent {
@@ -38,13 +53,19 @@ struct SceneContent {
     /// A sphere around every draw at rest (world space): the camera's depth range covers it.
     std::array<float, 3> center{};
     float radius = 1.0f;
+    std::vector<ImportedModel> models;
+    /// What the imports let pass, each "ORIGIN: MODEL: WHAT" (not escaped): printed as
+    /// warnings before the render.
+    std::vector<std::string> warnings;
 };
 
 /// The objects of `options` (at least one). A model or texture file that cannot be loaded,
 /// more than 16M triangles, or an animation clip the model does not have (resolveClip) are
 /// bad input, named by the object's origin. A model object's skinned parts play its clip
 /// (SceneObject::animation, or options.modelClip) from its start time (animationTime, or
-/// options.modelClipTime); without one they stand in the rest pose.
+/// options.modelClipTime); without one they stand in the rest pose, and a model is framed
+/// (normalised, and the depth range) by its box over the whole clip. A hatching material that
+/// maps by UVs (--mapping uv) on a mesh without UVs is bad input too.
 std::variant<SceneContent, RenderFailure> buildScene(const RenderOptions& options);
 
 } // namespace hatch::render_cli

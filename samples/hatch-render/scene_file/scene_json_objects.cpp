@@ -59,6 +59,27 @@ Result<std::array<float, 4>> readColor(const Json& value, const std::string& pat
     return std::array<float, 4>{(*rgb)[0], (*rgb)[1], (*rgb)[2], 1.0f};
 }
 
+/// A model's "up" (x, y, z, -x, -y, -z) and "strict-textures".
+Result<void> readImportKeys(const Json& value, const std::string& path, SceneObject& object) {
+    if (value.contains("up")) {
+        const std::string upPath = childPath(path, "up");
+        auto text = textAt(value["up"], upPath);
+        if (!text)
+            return text.error();
+        auto up = assets::parseUpAxis(*text);
+        if (!up)
+            return errorAt(upPath, up.error().message);
+        object.up = *up;
+    }
+    if (value.contains("strict-textures")) {
+        auto strict = boolAt(value["strict-textures"], childPath(path, "strict-textures"));
+        if (!strict)
+            return strict.error();
+        object.strictTextures = *strict;
+    }
+    return {};
+}
+
 /// "mesh" or "model", and the tessellation that goes with a mesh.
 Result<void> readShape(const Json& value, const std::string& path, const fs::path& folder,
                        SceneObject& object) {
@@ -81,8 +102,11 @@ Result<void> readShape(const Json& value, const std::string& path, const fs::pat
                 return normalize.error();
             object.normalize = *normalize;
         }
-        return {};
+        return readImportKeys(value, path, object);
     }
+    for (const char* key : {"up", "strict-textures"})
+        if (value.contains(key))
+            return errorAt(childPath(path, key), "only for a model");
     auto name = textAt(value["mesh"], childPath(path, "mesh"));
     if (!name)
         return name.error();
@@ -172,10 +196,11 @@ Result<void> readClip(const Json& value, const std::string& path, SceneObject& o
 }
 
 Result<SceneObject> readObject(const Json& value, const std::string& path, const fs::path& folder) {
-    if (auto checked = checkObject(value, path,
-                                   {"name", "mesh", "model", "segments", "tube-segments",
-                                    "normalize", "transform", "color", "texture", "texture-file",
-                                    "shading", "tam", "tiling", "animation", "animation-time"});
+    if (auto checked =
+            checkObject(value, path,
+                        {"name", "mesh", "model", "segments", "tube-segments", "normalize",
+                         "transform", "color", "texture", "texture-file", "shading", "tam",
+                         "tiling", "animation", "animation-time", "up", "strict-textures"});
         !checked)
         return checked.error();
     SceneObject object;

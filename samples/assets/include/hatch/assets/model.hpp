@@ -14,6 +14,7 @@
 #pragma once
 
 #include "hatch/assets/skeleton.hpp"
+#include "hatch/assets/up_axis.hpp"
 #include "hatch/mesh.hpp"
 #include "hatch/result.hpp"
 
@@ -48,13 +49,32 @@ struct Texture {
 /// the joint nearest the root of the hierarchy (fewest ancestors; the lowest index among
 /// those), which is the skeleton's root joint in a usual rig. Its palette (posePalettes,
 /// jointPalette) maps the bind pose into model space.
+/// How a part's alpha (base colour alpha times its texture's alpha) is used.
+enum class AlphaMode {
+    Opaque, ///< ignored (glTF OPAQUE, and every format without a mode)
+    Mask,   ///< a cutout at Part::alphaCutoff (glTF MASK)
+    Blend,  ///< glTF BLEND: hatch draws no translucency; drawn as a cutout (see Model::warnings)
+};
+
 struct Part {
-    std::string name;                           ///< the node's name, or the mesh's
-    MeshData mesh;                              ///< valid: validateMesh(mesh) is empty
-    std::array<float, 4> baseColor{1, 1, 1, 1}; ///< linear RGBA: baseColorFactor / diffuse
-    std::optional<uint32_t> texture;            ///< index into Model::textures
-    uint32_t node = 0;                          ///< the node instancing it, in Skeleton::nodes
-    std::vector<Joint> joints;                  ///< empty for a rigid part
+    std::string name; ///< the node's name, or the mesh's
+    MeshData mesh;    ///< valid: validateMesh(mesh) is empty
+    /// Linear RGBA: baseColorFactor / diffuse colour, times the mean of the mesh's vertex
+    /// colours (COLOR_0 in glTF, vertex colours in OBJ, PLY, Collada) where it has them.
+    std::array<float, 4> baseColor{1, 1, 1, 1};
+    std::optional<uint32_t> texture; ///< index into Model::textures
+    uint32_t node = 0;               ///< the node instancing it, in Skeleton::nodes
+    std::vector<Joint> joints;       ///< empty for a rigid part
+    /// Both sides are meant to be seen (glTF doubleSided, assimp's two-sided flag): draw with
+    /// Material::doubleSided.
+    bool doubleSided = false;
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    /// Mask: texels whose alpha is below it are cut out (glTF alphaCutoff, default 0.5).
+    /// Blend: 0.5 as well.
+    float alphaCutoff = 0.5f;
+    /// The vertex colours baseColor took its mean of (0 when the mesh has none): the mean
+    /// stands for them, since hatch shades one object colour per draw.
+    size_t vertexColors = 0;
 };
 
 /// An axis-aligned box.
@@ -74,6 +94,24 @@ struct Model {
     /// palette posePalettes gives without an animation).
     Bounds bounds;
     Skeleton skeleton; ///< every node of the file, and its animation clips
+    /// The up axis the model was stood upright from (uprightRotation of it is applied above
+    /// the root node: to rigid parts and to the skeleton alike), and where it came from:
+    /// "the file (UpAxis metadata)", "the file (<up_axis>)", "ImportOptions::up", or
+    /// "default" for files that say nothing (+Y as hatch uses it).
+    UpAxis up;
+    std::string upSource = "default";
+    /// What the import let pass with a word: a texture it could not read (the part renders
+    /// without it), alpha blending drawn as a cutout. One line each, not escaped.
+    std::vector<std::string> warnings;
+};
+
+/// Choices of how a file is imported (the limits are LoadLimits).
+struct ImportOptions {
+    /// The model's up axis, replacing what the file says (Collada <up_axis>, FBX UpAxis).
+    std::optional<UpAxis> up;
+    /// A texture that is missing or cannot be decoded fails the load instead of being left
+    /// out with a warning.
+    bool strictTextures = false;
 };
 
 /// Limits on what a file may ask for; files beyond them are refused, not loaded partly.
@@ -94,13 +132,25 @@ struct LoadLimits {
 
 /// Loads the model at `path`. Every failure is an Error whose message starts with the path:
 /// a missing or unreadable file, bytes no importer understands, a truncated or malformed
-/// file, a model without triangles, a texture that is missing or cannot be decoded (the
-/// message names the texture), or sizes beyond `limits`; for skinning and animation, a mesh
+/// file, a model without triangles, a texture beyond the limits or, with
+/// ImportOptions::strictTextures, one that is missing or cannot be decoded (the message names
+/// the texture; without it such a texture is a warning in Model::warnings and its parts have
+/// none), or sizes beyond `limits`; for skinning and animation, a mesh
 /// with more than kMaxJointsPerMesh bones, a bone without a node of its name, a weight that
 /// is negative or not finite or on a vertex out of range, an offset matrix, key or duration
 /// that is not finite, or a rotation key of no length. Animation channels of nodes that do
-/// not exist are dropped. Never throws, never aborts, prints nothing.
-Result<Model> loadModel(const std::filesystem::path& path, const LoadLimits& limits = {});
+/// not exist are dropped. Bones and animation channels are bound to nodes by identity where
+/// the file gives it (assimp's aiBone::mNode), else by name preferring joints and nodes
+/// without meshes, so a mesh and a bone of one name are told apart. Never throws, never
+/// aborts, prints nothing.
+Result<Model> loadModel(const std::filesystem::path& path, const LoadLimits& limits = {},
+                        const ImportOptions& options = {});
+
+/// The box around every part of `model` over clip `animation`: the rest pose's box
+/// (Model::bounds) joined with the posed boxes at `samples` evenly spaced times of the clip
+/// and at every key time of its channels (at most 4096 poses in all). Without a clip (or one
+/// out of range), Model::bounds. Frame an animated model with it, not with the rest pose.
+Bounds clipBounds(const Model& model, std::optional<size_t> animation, uint32_t samples = 64);
 
 /// The joint palette of every part (DrawItem::joints; empty for a rigid part) at `seconds`
 /// into clip `animation` of model.skeleton.animations, or in the rest pose without one; see
