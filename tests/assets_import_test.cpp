@@ -6,6 +6,7 @@
 
 #include "gltf_builder.hpp"
 #include "process_runner.hpp"
+#include "test_models.hpp"
 #include "test_paths.hpp"
 
 #include <gtest/gtest.h>
@@ -30,41 +31,6 @@ std::string readText(const std::string& path) {
     std::stringstream text;
     text << in.rdbuf();
     return text.str();
-}
-
-/// A strip from x = 0 to 2 skinned to the joint "Corpse" (x < 1) and its child "Head"
-/// (x > 1), under "Armature". The mesh's node is called "Corpse" too and comes first in the
-/// file, turned 90 degrees about X (a transform that must not move a skinned mesh). Clip
-/// "rise" lifts the bone "Corpse" from y = 0 to y = 1 over 1 s.
-std::string corpseGltf() {
-    GltfBuilder gltf;
-    const uint32_t position =
-        gltf.floats({0, -0.25f, 0, 2, -0.25f, 0, 2, 0.25f, 0, 0, 0.25f, 0}, "VEC3");
-    const uint32_t index = gltf.indices({0, 1, 2, 0, 2, 3});
-    const uint32_t joints = gltf.joints({0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0});
-    const uint32_t weights = gltf.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
-    const uint32_t inverseBind = gltf.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,  0, 0, 1,
-                                              1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1},
-                                             "MAT4");
-    const uint32_t times = gltf.floats({0, 1}, "SCALAR");
-    const uint32_t lifts = gltf.floats({0, 0, 0, 0, 1, 0}, "VEC3");
-    return gltf.json(
-        "\"scene\":0,\"scenes\":[{\"nodes\":[0,1]}],"
-        "\"nodes\":[{\"name\":\"Corpse\",\"mesh\":0,\"skin\":0,"
-        "\"rotation\":[0.70710678,0,0,0.70710678]},"
-        "{\"name\":\"Armature\",\"children\":[2]},"
-        "{\"name\":\"Corpse\",\"children\":[3]},"
-        "{\"name\":\"Head\",\"translation\":[1,0,0]}],"
-        "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":" +
-        std::to_string(position) + ",\"JOINTS_0\":" + std::to_string(joints) +
-        ",\"WEIGHTS_0\":" + std::to_string(weights) + "},\"indices\":" + std::to_string(index) +
-        "}]}],"
-        "\"skins\":[{\"joints\":[2,3],\"inverseBindMatrices\":" +
-        std::to_string(inverseBind) +
-        "}],"
-        "\"animations\":[{\"name\":\"rise\",\"samplers\":[{\"input\":" +
-        std::to_string(times) + ",\"output\":" + std::to_string(lifts) +
-        "}],\"channels\":[{\"sampler\":0,\"target\":{\"node\":2,\"path\":\"translation\"}}]}]");
 }
 
 Model load(const std::string& path, const ImportOptions& options = {}) {
@@ -92,7 +58,7 @@ std::array<float, 3> posed(const Part& part, size_t i, const std::vector<float>&
 
 TEST(AssetsImport, BoneNamedLikeItsMeshBindsToTheBoneNode) {
     const std::string dir = test::scratchDir("import_corpse");
-    writeText(dir + "/corpse.gltf", corpseGltf());
+    writeText(dir + "/corpse.gltf", test::corpseGltf());
     const Model model = load(dir + "/corpse.gltf");
     ASSERT_EQ(model.parts.size(), 1u);
     const Part& part = model.parts[0];
@@ -125,7 +91,7 @@ TEST(AssetsImport, BoneNamedLikeItsMeshBindsToTheBoneNode) {
 
 TEST(AssetsImport, BoundsCoverTheWholeClip) {
     const std::string dir = test::scratchDir("import_clip_bounds");
-    writeText(dir + "/corpse.gltf", corpseGltf());
+    writeText(dir + "/corpse.gltf", test::corpseGltf());
     const Model model = load(dir + "/corpse.gltf");
     EXPECT_NEAR(model.bounds.max[1], 0.25f, 1e-5f) << "the rest pose";
     const Bounds clip = clipBounds(model, 0);
@@ -134,28 +100,6 @@ TEST(AssetsImport, BoundsCoverTheWholeClip) {
     EXPECT_NEAR(clip.max[0], 2.0f, 1e-5f);
     const Bounds none = clipBounds(model, std::nullopt);
     EXPECT_EQ(none.max, model.bounds.max);
-}
-
-/// Three quads: double-sided and masked at 0.3, blended, and opaque with COLOR_0 vertex
-/// colours (two red, two blue) and a base colour factor of 0.5.
-std::string materialsGltf() {
-    GltfBuilder gltf;
-    const std::string masked = test::quadPrimitive(gltf, 0);
-    const std::string blended = test::quadPrimitive(gltf, 1);
-    const std::string coloured = test::quadPrimitive(gltf, 2);
-    const uint32_t colors = gltf.floats({1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 1}, "VEC4");
-    return gltf.json(
-        "\"scene\":0,\"scenes\":[{\"nodes\":[0,1,2]}],"
-        "\"nodes\":[{\"name\":\"leaf\",\"mesh\":0},{\"name\":\"glass\",\"mesh\":1},"
-        "{\"name\":\"painted\",\"mesh\":2}],"
-        "\"materials\":[{\"doubleSided\":true,\"alphaMode\":\"MASK\",\"alphaCutoff\":0.3},"
-        "{\"alphaMode\":\"BLEND\"},"
-        "{\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.5,0.5,0.5,1]}}],"
-        "\"meshes\":[{\"primitives\":[{" +
-        masked + ",\"material\":0}]},{\"primitives\":[{" + blended +
-        ",\"material\":1}]},{\"primitives\":[{" + coloured.substr(0, coloured.find('}')) +
-        ",\"COLOR_0\":" + std::to_string(colors) + coloured.substr(coloured.find('}')) +
-        ",\"material\":2}]}]");
 }
 
 const Part* partNamed(const Model& model, const std::string& name) {
@@ -167,7 +111,7 @@ const Part* partNamed(const Model& model, const std::string& name) {
 
 TEST(AssetsImport, DoubleSidedAlphaAndVertexColoursComeFromTheMaterials) {
     const std::string dir = test::scratchDir("import_materials");
-    writeText(dir + "/materials.gltf", materialsGltf());
+    writeText(dir + "/materials.gltf", test::materialsGltf());
     const Model model = load(dir + "/materials.gltf");
     const Part* leaf = partNamed(model, "leaf");
     const Part* glass = partNamed(model, "glass");

@@ -207,11 +207,13 @@ TEST_F(RenderScene, ObjectsOfDifferentTilingsShareTheDepthBuffer) {
 /// bend.gltf (tests/models/make_models.py: a bar whose child joint turns 0..90 degrees about
 /// +Z in its 1 s clip "bend") alone in a small scene, facing the camera and lit at a slant
 /// (mid tones); `clip` adds keys to the object.
+// Not normalised: a model that plays a clip is framed by its box over the whole clip, the
+// rest pose by its rest box; these tests compare poses at one framing.
 std::string bendScene(const std::string& clip) {
     return R"({"width": 64, "height": 48, "tam": )" + kTinyTam +
            R"(, "camera": {"distance": 3, "elevation": 0},
               "objects": [{"model": ")" +
-           modelsDir() + R"(/bend.gltf")" + clip + R"(}],
+           modelsDir() + R"(/bend.gltf", "normalize": false)" + clip + R"(}],
               "lights": [{"type": "directional", "direction": [-1, 0.2, -0.4]}]})";
 }
 
@@ -261,9 +263,13 @@ TEST_F(RenderScene, ModelFlagPlaysAClip) {
     const auto rest = render({}, "rest.png");
     const auto turned = render({"--animation", "bend", "--animation-time", "0.75"}, "turned.png");
     const auto start = render({"--animation", "0"}, "start.png");
+    const auto wrapped = render({"--animation", "0", "--animation-time", "1"}, "wrapped.png");
     EXPECT_FALSE(rest.empty());
-    EXPECT_NE(turned, rest);
-    EXPECT_EQ(start, rest);
+    EXPECT_NE(turned, start);
+    EXPECT_EQ(wrapped, start) << "1 s wraps to the clip's start";
+    // --model normalises: the clip's frames are framed by the box over the whole clip (the
+    // bent strip reaches up), the rest pose by its rest box.
+    EXPECT_NE(start, rest);
 }
 
 // --- bad input: exit 2, one error line naming the place in the file, nothing written ---
@@ -353,8 +359,14 @@ INSTANTIATE_TEST_SUITE_P(
                  R"({"objects": [{"mesh": "sphere", "texture-file": "nothere.png"}]})",
                  "objects[0]: texture '@/nothere.png': no such file"},
         BadScene{"model_texture_missing",
-                 R"({"objects": [{"model": ")" + modelsDir() + R"(/missing_texture.obj"}]})",
+                 R"({"objects": [{"model": ")" + modelsDir() +
+                     R"(/missing_texture.obj", "strict-textures": true}]})",
                  "nothere.png': no such file"},
+        BadScene{"model_up_axis",
+                 R"({"objects": [{"model": ")" + modelsDir() + R"(/quad.obj", "up": "w"}]})",
+                 "objects[0].up: expected x, y, z, -x, -y or -z"},
+        BadScene{"mesh_up_axis", R"({"objects": [{"mesh": "sphere", "up": "z"}]})",
+                 "objects[0].up: only for a model"},
         BadScene{"light_type", R"({"lights": [{"type": "sun", "direction": [0, -1, 0]}]})",
                  "lights[0].type: expected one of directional|point|spot"},
         BadScene{"light_key_of_other_type",

@@ -104,8 +104,11 @@ Result<Texture> decodePngTexture(std::span<const uint8_t> bytes, const std::stri
         return checked;
     };
     auto png = bake::decodePng(bytes, check, true);
-    if (!png && refused)
-        return png.error();
+    if (!png && refused) { // the decoder passes our refusal on: keep it a limit
+        Error refusal = png.error();
+        refusal.code = ErrorCode::OutOfMemory;
+        return refusal;
+    }
     if (!png)
         return textureError(source, std::string("cannot decode: ").append(png.error().message));
     const size_t count = size_t(png->width) * png->height;

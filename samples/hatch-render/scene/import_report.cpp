@@ -35,7 +35,7 @@ const char* alphaName(assets::AlphaMode mode) {
 
 std::string meshLine(const SceneDraw& draw) {
     const UvQuality q = measureUvQuality(draw.mesh);
-    std::string line = format("  mesh %s: %zu triangles", escaped(draw.part).c_str(), q.triangles);
+    std::string line = "  mesh " + quoted(draw.part) + format(": %zu triangles", q.triangles);
     if (!draw.mesh.hasUvs) {
         line += ", no UVs (auto mapping: triplanar)";
     } else {
@@ -68,7 +68,9 @@ std::string importReport(const RenderOptions& options, const SceneContent& conte
         const SceneObject& object = options.objects[model.object];
         report += escaped(object.origin) + ": " + samples::escapedText(object.modelPath, PATH_MAX) +
                   format(": %zu mesh%s, up %s from %s", model.draws, model.draws == 1 ? "" : "es",
-                         assets::upAxisName(model.up).c_str(), model.upSource.c_str());
+                         assets::upAxisName(model.up).c_str(),
+                         model.upSource == "ImportOptions::up" ? "--up (or the scene's \"up\")"
+                                                               : model.upSource.c_str());
         if (model.clip)
             report += format(", framed over clip %zu", *model.clip);
         report += "\n";
