@@ -92,13 +92,16 @@ TEST_F(RendererFeaturesTest, MeshesWithoutUvsHatchThroughTriplanarMapping) {
     const auto automatic = renderMesh(sphereWithoutUvs_, shading, std::span(&light, 1));
     test::RendererFixture::saveForInspection("triplanar_auto", automatic);
     EXPECT_GT(roughness(automatic), 0.5 * withUvs) << "triplanar should show strokes";
-    // The same all-zero UVs declared as UVs: mapped by them, one texel, flat.
+    // The same all-zero UVs declared as UVs and mapped by them (TextureMapping::Uv): one
+    // texel, flat. (Auto finds them degenerate and maps triplanar: AutoFallsBackFromUnfitUvs.)
     MeshData constant = makeSphere(48, 24);
     for (Vertex& v : constant.vertices)
         v.uv[0] = v.uv[1] = 0;
     auto constantUvs = renderer_->uploadMesh(constant);
     ASSERT_TRUE(constantUvs.ok()) << constantUvs.error().message;
-    const double flat = roughness(renderMesh(*constantUvs, shading, std::span(&light, 1)));
+    Material byUvs = shading;
+    byUvs.mapping = TextureMapping::Uv;
+    const double flat = roughness(renderMesh(*constantUvs, byUvs, std::span(&light, 1)));
     EXPECT_LT(flat, 0.1 * withUvs) << "constant UVs should sample one texel";
     // Forcing UV mapping on a mesh without UVs is refused.
     shading.mapping = TextureMapping::Uv;
@@ -114,6 +117,38 @@ TEST_F(RendererFeaturesTest, MeshesWithoutUvsHatchThroughTriplanarMapping) {
     });
     ASSERT_TRUE(pixels.ok());
     EXPECT_FALSE(drawn.ok()) << "TextureMapping::Uv on a mesh without UVs";
+}
+
+// TextureMapping::Auto maps by the UVs only where measureUvQuality finds them fit: the same
+// sphere with UVs stretched five times along u (and with degenerate, all-zero UVs) draws
+// exactly as with triplanar mapping, the good sphere exactly as with its UVs.
+TEST_F(RendererFeaturesTest, AutoFallsBackFromUnfitUvs) {
+    const Light light = frontLight(0.5f);
+    Material automatic;
+    automatic.tiling = 4;
+    Material byUvs = automatic, triplanar = automatic;
+    byUvs.mapping = TextureMapping::Uv;
+    triplanar.mapping = TextureMapping::Triplanar;
+
+    MeshData stretchedData = makeSphere(48, 24);
+    for (Vertex& v : stretchedData.vertices)
+        v.uv[0] *= 5;
+    ASSERT_FALSE(measureUvQuality(stretchedData).fitForAuto);
+    MeshData constantData = makeSphere(48, 24);
+    for (Vertex& v : constantData.vertices)
+        v.uv[0] = v.uv[1] = 0;
+    ASSERT_FALSE(measureUvQuality(constantData).fitForAuto);
+    for (const MeshData* data : {&stretchedData, &constantData}) {
+        auto mesh = renderer_->uploadMesh(*data);
+        ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+        const auto asAuto = renderMesh(*mesh, automatic, std::span(&light, 1));
+        EXPECT_EQ(asAuto, renderMesh(*mesh, triplanar, std::span(&light, 1)));
+        EXPECT_NE(asAuto, renderMesh(*mesh, byUvs, std::span(&light, 1)));
+    }
+    ASSERT_TRUE(measureUvQuality(makeSphere(48, 24)).fitForAuto);
+    const auto goodAuto = renderMesh(sphere_, automatic, std::span(&light, 1));
+    EXPECT_EQ(goodAuto, renderMesh(sphere_, byUvs, std::span(&light, 1)));
+    EXPECT_NE(goodAuto, renderMesh(sphere_, triplanar, std::span(&light, 1)));
 }
 
 // Rigid motion moves the strokes with the surface (no swimming, docs/rendering.md): rotating the
