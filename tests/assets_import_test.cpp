@@ -133,7 +133,7 @@ TEST(AssetsImport, DoubleSidedAlphaAndVertexColoursComeFromTheMaterials) {
     EXPECT_EQ(leaf->vertexColors, 0u);
     EXPECT_NEAR(leaf->baseColor[1], 1.0f, 1e-6f);
     ASSERT_EQ(model.warnings.size(), 1u);
-    EXPECT_TRUE(contains(model.warnings[0], "'glass': alpha blending is drawn as a cutout"))
+    EXPECT_TRUE(contains(model.warnings[0], "'glass': alpha blending (BLEND) is taken as a cutout"))
         << model.warnings[0];
 }
 

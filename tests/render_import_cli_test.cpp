@@ -85,8 +85,11 @@ TEST(RenderImport, InfoReportsEachMesh) {
         << run.out;
     EXPECT_TRUE(contains(run.out, "mesh 'painted'")) << run.out;
     EXPECT_TRUE(contains(run.out, "vertex colours averaged into the object colour (4)")) << run.out;
-    EXPECT_TRUE(contains(run.out, "warning: --model: mesh 'glass': alpha blending is drawn as a "
-                                  "cutout"))
+    EXPECT_TRUE(contains(run.out, "warning: --model: mesh 'glass': alpha blending (BLEND) is "
+                                  "taken as a cutout"))
+        << run.out;
+    EXPECT_TRUE(contains(run.out, "warning: --model: mesh 'leaf': alpha cutouts are not drawn "
+                                  "yet; it renders opaque"))
         << run.out;
 
     writeText(dir + "/stretched.gltf", hatch::test::capeGltf(6));

@@ -134,7 +134,7 @@ Result<void> applyMaterial(const MaterialInfo& material, Part& part, TextureSet&
         part.alphaMode = AlphaMode::Blend;
         part.alphaCutoff = 0.5f;
         warnings.push_back("mesh '" + part.name +
-                           "': alpha blending is drawn as a cutout at alpha 0.5");
+                           "': alpha blending (BLEND) is taken as a cutout at alpha 0.5");
     }
     if (!material.texture)
         return {};

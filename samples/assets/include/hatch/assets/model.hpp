@@ -53,7 +53,7 @@ struct Texture {
 enum class AlphaMode {
     Opaque, ///< ignored (glTF OPAQUE, and every format without a mode)
     Mask,   ///< a cutout at Part::alphaCutoff (glTF MASK)
-    Blend,  ///< glTF BLEND: hatch draws no translucency; drawn as a cutout (see Model::warnings)
+    Blend,  ///< glTF BLEND: hatch draws no translucency; taken as a cutout at 0.5 (a warning)
 };
 
 struct Part {
@@ -101,7 +101,7 @@ struct Model {
     UpAxis up;
     std::string upSource = "default";
     /// What the import let pass with a word: a texture it could not read (the part renders
-    /// without it), alpha blending drawn as a cutout. One line each, not escaped.
+    /// without it), alpha blending taken as a cutout. One line each, not escaped.
     std::vector<std::string> warnings;
 };
 
