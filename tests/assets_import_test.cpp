@@ -226,6 +226,7 @@ TEST(AssetsImport, MissingTextureIsAWarningUnlessStrict) {
     ASSERT_EQ(lenient.warnings.size(), 1u);
     EXPECT_TRUE(contains(lenient.warnings[0], "gone.png")) << lenient.warnings[0];
     EXPECT_TRUE(contains(lenient.warnings[0], "drawn without it")) << lenient.warnings[0];
+    EXPECT_TRUE(contains(lenient.warnings[0], "(mesh 'defaultobject'")) << lenient.warnings[0];
 
     writeText(dir + "/gone.png", "not a PNG\n"); // there, but unreadable: the same
     const Model unreadable = load(dir + "/quad.obj");

@@ -73,6 +73,14 @@ TEST(RenderImport, BadImportFlagsAreBadInput) {
     expectBadInput(render({"--rotate", "1,2"}), "hatch-render", "--rotate '1,2'");
 }
 
+TEST(RenderImport, HelpListsTheImportFlags) {
+    const RunResult run = runHatchRender({"--help"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    for (const char* flag :
+         {"--up x|y|z|-x|-y|-z", "--rotate X,Y,Z", "--strict-textures", "--info", "Model import"})
+        EXPECT_TRUE(contains(run.out, flag)) << flag;
+}
+
 TEST(RenderImport, InfoReportsEachMesh) {
     const std::string dir = hatch::test::scratchDir("render_import_info");
     writeText(dir + "/materials.gltf", hatch::test::materialsGltf());

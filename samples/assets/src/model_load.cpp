@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -123,7 +124,8 @@ Result<Part> convertPart(const aiMesh& source, const MeshInstance& instance, con
 /// The material's colour, texture, sides and alpha on `part`; a texture that cannot be read is
 /// a warning (or, strict, an error).
 Result<void> applyMaterial(const MaterialInfo& material, Part& part, TextureSet& textures,
-                           const ImportOptions& options, std::vector<std::string>& warnings) {
+                           const ImportOptions& options, std::vector<std::string>& warnings,
+                           std::set<std::string>& missingTextures) {
     for (size_t c = 0; c < 4; ++c)
         part.baseColor[c] *= material.baseColor[c];
     part.doubleSided = material.twoSided;
@@ -145,7 +147,9 @@ Result<void> applyMaterial(const MaterialInfo& material, Part& part, TextureSet&
     }
     if (options.strictTextures || !TextureSet::tolerable(index.error()))
         return index.error();
-    warnings.push_back(index.error().message + " (mesh '" + part.name + "' is drawn without it)");
+    if (missingTextures.insert(*material.texture).second) // one warning a texture
+        warnings.push_back(index.error().message + " (mesh '" + part.name +
+                           "' and any other that uses it are drawn without it)");
     return {};
 }
 
@@ -165,6 +169,7 @@ Result<Model> buildModel(const fs::path& path, const ImportedScene& imported,
     model.upSource = upright.source;
     TextureSet textures(scene, path, limits);
     std::vector<bool> isJoint(walk->nodes.size(), false), holdsMesh(walk->nodes.size(), false);
+    std::set<std::string> missingTextures;
     for (const MeshInstance& instance : walk->instances) {
         holdsMesh[instance.node] = true;
         const aiMesh& source = *scene.mMeshes[instance.mesh];
@@ -186,7 +191,8 @@ Result<Model> buildModel(const fs::path& path, const ImportedScene& imported,
         }
         if (source.mMaterialIndex < scene.mNumMaterials) {
             const MaterialInfo material = readMaterial(*scene.mMaterials[source.mMaterialIndex]);
-            if (auto applied = applyMaterial(material, part, textures, options, model.warnings);
+            if (auto applied = applyMaterial(material, part, textures, options, model.warnings,
+                                             missingTextures);
                 !applied)
                 return modelError(path, applied.error().message);
         }
