@@ -96,9 +96,6 @@ TEST(RenderImport, InfoReportsEachMesh) {
     EXPECT_TRUE(contains(run.out, "warning: --model: mesh 'glass': alpha blending (BLEND) is "
                                   "taken as a cutout"))
         << run.out;
-    EXPECT_TRUE(contains(run.out, "warning: --model: mesh 'leaf': alpha cutouts are not drawn "
-                                  "yet; it renders opaque"))
-        << run.out;
 
     writeText(dir + "/stretched.gltf", hatch::test::capeGltf(6));
     run = runHatchRender({"--model", dir + "/stretched.gltf", "--info", "--up", "z"});
@@ -152,6 +149,39 @@ double blackFraction(const std::string& path) {
             black += d > 0.98 ? 1 : 0;
         }
     return drawn ? double(black) / double(drawn) : -1;
+}
+
+/// The fraction of the image's pixels that are paper white.
+double whiteFraction(const std::string& path) {
+    const auto image = hatch::test::readPng(path);
+    if (!image)
+        return -1;
+    size_t white = 0;
+    for (uint32_t y = 0; y < image->height; ++y)
+        for (uint32_t x = 0; x < image->width; ++x)
+            white += image->darkness(x, y) < 0.02 ? 1 : 0;
+    return double(white) / double(size_t(image->width) * image->height);
+}
+
+// An alpha-masked leaf whose texture is transparent on its left half: cut there. The same leaf
+// as OPAQUE covers it.
+TEST(RenderImport, AlphaMaskCutsTheLeaf) {
+    const std::string dir = hatch::test::scratchDir("render_import_alpha_mask");
+    hatch::test::RgbaImage image{2, 1, {128, 128, 128, 0, 128, 128, 128, 255}};
+    ASSERT_TRUE(hatch::test::writePng(image, dir + "/leaf.png"));
+    writeText(dir + "/mask.gltf", hatch::test::texturedLeafGltf("leaf.png", "MASK"));
+    writeText(dir + "/opaque.gltf", hatch::test::texturedLeafGltf("leaf.png", "OPAQUE"));
+    for (const char* name : {"mask", "opaque"}) {
+        const RunResult run =
+            render({"--model", dir + "/" + name + ".gltf", "--width", "64", "--height", "64",
+                    "--camera-elevation", "0", "--validation", "--out", dir + "/" + name + ".png"});
+        ASSERT_EQ(run.exitCode, 0) << run.err;
+    }
+    const double opaque = whiteFraction(dir + "/opaque.png");
+    const double mask = whiteFraction(dir + "/mask.png");
+    // The quad covers a good part of the image; the mask removes about half of it.
+    EXPECT_LT(opaque, 0.8);
+    EXPECT_GT(mask - opaque, 0.5 * (1 - opaque) * 0.6) << "opaque " << opaque << " mask " << mask;
 }
 
 TEST(RenderImport, DoubleSidedPartSeenFromBehindKeepsItsHatching) {

@@ -151,6 +151,57 @@ TEST_F(RendererFeaturesTest, AutoFallsBackFromUnfitUvs) {
     EXPECT_NE(goodAuto, renderMesh(sphere_, triplanar, std::span(&light, 1)));
 }
 
+// Material::alphaCutoff: where the item's texture is transparent (the left half of every
+// texture repetition here) the surface is cut away and the background shows; elsewhere the
+// image is the uncut one. The depth prepass cannot draw a cutout: draw() refuses it.
+TEST_F(RendererFeaturesTest, AlphaCutoffCutsWhereTheTextureIsTransparent) {
+    const std::vector<uint8_t> rgba = {255, 255, 255, 0, 255, 255, 255, 255}; // 2x1
+    auto texture = renderer_->uploadTexture({2, 1, rgba, true});
+    ASSERT_TRUE(texture.ok()) << texture.error().message;
+    const Light light = frontLight(0.8f);
+    DrawItem item;
+    item.mesh = sphere_;
+    item.texture = *texture;
+    Material shading;
+    shading.tiling = 4;
+    const auto whole = render(shading, std::span(&light, 1), std::span(&item, 1));
+    shading.alphaCutoff = 0.5f;
+    const auto cut = render(shading, std::span(&light, 1), std::span(&item, 1));
+    test::RendererFixture::saveForInspection("alpha_cutout", cut);
+    auto pixel = [](const std::vector<uint8_t>& image, size_t i) {
+        return std::array<uint8_t, 4>{image[i * 4], image[i * 4 + 1], image[i * 4 + 2],
+                                      image[i * 4 + 3]};
+    };
+    const auto background = pixel(whole, 0); // a corner: the sphere does not reach it
+    size_t sphere = 0, removed = 0, changed = 0;
+    for (size_t i = 0; i < size_t(kSize) * kSize; ++i) {
+        if (pixel(whole, i) == background)
+            continue;
+        ++sphere;
+        if (pixel(cut, i) == background)
+            ++removed;
+        else if (pixel(cut, i) != pixel(whole, i))
+            ++changed;
+    }
+    ASSERT_GT(sphere, 1000u);
+    EXPECT_GT(double(removed) / double(sphere), 0.3) << "about half the sphere is cut away";
+    EXPECT_LT(double(removed) / double(sphere), 0.7);
+    EXPECT_EQ(changed, 0u) << "what is not cut is drawn as before";
+
+    FrameParams frame;
+    shading.tam = tamId_;
+    frame.materials = std::span(&shading, 1);
+    frame.frameIndex = nextFrame();
+    frame.depthPrepass = true;
+    Result<void> drawn;
+    auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
+        drawn = renderer_->draw(cmd, offscreen_->target(), frame, std::span(&item, 1));
+    });
+    ASSERT_TRUE(pixels.ok());
+    ASSERT_FALSE(drawn.ok());
+    EXPECT_EQ(drawn.error().code, ErrorCode::Unsupported);
+}
+
 // Rigid motion moves the strokes with the surface (no swimming, docs/rendering.md): rotating the
 // object, the camera and the light together must give the same image as not rotating
 // them, for UV and triplanar mapping, in every tone mode.

@@ -132,6 +132,8 @@ void main() {
     if (!gl_FrontFacing)
         n = -n;
     vec4 surface = SURFACE != SURFACE_OFF ? texture(surfaceTexture, inUv) : vec4(1.0);
+    if (ALPHA_CUTOUT && texture(surfaceTexture, inUv).a < uintBitsToFloat(material.modes.w))
+        discard;
     vec3 objectColor = draw.objectColor.rgb;
 
     vec3 lightColor;

@@ -29,6 +29,8 @@ layout(constant_id = 7) const uint SPOT_LIGHTS = 0u;
 // it), and whether the hatching is tinted by the lights' colours.
 layout(constant_id = 8) const bool SPECULAR = true;
 layout(constant_id = 9) const bool LIGHT_COLORS = false;
+// A cutout: fragments whose surface-texture alpha is below the material's cutoff are dropped.
+layout(constant_id = 10) const bool ALPHA_CUTOUT = false;
 
 struct Light {
     vec4 position;  // xyz: position (point, spot) or the unit direction towards the light
@@ -58,7 +60,8 @@ struct MaterialRecord {
     vec4 strengths;       // x diffuse, y specular, z specular index, w ambient scale
     vec4 sampling;        // x LOD bias, y first mip replaced by box-filtered mips, z tone count,
                           // w 1 for a hard switch to them, 0 for a crossfade
-    uvec4 modes;          // x lookup source, y light combine, z flags (MATERIAL_*), w unused
+    uvec4 modes;          // x lookup source, y light combine, z flags (MATERIAL_*), w the
+                          // alpha cutoff's float bits
     vec4 outline;         // rgb colour, a = width in pixels
 };
 #define MATERIAL_OBJECT_COLOR_IN_LOOKUP 1u

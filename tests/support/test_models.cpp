@@ -73,6 +73,22 @@ std::string capeGltf(float uScale) {
                      "},\"indices\":" + std::to_string(index) + ",\"material\":0}]}]");
 }
 
+std::string texturedLeafGltf(const std::string& image, const std::string& alphaMode) {
+    GltfBuilder gltf;
+    const std::string quad = quadPrimitive(gltf, 0);
+    return gltf.json("\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+                     "\"nodes\":[{\"name\":\"leaf\",\"mesh\":0}],"
+                     "\"images\":[{\"uri\":\"" +
+                     image +
+                     "\"}],\"textures\":[{\"source\":0}],"
+                     "\"materials\":[{\"alphaMode\":\"" +
+                     alphaMode +
+                     "\",\"alphaCutoff\":0.5,\"pbrMetallicRoughness\":{\"baseColorTexture\":"
+                     "{\"index\":0}}}],"
+                     "\"meshes\":[{\"primitives\":[{" +
+                     quad + ",\"material\":0}]}]");
+}
+
 std::string curvedCapeGltf(uint32_t segments) {
     GltfBuilder gltf;
     std::vector<float> positions, normals, uvs;

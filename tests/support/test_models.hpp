@@ -21,6 +21,10 @@ std::string materialsGltf();
 /// UVs along u.
 std::string capeGltf(float uScale = 1.0f);
 
+/// One quad facing +Z (x, y in [-1, 1]) named "leaf", its base-colour texture `image` (a
+/// file next to the model) and alphaMode `alphaMode` ("OPAQUE", "MASK", "BLEND") at cutoff 0.5.
+std::string texturedLeafGltf(const std::string& image, const std::string& alphaMode);
+
 /// A double-sided cape: half a cylinder of radius 1 about +Y (y in [-1, 1]), open towards -Z,
 /// normals pointing out of the cylinder (its inside is its back), `segments` around.
 std::string curvedCapeGltf(uint32_t segments = 16);

@@ -99,6 +99,13 @@ struct Material {
     float outlineColor[3] = {0, 0, 0};
     /// Draw back faces too (cloth, leaves): their normals are flipped towards the viewer.
     bool doubleSided = false;
+    /// Above 0: a cutout (leaves, glTF alphaMode MASK): fragments where the item's surface
+    /// texture (DrawItem::texture, on the mesh's UVs) has an alpha below it are discarded,
+    /// whatever `surface` shows. 0 (the default) cuts nothing; items without a texture or a
+    /// mesh without UVs are not cut. In [0, 1]. The outline hull and the depth prepass do not
+    /// see the cutout: draw() refuses a cutout with FrameParams::depthPrepass, and an outline
+    /// follows the whole mesh.
+    float alphaCutoff = 0.0f;
 };
 
 } // namespace hatch

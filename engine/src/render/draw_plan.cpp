@@ -103,7 +103,8 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
             if (!compiled)
                 return compiled.error();
             pipeline = *compiled;
-            use.surfaceOn[traits.index()] = variant.surface != SurfaceTexture::Off;
+            use.surfaceOn[traits.index()] =
+                variant.surface != SurfaceTexture::Off || variant.cutout;
         }
         auto push = packDraw(item, material.tiling);
         if (!push)
@@ -127,6 +128,11 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
             p.outline = *outline;
             plan.anyOutline = true;
         }
+        if (frame.depthPrepass && material.alphaCutoff > 0.0f)
+            return makeError(ErrorCode::Unsupported,
+                             "draw: material " + std::to_string(item.material) +
+                                 " is a cutout (alphaCutoff), which the depth prepass cannot "
+                                 "draw; turn FrameParams::depthPrepass off");
         if (frame.depthPrepass) {
             auto prepass = r.pipelines.prepass(skinned);
             if (!prepass)

@@ -188,7 +188,7 @@ Result<vk::Unique<VkPipeline>>
 createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipelineLayout layout,
                     const RendererDesc& desc, const PipelineVariant& variant) {
     const SpecializationValues values = specializationValues(variant);
-    const std::array<VkSpecializationMapEntry, 10> entries{{
+    const std::array<VkSpecializationMapEntry, 11> entries{{
         {0, uint32_t(offsetof(SpecializationValues, path)), sizeof(uint32_t)},
         {1, uint32_t(offsetof(SpecializationValues, boxBlend)), sizeof(VkBool32)},
         {2, uint32_t(offsetof(SpecializationValues, triplanar)), sizeof(VkBool32)},
@@ -199,6 +199,7 @@ createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipe
         {7, uint32_t(offsetof(SpecializationValues, spotLights)), sizeof(uint32_t)},
         {8, uint32_t(offsetof(SpecializationValues, specular)), sizeof(VkBool32)},
         {9, uint32_t(offsetof(SpecializationValues, lightColors)), sizeof(VkBool32)},
+        {10, uint32_t(offsetof(SpecializationValues, cutout)), sizeof(VkBool32)},
     }};
     const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
                                               sizeof values, &values};

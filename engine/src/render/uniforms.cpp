@@ -99,6 +99,8 @@ Result<MaterialRecord> packMaterial(const Material& m, const TamShape& tam, uint
     if (uint32_t(m.lookup) > 2 || uint32_t(m.combine) > 1 || uint32_t(m.tone) > 3 ||
         uint32_t(m.surface) > 2 || uint32_t(m.mapping) > 2 || uint32_t(m.boxFilterTransition) > 1)
         return makeError(name + ": an option has a value outside its enum");
+    if (!(m.alphaCutoff >= 0.0f && m.alphaCutoff <= 1.0f))
+        return makeError(name + ": alphaCutoff must be in [0, 1]");
     if (m.lookup == LookupSource::Specular && m.specularStrength == 0.0f)
         return makeError(name + ": a specular lookup with specular strength 0 would draw "
                                 "every pixel at the darkest tone");
@@ -121,6 +123,7 @@ Result<MaterialRecord> packMaterial(const Material& m, const TamShape& tam, uint
     r.modes[1] = uint32_t(m.combine);
     r.modes[2] = (m.objectColorInLookup ? kMaterialObjectColorInLookup : 0u) |
                  (m.showObjectColor ? kMaterialShowObjectColor : 0u);
+    r.modes[3] = std::bit_cast<uint32_t>(m.alphaCutoff);
     copy3(r.outline, m.outlineColor, m.outlineWidth);
     return r;
 }

@@ -29,7 +29,7 @@ struct MaterialRecord {
     float hatchBackground[4];
     float strengths[4]; ///< diffuse, specular, specular index, ambient scale
     float sampling[4];  ///< LOD bias, first box-filtered mip, tone count, hard switch (0/1)
-    uint32_t modes[4];  ///< lookup source, light combine, flags (kMaterial*), unused
+    uint32_t modes[4];  ///< lookup source, light combine, flags (kMaterial*), alpha cutoff bits
     float outline[4];   ///< rgb, width in pixels
 };
 static_assert(sizeof(MaterialRecord) == 96);

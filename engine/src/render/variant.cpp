@@ -27,7 +27,8 @@ SpecializationValues specializationValues(const PipelineVariant& variant) {
             variant.lights.point,
             variant.lights.spot,
             variant.specular ? VK_TRUE : VK_FALSE,
-            variant.lightColors ? VK_TRUE : VK_FALSE};
+            variant.lightColors ? VK_TRUE : VK_FALSE,
+            variant.cutout ? VK_TRUE : VK_FALSE};
 }
 
 float boxFilterFirstMip(const Material& material, uint32_t finestSize) {
@@ -67,6 +68,7 @@ PipelineVariant chooseVariant(const Material& m, const LightCounts& lights,
     v.specular = m.specularStrength != 0.0f && m.lookup != LookupSource::Diffuse;
     v.lightColors = m.showLightColors;
     v.skinned = traits.meshIsSkinned;
+    v.cutout = m.alphaCutoff > 0.0f && traits.itemHasTexture && traits.meshHasUvs;
     return v;
 }
 

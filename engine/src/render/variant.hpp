@@ -35,13 +35,14 @@ struct PipelineVariant {
     bool specular = true;     ///< a specular term can reach the image
     bool lightColors = false; ///< hatching tinted by the lights' colours
     bool skinned = false;     ///< the mesh is skinned (joints and weights, a joint palette)
+    bool cutout = false;      ///< fragments are cut by the surface texture's alpha
 
     /// A key that tells variants apart.
     uint32_t key() const {
         return uint32_t(path) | (boxBlend ? 8u : 0u) | (triplanar ? 16u : 0u) |
                (lodBias ? 32u : 0u) | (uint32_t(surface) << 6) | lights.directional << 8 |
                lights.point << 12 | lights.spot << 16 | (specular ? 1u << 20 : 0u) |
-               (lightColors ? 1u << 21 : 0u) | (skinned ? 1u << 22 : 0u);
+               (lightColors ? 1u << 21 : 0u) | (skinned ? 1u << 22 : 0u) | (cutout ? 1u << 23 : 0u);
     }
 };
 
@@ -57,6 +58,7 @@ struct SpecializationValues {
     uint32_t spotLights;
     VkBool32 specular;
     VkBool32 lightColors;
+    VkBool32 cutout;
 };
 SpecializationValues specializationValues(const PipelineVariant& variant);
 

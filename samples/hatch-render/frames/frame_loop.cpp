@@ -53,7 +53,7 @@ std::variant<Scene, RenderFailure> makeScene(const DeviceHandles& device,
         return *failure;
     auto& list = std::get<std::vector<Material>>(materials);
     auto& drawItems = std::get<std::vector<DrawItem>>(items);
-    applyPartSides(list, drawItems, content);
+    applyPartMaterials(list, drawItems, content);
     return Scene{std::move(*renderer), std::move(drawItems),
                  std::vector<std::vector<float>>(content.draws.size()), std::move(list)};
 }

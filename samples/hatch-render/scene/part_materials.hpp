@@ -1,5 +1,5 @@
-// What a model's parts ask of their object's material: double-sided parts get a double-sided
-// copy of it.
+// What a model's parts ask of their object's material: double-sided parts a double-sided copy
+// of it, alpha-masked parts (and blended ones, as cutouts) a copy with their alpha cutoff.
 #pragma once
 
 #include "scene_objects.hpp"
@@ -10,10 +10,11 @@
 
 namespace hatch::render_cli {
 
-/// Points each item of a double-sided part (SceneDraw::doubleSided) whose material is
-/// single-sided at a copy of that material with Material::doubleSided set, appended to
-/// `materials` once per material. `items` are one per content.draws.
-void applyPartSides(std::vector<Material>& materials, std::vector<DrawItem>& items,
-                    const SceneContent& content);
+/// Points each item whose part asks for more than its material gives (SceneDraw::doubleSided
+/// on a single-sided material; SceneDraw::alpha not opaque: Material::alphaCutoff =
+/// SceneDraw::alphaCutoff) at a copy of that material with those set, appended to
+/// `materials` once per material and combination. `items` are one per content.draws.
+void applyPartMaterials(std::vector<Material>& materials, std::vector<DrawItem>& items,
+                        const SceneContent& content);
 
 } // namespace hatch::render_cli

@@ -149,10 +149,6 @@ public:
             draw.alpha = part.alphaMode;
             draw.alphaCutoff = part.alphaCutoff;
             draw.vertexColors = part.vertexColors;
-            if (part.alphaMode != assets::AlphaMode::Opaque)
-                content_.warnings.push_back(object.origin + ": mesh '" + part.name +
-                                            "': alpha cutouts are not drawn yet; it renders "
-                                            "opaque");
             if (!part.joints.empty()) {
                 const double start = options_.modelClipTime.value_or(object.animationTime);
                 draw.pose = DrawPose{skeleton, std::move(part.joints),
