@@ -3,6 +3,7 @@
 #include "hatch/mesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -26,22 +27,28 @@ struct Weighted {
     double weight;
 };
 
-/// The value below which `fraction` of the weight lies.
-float weightedPercentile(std::vector<Weighted> values, double fraction) {
+/// The values below which `fractions` (ascending) of the weight lie, from one sort.
+template <size_t N>
+std::array<float, N> weightedPercentiles(std::vector<Weighted> values,
+                                         const std::array<double, N>& fractions) {
+    std::array<float, N> out{};
     if (values.empty())
-        return 0;
+        return out;
     std::sort(values.begin(), values.end(),
               [](const Weighted& a, const Weighted& b) { return a.value < b.value; });
     double total = 0;
     for (const Weighted& v : values)
         total += v.weight;
     double below = 0;
+    size_t next = 0;
     for (const Weighted& v : values) {
         below += v.weight;
-        if (below >= fraction * total)
-            return v.value;
+        while (next < N && below >= fractions[next] * total)
+            out[next++] = v.value;
     }
-    return values.back().value;
+    for (; next < N; ++next)
+        out[next] = values.back().value;
+    return out;
 }
 
 } // namespace
@@ -103,7 +110,7 @@ UvQuality measureUvQuality(const MeshData& mesh) {
     scales.reserve(maps.size());
     for (const TriangleMap& m : maps)
         scales.push_back({float(std::sqrt(m.sigmaMax * m.sigmaMin)), m.area});
-    const double median = weightedPercentile(scales, 0.5);
+    const double median = weightedPercentiles(std::move(scales), std::array{0.5})[0];
     q.medianScale = float(median);
 
     // Triangles whose UV area is tiny against what the median scale gives them are
@@ -157,10 +164,12 @@ UvQuality measureUvQuality(const MeshData& mesh) {
         if (aniso > kAnisotropic || scale > kOffScale || scale < 1 / kOffScale)
             bad += m->area;
     }
-    q.medianStretch = weightedPercentile(stretch, 0.5);
-    q.p90Stretch = weightedPercentile(stretch, 0.9);
-    q.medianAnisotropy = weightedPercentile(anisotropy, 0.5);
-    q.p90Anisotropy = weightedPercentile(anisotropy, 0.9);
+    const auto stretchAt = weightedPercentiles(std::move(stretch), std::array{0.5, 0.9});
+    const auto anisotropyAt = weightedPercentiles(std::move(anisotropy), std::array{0.5, 0.9});
+    q.medianStretch = stretchAt[0];
+    q.p90Stretch = stretchAt[1];
+    q.medianAnisotropy = anisotropyAt[0];
+    q.p90Anisotropy = anisotropyAt[1];
     q.anisotropicArea = float(anisotropic / total);
     q.offScaleArea = float(offScale / total);
     q.flippedArea = float(double(q.flippedArea) / total);
