@@ -92,13 +92,16 @@ TEST_F(RendererFeaturesTest, MeshesWithoutUvsHatchThroughTriplanarMapping) {
     const auto automatic = renderMesh(sphereWithoutUvs_, shading, std::span(&light, 1));
     test::RendererFixture::saveForInspection("triplanar_auto", automatic);
     EXPECT_GT(roughness(automatic), 0.5 * withUvs) << "triplanar should show strokes";
-    // The same all-zero UVs declared as UVs: mapped by them, one texel, flat.
+    // The same all-zero UVs declared as UVs and mapped by them (TextureMapping::Uv): one
+    // texel, flat. (Auto finds them degenerate and maps triplanar: AutoFallsBackFromUnfitUvs.)
     MeshData constant = makeSphere(48, 24);
     for (Vertex& v : constant.vertices)
         v.uv[0] = v.uv[1] = 0;
     auto constantUvs = renderer_->uploadMesh(constant);
     ASSERT_TRUE(constantUvs.ok()) << constantUvs.error().message;
-    const double flat = roughness(renderMesh(*constantUvs, shading, std::span(&light, 1)));
+    Material byUvs = shading;
+    byUvs.mapping = TextureMapping::Uv;
+    const double flat = roughness(renderMesh(*constantUvs, byUvs, std::span(&light, 1)));
     EXPECT_LT(flat, 0.1 * withUvs) << "constant UVs should sample one texel";
     // Forcing UV mapping on a mesh without UVs is refused.
     shading.mapping = TextureMapping::Uv;
@@ -114,6 +117,89 @@ TEST_F(RendererFeaturesTest, MeshesWithoutUvsHatchThroughTriplanarMapping) {
     });
     ASSERT_TRUE(pixels.ok());
     EXPECT_FALSE(drawn.ok()) << "TextureMapping::Uv on a mesh without UVs";
+}
+
+// TextureMapping::Auto maps by the UVs only where measureUvQuality finds them fit: the same
+// sphere with UVs stretched five times along u (and with degenerate, all-zero UVs) draws
+// exactly as with triplanar mapping, the good sphere exactly as with its UVs.
+TEST_F(RendererFeaturesTest, AutoFallsBackFromUnfitUvs) {
+    const Light light = frontLight(0.5f);
+    Material automatic;
+    automatic.tiling = 4;
+    Material byUvs = automatic, triplanar = automatic;
+    byUvs.mapping = TextureMapping::Uv;
+    triplanar.mapping = TextureMapping::Triplanar;
+
+    MeshData stretchedData = makeSphere(48, 24);
+    for (Vertex& v : stretchedData.vertices)
+        v.uv[0] *= 5;
+    ASSERT_FALSE(measureUvQuality(stretchedData).fitForAuto);
+    MeshData constantData = makeSphere(48, 24);
+    for (Vertex& v : constantData.vertices)
+        v.uv[0] = v.uv[1] = 0;
+    ASSERT_FALSE(measureUvQuality(constantData).fitForAuto);
+    for (const MeshData* data : {&stretchedData, &constantData}) {
+        auto mesh = renderer_->uploadMesh(*data);
+        ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+        const auto asAuto = renderMesh(*mesh, automatic, std::span(&light, 1));
+        EXPECT_EQ(asAuto, renderMesh(*mesh, triplanar, std::span(&light, 1)));
+        EXPECT_NE(asAuto, renderMesh(*mesh, byUvs, std::span(&light, 1)));
+    }
+    ASSERT_TRUE(measureUvQuality(makeSphere(48, 24)).fitForAuto);
+    const auto goodAuto = renderMesh(sphere_, automatic, std::span(&light, 1));
+    EXPECT_EQ(goodAuto, renderMesh(sphere_, byUvs, std::span(&light, 1)));
+    EXPECT_NE(goodAuto, renderMesh(sphere_, triplanar, std::span(&light, 1)));
+}
+
+// Material::alphaCutoff: where the item's texture is transparent (the left half of every
+// texture repetition here) the surface is cut away and the background shows; elsewhere the
+// image is the uncut one. The depth prepass cannot draw a cutout: draw() refuses it.
+TEST_F(RendererFeaturesTest, AlphaCutoffCutsWhereTheTextureIsTransparent) {
+    const std::vector<uint8_t> rgba = {255, 255, 255, 0, 255, 255, 255, 255}; // 2x1
+    auto texture = renderer_->uploadTexture({2, 1, rgba, true});
+    ASSERT_TRUE(texture.ok()) << texture.error().message;
+    const Light light = frontLight(0.8f);
+    DrawItem item;
+    item.mesh = sphere_;
+    item.texture = *texture;
+    Material shading;
+    shading.tiling = 4;
+    const auto whole = render(shading, std::span(&light, 1), std::span(&item, 1));
+    shading.alphaCutoff = 0.5f;
+    const auto cut = render(shading, std::span(&light, 1), std::span(&item, 1));
+    test::RendererFixture::saveForInspection("alpha_cutout", cut);
+    auto pixel = [](const std::vector<uint8_t>& image, size_t i) {
+        return std::array<uint8_t, 4>{image[i * 4], image[i * 4 + 1], image[i * 4 + 2],
+                                      image[i * 4 + 3]};
+    };
+    const auto background = pixel(whole, 0); // a corner: the sphere does not reach it
+    size_t sphere = 0, removed = 0, changed = 0;
+    for (size_t i = 0; i < size_t(kSize) * kSize; ++i) {
+        if (pixel(whole, i) == background)
+            continue;
+        ++sphere;
+        if (pixel(cut, i) == background)
+            ++removed;
+        else if (pixel(cut, i) != pixel(whole, i))
+            ++changed;
+    }
+    ASSERT_GT(sphere, 1000u);
+    EXPECT_GT(double(removed) / double(sphere), 0.3) << "about half the sphere is cut away";
+    EXPECT_LT(double(removed) / double(sphere), 0.7);
+    EXPECT_EQ(changed, 0u) << "what is not cut is drawn as before";
+
+    FrameParams frame;
+    shading.tam = tamId_;
+    frame.materials = std::span(&shading, 1);
+    frame.frameIndex = nextFrame();
+    frame.depthPrepass = true;
+    Result<void> drawn;
+    auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
+        drawn = renderer_->draw(cmd, offscreen_->target(), frame, std::span(&item, 1));
+    });
+    ASSERT_TRUE(pixels.ok());
+    ASSERT_FALSE(drawn.ok());
+    EXPECT_EQ(drawn.error().code, ErrorCode::Unsupported);
 }
 
 // Rigid motion moves the strokes with the surface (no swimming, docs/rendering.md): rotating the

@@ -31,6 +31,8 @@ layout(constant_id = 8) const bool SPECULAR = true;
 layout(constant_id = 9) const bool LIGHT_COLORS = false;
 // Field mapping: TAM coordinates from the mesh's lapped patches (the *_field vertex shaders).
 layout(constant_id = 10) const bool FIELD = false;
+// A cutout: fragments whose surface-texture alpha is below the material's cutoff are dropped.
+layout(constant_id = 11) const bool ALPHA_CUTOUT = false;
 
 struct Light {
     vec4 position;  // xyz: position (point, spot) or the unit direction towards the light
@@ -60,7 +62,8 @@ struct MaterialRecord {
     vec4 strengths;       // x diffuse, y specular, z specular index, w ambient scale
     vec4 sampling;        // x LOD bias, y first mip replaced by box-filtered mips, z tone count,
                           // w 1 for a hard switch to them, 0 for a crossfade
-    uvec4 modes;          // x lookup source, y light combine, z flags (MATERIAL_*), w unused
+    uvec4 modes;          // x lookup source, y light combine, z flags (MATERIAL_*), w the
+                          // alpha cutoff's float bits
     vec4 outline;         // rgb colour, a = width in pixels
 };
 #define MATERIAL_OBJECT_COLOR_IN_LOOKUP 1u

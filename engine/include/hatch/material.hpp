@@ -44,7 +44,10 @@ enum class SurfaceTexture : uint32_t {
 
 /// Where the TAM's texture coordinates come from.
 enum class TextureMapping : uint32_t {
-    Auto = 0,      ///< the mesh's UVs, or triplanar for meshes without them (MeshData::hasUvs)
+    /// The mesh's UVs, or triplanar for meshes without them (MeshData::hasUvs) or whose UVs
+    /// measureUvQuality finds unfit (UvQuality::fitForAuto: stretched, atlased at mixed
+    /// scales, degenerate), as uploadMesh measured them.
+    Auto = 0,
     Uv = 1,        ///< always the mesh's UVs (draw() refuses a mesh without UVs)
     Triplanar = 2, ///< always object-space triplanar projection (three planar lookups
                    ///< blended by the normal; strokes stay fixed to the object as it moves)
@@ -118,6 +121,13 @@ struct Material {
     float outlineColor[3] = {0, 0, 0};
     /// Draw back faces too (cloth, leaves): their normals are flipped towards the viewer.
     bool doubleSided = false;
+    /// Above 0: a cutout (leaves, glTF alphaMode MASK): fragments where the item's surface
+    /// texture (DrawItem::texture, on the mesh's UVs) has an alpha below it are discarded,
+    /// whatever `surface` shows. 0 (the default) cuts nothing; items without a texture or a
+    /// mesh without UVs are not cut. In [0, 1]. The outline hull and the depth prepass do not
+    /// see the cutout: draw() refuses a cutout with FrameParams::depthPrepass, and an outline
+    /// follows the whole mesh.
+    float alphaCutoff = 0.0f;
 };
 
 } // namespace hatch

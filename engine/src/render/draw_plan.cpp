@@ -113,7 +113,8 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
         const bool skinned = mesh->jointCount > 0;
         if (auto palette = checkPalette(item, mesh->jointCount); !palette)
             return palette.error();
-        const ItemTraits traits{mesh->hasUvs, skinned, item.texture != kNoTexture, hasPatchCoords};
+        const ItemTraits traits{mesh->hasUvs, skinned, item.texture != kNoTexture, hasPatchCoords,
+                                mesh->uvsFitAuto};
         VkPipeline& pipeline = use.pipelines[traits.index()];
         if (pipeline == VK_NULL_HANDLE) {
             const PipelineVariant variant =
@@ -122,7 +123,8 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
             if (!compiled)
                 return compiled.error();
             pipeline = *compiled;
-            use.surfaceOn[traits.index()] = variant.surface != SurfaceTexture::Off;
+            use.surfaceOn[traits.index()] =
+                variant.surface != SurfaceTexture::Off || variant.cutout;
         }
         auto push = packDraw(item, material.tiling, tilingUnitScale(material, *mesh));
         if (!push)
@@ -146,6 +148,11 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
             p.outline = *outline;
             plan.anyOutline = true;
         }
+        if (frame.depthPrepass && material.alphaCutoff > 0.0f)
+            return makeError(ErrorCode::Unsupported,
+                             "draw: material " + std::to_string(item.material) +
+                                 " is a cutout (alphaCutoff), which the depth prepass cannot "
+                                 "draw; turn FrameParams::depthPrepass off");
         if (frame.depthPrepass) {
             auto prepass = r.pipelines.prepass(skinned);
             if (!prepass)
@@ -187,15 +194,20 @@ Result<void> preparePipelines(const PlanResources& r, std::span<const Material> 
                 break;
             for (bool hasUvs : {true, false})
                 for (bool hasTexture : {false, true})
-                    for (bool hasPatchCoords : {false, true}) {
-                        if (hasPatchCoords && m.mapping != TextureMapping::Field)
-                            continue; // the same variants as without
-                        const ItemTraits traits{hasUvs, skinned, hasTexture, hasPatchCoords};
-                        const PipelineVariant v =
-                            chooseVariant(m, counts, traits, (*tam)->shape.mipLevels, boxFirstMip);
-                        if (auto p = r.pipelines.hatch(v, false); !p)
-                            return p.error();
-                    }
+                    for (bool hasPatchCoords : {false, true})
+                        for (bool uvsFitAuto : {true, false}) {
+                            if (hasPatchCoords && m.mapping != TextureMapping::Field)
+                                continue; // the same variants as without
+                            // Only Auto on a mesh with UVs tells the two apart.
+                            if (!uvsFitAuto && !(hasUvs && m.mapping == TextureMapping::Auto))
+                                continue;
+                            const ItemTraits traits{hasUvs, skinned, hasTexture, hasPatchCoords,
+                                                    uvsFitAuto};
+                            const PipelineVariant v = chooseVariant(
+                                m, counts, traits, (*tam)->shape.mipLevels, boxFirstMip);
+                            if (auto p = r.pipelines.hatch(v, false); !p)
+                                return p.error();
+                        }
             if (m.outlineWidth > 0)
                 if (auto p = r.pipelines.outline(skinned); !p)
                     return p.error();

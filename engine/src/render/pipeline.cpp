@@ -210,7 +210,7 @@ Result<vk::Unique<VkPipeline>>
 createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipelineLayout layout,
                     const RendererDesc& desc, const PipelineVariant& variant) {
     const SpecializationValues values = specializationValues(variant);
-    const std::array<VkSpecializationMapEntry, 11> entries{{
+    const std::array<VkSpecializationMapEntry, 12> entries{{
         {0, uint32_t(offsetof(SpecializationValues, path)), sizeof(uint32_t)},
         {1, uint32_t(offsetof(SpecializationValues, boxBlend)), sizeof(VkBool32)},
         {2, uint32_t(offsetof(SpecializationValues, triplanar)), sizeof(VkBool32)},
@@ -222,6 +222,7 @@ createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipe
         {8, uint32_t(offsetof(SpecializationValues, specular)), sizeof(VkBool32)},
         {9, uint32_t(offsetof(SpecializationValues, lightColors)), sizeof(VkBool32)},
         {10, uint32_t(offsetof(SpecializationValues, field)), sizeof(VkBool32)},
+        {11, uint32_t(offsetof(SpecializationValues, cutout)), sizeof(VkBool32)},
     }};
     const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
                                               sizeof values, &values};

@@ -28,7 +28,8 @@ SpecializationValues specializationValues(const PipelineVariant& variant) {
             variant.lights.spot,
             variant.specular ? VK_TRUE : VK_FALSE,
             variant.lightColors ? VK_TRUE : VK_FALSE,
-            variant.field ? VK_TRUE : VK_FALSE};
+            variant.field ? VK_TRUE : VK_FALSE,
+            variant.cutout ? VK_TRUE : VK_FALSE};
 }
 
 float boxFilterFirstMip(const Material& material, uint32_t finestSize) {
@@ -60,8 +61,10 @@ PipelineVariant chooseVariant(const Material& m, const LightCounts& lights,
     // The box weight can only be non-zero where the LOD (at most (mips - 1) + lodBias)
     // reaches a crossfade that starts one level above the first replaced mip.
     v.boxBlend = hatching && boxFirstMip - 1.0f < float(tamMipLevels) - 1.0f + m.lodBias;
-    v.triplanar = hatching && (m.mapping == TextureMapping::Triplanar ||
-                               (m.mapping == TextureMapping::Auto && !traits.meshHasUvs));
+    v.triplanar =
+        hatching &&
+        (m.mapping == TextureMapping::Triplanar ||
+         (m.mapping == TextureMapping::Auto && (!traits.meshHasUvs || !traits.meshUvsFitAuto)));
     // Field mapping needs the mesh's patch coordinates (draw() refuses it otherwise; prepare()
     // asks for meshes without them too and gets the plain variant).
     v.field = hatching && m.mapping == TextureMapping::Field && traits.meshHasPatchCoords;
@@ -69,6 +72,7 @@ PipelineVariant chooseVariant(const Material& m, const LightCounts& lights,
     v.specular = m.specularStrength != 0.0f && m.lookup != LookupSource::Diffuse;
     v.lightColors = m.showLightColors;
     v.skinned = traits.meshIsSkinned;
+    v.cutout = m.alphaCutoff > 0.0f && traits.itemHasTexture && traits.meshHasUvs;
     return v;
 }
 

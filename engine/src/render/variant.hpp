@@ -36,13 +36,15 @@ struct PipelineVariant {
     bool lightColors = false; ///< hatching tinted by the lights' colours
     bool skinned = false;     ///< the mesh is skinned (joints and weights, a joint palette)
     bool field = false;       ///< TextureMapping::Field: lapped patch coordinates (binding 2)
+    bool cutout = false;      ///< fragments are cut by the surface texture's alpha
 
     /// A key that tells variants apart.
     uint32_t key() const {
         return uint32_t(path) | (boxBlend ? 8u : 0u) | (triplanar ? 16u : 0u) |
                (lodBias ? 32u : 0u) | (uint32_t(surface) << 6) | lights.directional << 8 |
                lights.point << 12 | lights.spot << 16 | (specular ? 1u << 20 : 0u) |
-               (lightColors ? 1u << 21 : 0u) | (skinned ? 1u << 22 : 0u) | (field ? 1u << 23 : 0u);
+               (lightColors ? 1u << 21 : 0u) | (skinned ? 1u << 22 : 0u) | (field ? 1u << 23 : 0u) |
+               (cutout ? 1u << 24 : 0u);
     }
 };
 
@@ -59,6 +61,7 @@ struct SpecializationValues {
     VkBool32 specular;
     VkBool32 lightColors;
     VkBool32 field;
+    VkBool32 cutout;
 };
 SpecializationValues specializationValues(const PipelineVariant& variant);
 
@@ -68,12 +71,15 @@ struct ItemTraits {
     bool meshIsSkinned = false;
     bool itemHasTexture = false;
     bool meshHasPatchCoords = false;
-    /// Packed as a 4-bit index (for per-draw caches of variants).
+    /// TextureMapping::Auto may map by the mesh's UVs (GpuMesh::uvsFitAuto).
+    bool meshUvsFitAuto = true;
+    /// Packed as a 5-bit index (for per-draw caches of variants).
     uint32_t index() const {
         return (meshHasUvs ? 1u : 0u) | (meshIsSkinned ? 2u : 0u) | (itemHasTexture ? 4u : 0u) |
-               (meshHasPatchCoords ? 8u : 0u);
+               (meshHasPatchCoords ? 8u : 0u) | (meshUvsFitAuto ? 16u : 0u);
     }
 };
+inline constexpr size_t kItemTraitCombinations = 32;
 
 /// The variant that draws an item with `traits` in `material` under `lights`, for a TAM of
 /// `tamMipLevels` mips whose box-filter switch starts at mip `boxFirstMip` (see
