@@ -105,3 +105,25 @@ if(TARGET viewer_test)
     target_compile_definitions(viewer_test PRIVATE HATCH_VIEWER_EXE="$<TARGET_FILE:hatch-viewer>")
   endif()
 endif()
+
+# hatch-viewer's scene files, scripts, presets and animation (viewer_script_test): the scene
+# writer and hatch-render's reader in-process, the viewer and hatch-render under xvfb-run.
+if(TARGET viewer_script_test)
+  if(NOT TARGET PkgConfig::OIIO)
+    pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  endif()
+  target_sources(viewer_script_test PRIVATE
+    ${PROJECT_SOURCE_DIR}/samples/hatch-viewer/viewer_presets.cpp)
+  target_include_directories(viewer_script_test PRIVATE ${PROJECT_SOURCE_DIR}/samples/hatch-viewer)
+  target_compile_definitions(viewer_script_test PRIVATE
+    HATCH_VIEWER_PRESET_DIR="${PROJECT_SOURCE_DIR}/docs/figures/thesis")
+  target_link_libraries(viewer_script_test PRIVATE PkgConfig::OIIO hatch_render_scene)
+  if(TARGET hatch-render)
+    add_dependencies(viewer_script_test hatch-render)
+  endif()
+  if(TARGET hatch-viewer)
+    add_dependencies(viewer_script_test hatch-viewer)
+    target_compile_definitions(viewer_script_test PRIVATE
+      HATCH_VIEWER_EXE="$<TARGET_FILE:hatch-viewer>")
+  endif()
+endif()

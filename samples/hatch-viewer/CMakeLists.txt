@@ -24,3 +24,7 @@ add_executable(hatch-viewer ${HATCH_VIEWER_SOURCES})
 target_link_libraries(hatch-viewer PRIVATE hatch_render_scene hatch::hatch hatch::tam hatch::bake
                       hatch_samples_common hatch_viewer_imgui Vulkan::Vulkan)
 hatch_warnings(hatch-viewer)
+# The presets (thesis figures) are the scene files of docs/figures/thesis; $HATCH_PRESET_DIR
+# overrides the folder.
+target_compile_definitions(hatch-viewer PRIVATE
+  HATCH_VIEWER_PRESET_DIR="${PROJECT_SOURCE_DIR}/docs/figures/thesis")

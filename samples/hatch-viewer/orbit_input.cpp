@@ -27,6 +27,13 @@ void applyInput(ViewerControls& controls) {
         camera.elevationDegrees =
             std::clamp(camera.elevationDegrees + io.MouseDelta.y * kDegreesPerPixel, -89.0f, 89.0f);
     }
+    // Middle or right drag pans: the picture follows the mouse at the origin's depth.
+    for (const ImGuiMouseButton button : {ImGuiMouseButton_Middle, ImGuiMouseButton_Right})
+        if (ImGui::IsMouseDragging(button, 0.0f)) {
+            const float perPixel = camera.distance / std::max(io.DisplaySize.y, 1.0f);
+            controls.pan[0] += io.MouseDelta.x * perPixel;
+            controls.pan[1] -= io.MouseDelta.y * perPixel;
+        }
     if (io.MouseWheel != 0.0f)
         camera.distance =
             std::clamp(camera.distance * std::pow(kZoomPerNotch, io.MouseWheel), 0.05f, 1000.0f);

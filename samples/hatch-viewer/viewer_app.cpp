@@ -3,6 +3,7 @@
 #include "viewer_app.hpp"
 
 #include "control_panel.hpp"
+#include "file_drop.hpp"
 #include "frame_pass.hpp"
 #include "frame_record.hpp"
 #include "frame_ring.hpp"
@@ -10,10 +11,15 @@
 #include "imgui_layer.hpp"
 #include "orbit_input.hpp"
 #include "render_session.hpp"
+#include "scene_io.hpp"
+#include "scene_poser.hpp"
 #include "screenshot.hpp"
 #include "swapchain.hpp"
+#include "timeline_panel.hpp"
 #include "viewer_error.hpp"
+#include "viewer_presets.hpp"
 #include "viewer_scene.hpp"
+#include "viewer_session.hpp"
 #include "vulkan_device.hpp"
 #include "vulkan_instance.hpp"
 #include "window_system.hpp"
@@ -21,7 +27,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <optional>
+#include <utility>
 
 namespace hatch::viewer {
 
@@ -46,8 +55,8 @@ private:
     VkDevice device_;
 };
 
-ViewerControls initialControls(const ViewerOptions& options, const ViewerScene& scene) {
-    const render_cli::RenderOptions& scenery = options.scene;
+ViewerControls initialControls(const render_cli::RenderOptions& scenery, const ViewerScene& scene,
+                               bool showUi) {
     ViewerControls controls;
     controls.materials = scene.materials;
     controls.tiling = scene.tiling;
@@ -58,7 +67,7 @@ ViewerControls initialControls(const ViewerOptions& options, const ViewerScene& 
     std::copy(std::begin(scenery.shading.material.hatchBackground),
               std::end(scenery.shading.material.hatchBackground), controls.background);
     controls.camera = scenery.camera;
-    controls.showUi = !options.hideUi;
+    controls.showUi = showUi;
     return controls;
 }
 
@@ -81,10 +90,19 @@ private:
     bool drawFrame(bool last);
     void recordFrame(FrameSlot& slot, uint32_t image, bool copy);
     void printSummary() const;
+    /// The script's actions of this frame, dropped files, then every request queued.
+    void serviceRequests();
+    void carryOut(const ViewerRequest& request);
+    /// Builds the scene of `next` and swaps it in; throws ViewerError (the old scene stays).
+    void replaceScene(render_cli::RenderOptions next);
+    /// The scene as a scene file's text, for the "modified" state.
+    std::string currentText() const { return sceneText(sceneOptions_, controls_, scene_, ""); }
+    void writeShot(const bake::Image8& image);
 
     const ViewerOptions& options_;
+    render_cli::RenderOptions sceneOptions_; ///< the scene shown (options_.scene at the start)
     render_cli::TamInput tamInput_;
-    render_cli::SceneContent content_;
+    std::unique_ptr<render_cli::SceneContent> content_;
     std::optional<bake::Image8> screenshot_;
     // Set up in this order, torn down in reverse.
     Glfw glfw_;
@@ -102,6 +120,10 @@ private:
     IdleOnExit idle_;
     ViewerControls controls_;
     std::optional<GpuBuffer> readback_;
+    std::unique_ptr<ScenePoser> poser_;
+    ViewerSession session_;
+    FileDrop drop_;
+    std::string shotPath_; ///< a screenshot of this frame (script, F12, menu)
 
     uint64_t frameIndex_ = 0;
     bool recreate_ = false;
@@ -109,6 +131,17 @@ private:
     FrameTimes times_;
     TimeTotals totals_;
 };
+
+/// Moves the camera sideways and up by `pan` (world units at the camera's orientation): the
+/// view's translation, and the position the shading uses.
+void panCamera(Camera& camera, const float (&pan)[2]) {
+    if (pan[0] == 0 && pan[1] == 0)
+        return;
+    camera.view[12] += pan[0];
+    camera.view[13] += pan[1];
+    for (int i = 0; i < 3; ++i) // -R^T (t + p) = position - R^T p; R's rows are view[i], view[4+i]…
+        camera.position[i] -= pan[0] * camera.view[i * 4] + pan[1] * camera.view[i * 4 + 1];
+}
 
 RendererDesc rendererDesc(const render_cli::SceneContent& content, VkFormat color,
                           VkRenderPass pass) {
@@ -122,10 +155,11 @@ RendererDesc rendererDesc(const render_cli::SceneContent& content, VkFormat colo
 }
 
 Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
-    : options_(options),
+    : options_(options), sceneOptions_(options.scene),
       // Everything that can be bad input is checked before any window or device work.
-      tamInput_(take(render_cli::prepareTam(options.scene))),
-      content_(take(render_cli::buildScene(options.scene))),
+      tamInput_(take(render_cli::prepareTam(sceneOptions_))),
+      content_(
+          std::make_unique<render_cli::SceneContent>(take(render_cli::buildScene(sceneOptions_)))),
       instance_(glfw_.instanceExtensions(), options.scene.validation, log),
       window_(glfw_, options.scene.width, options.scene.height, "hatch-viewer"),
       surface_(instance_.get(), window_), device_(glfw_, instance_.get(), options.scene.device),
@@ -134,9 +168,15 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
       swapchain_(device_, surface_.get(), format_, pass_.get(), window_.framebufferExtent()),
       frames_(device_), timer_(device_, kFramesInFlight),
       ui_(window_, device_, pass_.get(), swapchain_.imageCount(), frames_),
-      scene_(loadScene(device_.hatchHandles(), rendererDesc(content_, format_.format, pass_.get()),
-                       options.scene, std::move(tamInput_), content_)),
-      idle_(device_.get()), controls_(initialControls(options, scene_)) {
+      scene_(loadScene(device_.hatchHandles(), rendererDesc(*content_, format_.format, pass_.get()),
+                       sceneOptions_, std::move(tamInput_), *content_)),
+      idle_(device_.get()), controls_(initialControls(sceneOptions_, scene_, !options.hideUi)),
+      poser_(std::make_unique<ScenePoser>(*content_, sceneOptions_)),
+      session_(options.script, options.frames == 0), drop_(window_.get()) {
+    if (options.frames != 0) // a steady timeline: frame i shows i / fps seconds
+        controls_.animation.fixedStep = 1.0 / sceneOptions_.animation.framesPerSecond;
+    session_.setCurrentText(currentText());
+    session_.markSaved();
     // Compile the pipelines of the first frame's materials before it.
     unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
            "hatch::Renderer::prepare");
@@ -153,15 +193,21 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     begin.framebuffer = swapchain_.framebuffer(image);
     begin.extent = extent;
     std::copy(std::begin(controls_.background), std::end(controls_.background), begin.clearColor);
-    begin.clearDepth = options_.scene.reverseZ ? 0.0f : 1.0f;
+    begin.clearDepth = sceneOptions_.reverseZ ? 0.0f : 1.0f;
     beginFramePass(slot.cmd, begin);
 
-    render_cli::RenderOptions view = options_.scene; // the camera and lights of this frame
+    render_cli::RenderOptions view = sceneOptions_; // the camera and lights of this frame
     view.camera = controls_.camera;
     view.lights = controls_.lights;
     view.width = extent.width;
     view.height = extent.height;
-    const render_cli::FrameView frameView = render_cli::frameView(view, 0, scene_.bounds);
+    // The light orbit through hatch-render's own math: frame 1 of 2 turns the lights by half of
+    // the animation's degrees.
+    view.animation = render_cli::Animation{};
+    view.animation.frames = 2;
+    view.animation.lightOrbitDegrees = 2.0f * float(poser_->lightOrbitDegrees());
+    render_cli::FrameView frameView = render_cli::frameView(view, 1, scene_.bounds);
+    panCamera(frameView.camera, controls_.pan);
     for (DrawItem& item : scene_.items)
         item.tiling = controls_.tiling[item.material];
     FrameParams params;
@@ -174,7 +220,7 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     params.frameIndex = frameIndex_;
     PassState pass;
     pass.extent = extent;
-    if (options_.scene.reverseZ)
+    if (sceneOptions_.reverseZ)
         pass.depthCompare = VK_COMPARE_OP_GREATER;
     unwrap(scene_.renderer.recordInPass(slot.cmd, pass, params, scene_.items),
            "hatch::Renderer::recordInPass");
@@ -190,6 +236,7 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
 /// One frame; false when it was skipped (minimised, or the swapchain was out of date).
 bool Viewer::drawFrame(bool last) {
     window_.pollEvents();
+    serviceRequests();
     const VkExtent2D wanted = window_.framebufferExtent();
     if (wanted.width == 0 || wanted.height == 0) { // minimised: nothing to draw into
         window_.waitEvents();
@@ -228,11 +275,16 @@ bool Viewer::drawFrame(bool last) {
 
     ui_.newFrame();
     applyInput(controls_);
+    poser_->advance(controls_.animation, times_.frameMs / 1000.0, scene_.items, controls_.camera);
+    session_.drawAlways();
     if (controls_.showUi) {
         drawControlPanel(controls_, scene_);
         drawFrameTimes(times_, device_.name());
+        session_.drawMenus();
+        drawTimeline(controls_.animation, poser_->clipSeconds());
     }
-    const bool copy = last && !options_.screenshot.empty();
+    session_.setCurrentText(currentText());
+    const bool copy = (last && !options_.screenshot.empty()) || !shotPath_.empty();
     if (copy) {
         const VkExtent2D extent = swapchain_.extent();
         readback_ = makeReadbackBuffer(device_, VkDeviceSize(extent.width) * extent.height * 4);
@@ -246,14 +298,18 @@ bool Viewer::drawFrame(bool last) {
     recreate_ = recreate_ || presented != VK_SUCCESS;
     if (copy) {
         frames_.waitAll();
-        screenshot_ = readbackToRgb(*readback_, swapchain_.extent(), format_.format);
+        bake::Image8 shot = readbackToRgb(*readback_, swapchain_.extent(), format_.format);
+        if (!shotPath_.empty())
+            writeShot(shot);
+        if (last && !options_.screenshot.empty())
+            screenshot_ = std::move(shot);
     }
     ++frameIndex_;
     return true;
 }
 
 void Viewer::run() {
-    while (!window_.closeRequested()) {
+    while (!session_.mayClose(window_.get())) {
         const bool last = options_.frames != 0 && frameIndex_ + 1 == options_.frames;
         if (drawFrame(last) && last)
             break;
@@ -261,6 +317,98 @@ void Viewer::run() {
     frames_.waitAll();
     if (options_.frames != 0)
         printSummary();
+}
+
+void Viewer::serviceRequests() {
+    session_.runScript(frameIndex_, controls_);
+    session_.setCurrentText(currentText()); // the script's edits count for "modified"
+    for (std::string& path : drop_.take()) {
+        const bool scene = std::filesystem::path(path).extension() == ".json";
+        session_.push(
+            {scene ? RequestKind::OpenScene : RequestKind::OpenModel, std::move(path), "drop"});
+    }
+    while (const auto request = session_.next())
+        carryOut(*request);
+}
+
+void Viewer::carryOut(const ViewerRequest& request) {
+    const std::string origin = request.origin.empty() ? "" : request.origin + ": ";
+    switch (request.kind) {
+    case RequestKind::SaveScene:
+        if (auto saved = saveScene(sceneOptions_, controls_, scene_, request.path); !saved) {
+            session_.report(origin + saved.error().message);
+        } else {
+            session_.markSaved();
+            std::printf("saved %s\n", request.path.c_str());
+        }
+        return;
+    case RequestKind::Screenshot:
+        shotPath_ = request.path.empty() ? session_.nextScreenshotPath() : request.path;
+        return;
+    case RequestKind::Rebake:
+        session_.report(origin + "rebake: the live re-bake is not wired into the viewer yet");
+        return;
+    case RequestKind::Discard:
+        session_.markSaved();
+        return;
+    case RequestKind::OpenScene:
+    case RequestKind::OpenModel:
+    case RequestKind::LoadPreset:
+        break;
+    }
+    if (!session_.mayReplace(request))
+        return;
+    try {
+        render_cli::RenderOptions next;
+        if (request.kind == RequestKind::OpenModel) {
+            next = sceneOfModel(sceneOptions_, request.path);
+        } else {
+            const Preset* preset = findPreset(request.path);
+            const std::string path = request.kind == RequestKind::LoadPreset && preset
+                                         ? presetPath(*preset)
+                                         : request.path;
+            auto read = sceneFromFile(options_.scene, path);
+            if (!read) {
+                session_.report(origin + read.error().message);
+                return;
+            }
+            next = std::move(*read);
+        }
+        replaceScene(std::move(next));
+        std::printf("opened %s\n", request.path.c_str());
+    } catch (const ViewerError& error) {
+        session_.report(origin + error.what());
+    }
+}
+
+void Viewer::replaceScene(render_cli::RenderOptions next) {
+    render_cli::TamInput tam = take(render_cli::prepareTam(next));
+    auto content = std::make_unique<render_cli::SceneContent>(take(render_cli::buildScene(next)));
+    frames_.waitAll(); // the old scene's resources are no longer in use
+    ViewerScene scene =
+        loadScene(device_.hatchHandles(), rendererDesc(*content, format_.format, pass_.get()), next,
+                  std::move(tam), *content);
+    ViewerControls controls = initialControls(next, scene, controls_.showUi);
+    controls.animation.fixedStep = controls_.animation.fixedStep;
+    unwrap(scene.renderer.prepare(controls.materials, controls.lights), "hatch::Renderer::prepare");
+    poser_.reset();
+    scene_ = std::move(scene);
+    content_ = std::move(content);
+    sceneOptions_ = std::move(next);
+    controls_ = std::move(controls);
+    poser_ = std::make_unique<ScenePoser>(*content_, sceneOptions_);
+    session_.setCurrentText(currentText());
+    session_.markSaved();
+}
+
+void Viewer::writeShot(const bake::Image8& image) {
+    const std::string path = std::exchange(shotPath_, std::string());
+    try {
+        writeScreenshot(image, path);
+        std::printf("wrote %s\n", path.c_str());
+    } catch (const ViewerError& error) {
+        session_.report(std::string("screenshot: ") + error.what());
+    }
 }
 
 void Viewer::printSummary() const {

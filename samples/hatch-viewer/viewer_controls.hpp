@@ -3,6 +3,7 @@
 #pragma once
 
 #include "render_options.hpp"
+#include "viewer_animation.hpp"
 
 #include "hatch/renderer.hpp"
 
@@ -21,6 +22,8 @@ struct ViewerControls {
     render_cli::OrbitCamera camera;
     int selectedObject = 0;
     bool showUi = true;
+    AnimationControls animation; ///< the timeline, spin, light orbit and zoom
+    float pan[2] = {0, 0};       ///< the camera's sideways and upward shift, in world units
 };
 
 /// Frame times for the overlay: the last frame's, and averages over the run.

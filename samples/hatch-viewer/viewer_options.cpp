@@ -4,6 +4,7 @@
 
 #include "render_flags.hpp"
 #include "value_parse.hpp"
+#include "viewer_presets.hpp"
 
 #include "hatch/bake/spec_text.hpp"
 #include "hatch/samples/flag_split.hpp"
@@ -29,11 +30,15 @@ struct OwnFlag {
     const char* help;
 };
 
-constexpr std::array<OwnFlag, 3> kOwnFlags = {{
+constexpr std::array<OwnFlag, 5> kOwnFlags = {{
     {"frames", "N",
      "render N frames without waiting for input, then exit (non-interactive runs and tests)"},
     {"screenshot", "FILE.png", "with --frames: write the last frame (as presented) to FILE.png"},
     {"hide-ui", "", "start with the control panel and the frame-time overlay hidden (key: F1)"},
+    {"script", "FILE",
+     "run the timed actions of FILE (one 'FRAME ACTION ...' a line; docs/viewer.md)"},
+    {"preset", "NAME",
+     "open a preset, a thesis figure's scene file (as --scene; the Presets menu lists them)"},
 }};
 
 /// hatch-render's flags that have no meaning in the viewer (yet).
@@ -92,6 +97,17 @@ parseViewerArgs(std::span<const std::string_view> args) {
             options.screenshot = flag.value;
         } else if (flag.name == "hide-ui") {
             options.hideUi = true;
+        } else if (flag.name == "script") {
+            auto script = readScript(flag.value);
+            if (!script)
+                return badInput("--script: " + script.error().message);
+            options.script = std::move(*script);
+        } else if (flag.name == "preset") {
+            const Preset* preset = findPreset(flag.value);
+            if (!preset)
+                return badInput("--preset " + samples::quoted(flag.value) + ": no such preset (" +
+                                presetNames() + ")");
+            rest.push_back("--scene=" + presetPath(*preset));
         } else if (std::find(kRefused.begin(), kRefused.end(), flag.name) != kRefused.end()) {
             return badInput("--" + flag.name + " is a hatch-render flag that hatch-viewer does " +
                             "not take");

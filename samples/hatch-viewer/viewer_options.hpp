@@ -4,10 +4,12 @@
 #pragma once
 
 #include "render_options.hpp"
+#include "viewer_script.hpp"
 
 #include "hatch/samples/failure.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -22,8 +24,9 @@ struct ViewerOptions {
     render_cli::RenderOptions scene;
     /// 0: interactive, until the window closes; N: render N frames and exit.
     uint32_t frames = 0;
-    std::string screenshot; ///< with frames: the PNG of the last frame
-    bool hideUi = false;    ///< start with the control panel and overlay hidden
+    std::string screenshot;       ///< with frames: the PNG of the last frame
+    bool hideUi = false;          ///< start with the control panel and overlay hidden
+    std::optional<Script> script; ///< --script FILE: timed actions, parsed before any window
 };
 
 std::variant<ViewerOptions, samples::Failure>

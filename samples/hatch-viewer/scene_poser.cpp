@@ -1,0 +1,80 @@
+#include "scene_poser.hpp"
+
+#include "draw_pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hatch::viewer {
+
+namespace {
+
+/// out = T(origin) * Ry(degrees) * T(-origin) * model, column-major.
+void spunAbout(const std::array<float, 3>& origin, double degrees,
+               const std::array<float, 16>& model, float* out) {
+    const double radians = degrees * 3.14159265358979323846 / 180.0;
+    const double c = std::cos(radians), s = std::sin(radians);
+    // The rotation about Y through `origin` as a column-major affine matrix.
+    double spin[16] = {c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, 0, 0, 0, 1};
+    spin[12] = origin[0] - (c * origin[0] + s * origin[2]);
+    spin[13] = 0;
+    spin[14] = origin[2] - (-s * origin[0] + c * origin[2]);
+    for (int column = 0; column < 4; ++column)
+        for (int row = 0; row < 4; ++row) {
+            double sum = 0;
+            for (int k = 0; k < 4; ++k)
+                sum += spin[k * 4 + row] * double(model[size_t(column * 4 + k)]);
+            out[column * 4 + row] = float(sum);
+        }
+}
+
+} // namespace
+
+ScenePoser::ScenePoser(const render_cli::SceneContent& content,
+                       const render_cli::RenderOptions& options)
+    : content_(content), palettes_(content.draws.size()),
+      spinDegrees_(std::max<size_t>(options.objects.size(), 1), 0.0) {
+    for (const render_cli::SceneDraw& draw : content.draws) {
+        origins_.push_back(draw.object < options.objects.size()
+                               ? options.objects[draw.object].transform.translate
+                               : std::array<float, 3>{0, 0, 0});
+        if (draw.pose && draw.pose->clip && draw.pose->skeleton)
+            clipSeconds_ =
+                std::max(clipSeconds_, draw.pose->skeleton->animations[*draw.pose->clip].duration);
+    }
+}
+
+void ScenePoser::advance(AnimationControls& animation, double wallSeconds,
+                         std::vector<DrawItem>& items, render_cli::OrbitCamera& camera) {
+    // The step since the last frame moves everything on, the time set for this frame (a scrub,
+    // a script's "clip time") as it is: frame 0 of a run shows time 0.
+    const double step = animation.playing && advanced_
+                            ? animation.fixedStep.value_or(wallSeconds) * animation.speed
+                            : 0.0;
+    advanced_ = true;
+    if (animation.seconds == shownSeconds_)
+        animation.seconds += step;
+    shownSeconds_ = animation.seconds;
+    lightOrbitDegrees_ += step * animation.lightOrbitDegreesPerSecond;
+    if (animation.zoomPerSecond != 0)
+        camera.distance =
+            std::clamp(float(camera.distance + step * animation.zoomPerSecond), 0.05f, 1000.0f);
+    for (size_t object = 0; object < spinDegrees_.size(); ++object)
+        if (object < animation.spinDegreesPerSecond.size())
+            spinDegrees_[object] += step * animation.spinDegreesPerSecond[object];
+
+    for (size_t i = 0; i < items.size() && i < content_.draws.size(); ++i) {
+        const render_cli::SceneDraw& draw = content_.draws[i];
+        if (draw.pose) {
+            palettes_[i] = render_cli::posedJoints(*draw.pose, animation.seconds);
+            items[i].joints = palettes_[i];
+        }
+        const double spun = draw.object < spinDegrees_.size() ? spinDegrees_[draw.object] : 0.0;
+        if (spun != 0)
+            spunAbout(origins_[i], std::fmod(spun, 360.0), draw.model, items[i].model);
+        else
+            std::copy(draw.model.begin(), draw.model.end(), items[i].model);
+    }
+}
+
+} // namespace hatch::viewer

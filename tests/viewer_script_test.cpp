@@ -1,0 +1,528 @@
+// hatch-viewer's scene files, scripts, presets, animation and errors. The scene writer is tested
+// on its own (written, read back by hatch-render's reader, equal); the rest runs the viewer
+// under xvfb-run on lavapipe with the validation layers (any message fails the run), driven by
+// script files, at 320×240 with a small TAM, and checks its screenshots with image statistics,
+// against each other and against hatch-render's pictures of the same scenes.
+#include "process_runner.hpp"
+#include "test_paths.hpp"
+
+#include "object_materials.hpp"
+#include "scene_json.hpp"
+#include "scene_write.hpp"
+#include "viewer_presets.hpp"
+
+#include "hatch/bake/spec_text.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+using hatch::test::contains;
+using hatch::test::RunResult;
+using hatch::test::writeText;
+namespace render_cli = hatch::render_cli;
+
+constexpr uint32_t kWidth = 320;
+constexpr uint32_t kHeight = 240;
+constexpr const char* kXvfbRun = "/usr/bin/xvfb-run";
+const std::vector<std::string> kSmallSpec = {"--tone-count",  "6", "--finest-size", "64",
+                                             "--level-count", "3", "--candidates",  "32"};
+/// The same spec as a scene file's "tam".
+constexpr const char* kSmallTam =
+    R"({"tone-count": 6, "finest-size": 64, "level-count": 3, "candidates": 32})";
+
+std::string viewerBinary() {
+#ifdef HATCH_VIEWER_EXE
+    return HATCH_VIEWER_EXE;
+#else
+    return {};
+#endif
+}
+
+std::string modelsDir() {
+    return hatch::test::dataDir() + "/models";
+}
+
+// --- the scene writer: write, read back, equal ---
+
+render_cli::RenderOptions readScene(const std::string& text, const std::string& path) {
+    render_cli::RenderOptions options;
+    const auto applied = render_cli::applySceneText(text, path, options);
+    EXPECT_TRUE(applied) << (applied ? "" : applied.error().message);
+    return options;
+}
+
+std::vector<hatch::Material> materialsOf(const render_cli::RenderOptions& options) {
+    auto materials = render_cli::objectMaterials(options, 1, {2, 3});
+    if (auto* failure = std::get_if<render_cli::RenderFailure>(&materials)) {
+        ADD_FAILURE() << failure->message;
+        return {};
+    }
+    return std::get<std::vector<hatch::Material>>(materials);
+}
+
+std::vector<float> tilingOf(const render_cli::RenderOptions& options) {
+    std::vector<float> tiling;
+    for (const render_cli::SceneObject& object : options.objects)
+        tiling.push_back(object.tiling.value_or(-1.0f));
+    return tiling;
+}
+
+void expectSameMaterial(const hatch::Material& a, const hatch::Material& b, size_t i) {
+    SCOPED_TRACE("object " + std::to_string(i));
+    EXPECT_EQ(a.tam, b.tam);
+    EXPECT_EQ(a.hatching, b.hatching);
+    EXPECT_EQ(a.lookup, b.lookup);
+    EXPECT_EQ(a.combine, b.combine);
+    EXPECT_EQ(a.tone, b.tone);
+    EXPECT_EQ(a.diffuseStrength, b.diffuseStrength);
+    EXPECT_EQ(a.specularStrength, b.specularStrength);
+    EXPECT_EQ(a.specularIndex, b.specularIndex);
+    EXPECT_EQ(a.objectColorInLookup, b.objectColorInLookup);
+    EXPECT_EQ(a.showObjectColor, b.showObjectColor);
+    EXPECT_EQ(a.showLightColors, b.showLightColors);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(a.hatchForeground[c], b.hatchForeground[c]);
+        EXPECT_EQ(a.hatchBackground[c], b.hatchBackground[c]);
+        EXPECT_EQ(a.outlineColor[c], b.outlineColor[c]);
+    }
+    EXPECT_EQ(a.lodBias, b.lodBias);
+    EXPECT_EQ(a.boxFilterCellSize, b.boxFilterCellSize);
+    EXPECT_EQ(a.boxFilterTransition, b.boxFilterTransition);
+    EXPECT_EQ(a.surface, b.surface);
+    EXPECT_EQ(a.mapping, b.mapping);
+    EXPECT_EQ(a.outlineWidth, b.outlineWidth);
+    EXPECT_EQ(a.doubleSided, b.doubleSided);
+}
+
+/// A scene with every kind of section and value the writer has to carry.
+const char* kRichScene = R"({
+  "width": 200, "height": 150,
+  "tam": {"style": "cross45", "tone-count": 6, "finest-size": 64},
+  "tams": {"fine": {"style": "parallel", "candidates": 40}, "file": "tam_file.ktx2"},
+  "camera": {"distance": 4.5, "azimuth": 30, "elevation": -12.5, "fov": 40},
+  "objects": [
+    {"mesh": "sphere", "segments": 24, "transform": {"translate": [-1.1, 0.2, 0.1],
+     "rotate": [10, 20, 30], "scale": [0.5, 0.6, 0.7]}, "tiling": 3, "color": [0.9, 0.8, 0.1]},
+    {"mesh": "knot", "tube-segments": 12, "tam": "fine",
+     "shading": {"phong": true, "lookup": "both", "combine": "sum", "ink": [0.8, 0.1, 0.1],
+                 "outline-width": 1.5, "box-cell": 8, "box-switch": "hard", "tone": "vertex"}},
+    {"model": "quad.obj", "normalize": false, "texture": "off", "tam": "file",
+     "shading": {"show-light-colors": true, "spec-index": 7.25, "mapping": "triplanar"}}
+  ],
+  "lights": [
+    {"type": "directional", "direction": [0.2, -0.7, -0.7], "color": [1, 0.95, 0.6], "intensity": 0.45},
+    {"type": "point", "position": [-2.2, 0.3, 1.2], "color": [0.5, 1, 0.5], "intensity": 0.7, "start": 0.5, "range": 4},
+    {"type": "spot", "position": [0, 2, 2], "direction": [0, -1, -1], "inner": 10, "outer": 25}
+  ],
+  "shading": {"ambient": 0.1, "ambient-color": [0.6, 0.7, 1], "paper": [1, 0.98, 0.9],
+              "show-object-color": true, "lod-bias": -0.5}
+})";
+
+TEST(ViewerSceneFile, WrittenSceneReadsBackEqual) {
+    const std::string dir = hatch::test::scratchDir("viewer_scene_roundtrip");
+    const render_cli::RenderOptions first = readScene(kRichScene, dir + "/rich.json");
+    const std::vector<hatch::Material> materials = materialsOf(first);
+    ASSERT_EQ(materials.size(), 3u);
+    std::vector<float> tiling = {3.0f, 1.25f, 2.0f};
+    const std::string text = render_cli::sceneFileText({first, materials, tiling}, dir);
+    const render_cli::RenderOptions second = readScene(text, dir + "/written.json");
+
+    ASSERT_EQ(second.objects.size(), first.objects.size()) << text;
+    for (size_t i = 0; i < first.objects.size(); ++i) {
+        const render_cli::SceneObject &a = first.objects[i], &b = second.objects[i];
+        EXPECT_EQ(a.mesh, b.mesh);
+        EXPECT_EQ(a.modelPath, b.modelPath);
+        EXPECT_EQ(a.normalize, b.normalize);
+        EXPECT_EQ(a.segments, b.segments);
+        EXPECT_EQ(a.tubeSegments, b.tubeSegments);
+        EXPECT_EQ(a.transform.translate, b.transform.translate);
+        EXPECT_EQ(a.transform.rotateDegrees, b.transform.rotateDegrees);
+        EXPECT_EQ(a.transform.scale, b.transform.scale);
+        EXPECT_EQ(a.color, b.color);
+        EXPECT_EQ(a.texture, b.texture);
+        EXPECT_EQ(a.tam, b.tam);
+    }
+    EXPECT_EQ(tilingOf(second), tiling) << "each object's tiling as drawn";
+    const std::vector<hatch::Material> reread = materialsOf(second);
+    ASSERT_EQ(reread.size(), materials.size());
+    for (size_t i = 0; i < materials.size(); ++i)
+        expectSameMaterial(materials[i], reread[i], i);
+
+    ASSERT_EQ(second.lights.size(), first.lights.size());
+    for (size_t i = 0; i < first.lights.size(); ++i) {
+        const hatch::Light &a = first.lights[i], &b = second.lights[i];
+        EXPECT_EQ(a.type, b.type);
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(a.position[c], b.position[c]);
+            EXPECT_NEAR(a.direction[c], b.direction[c], 1e-6f);
+            EXPECT_EQ(a.color[c], b.color[c]);
+        }
+        EXPECT_EQ(a.intensity, b.intensity);
+        EXPECT_EQ(a.attenuationStart, b.attenuationStart);
+        EXPECT_EQ(a.range, b.range);
+        EXPECT_NEAR(a.spotInnerCos, b.spotInnerCos, 1e-6f);
+        EXPECT_NEAR(a.spotOuterCos, b.spotOuterCos, 1e-6f);
+    }
+    EXPECT_EQ(second.camera.distance, first.camera.distance);
+    EXPECT_EQ(second.camera.azimuthDegrees, first.camera.azimuthDegrees);
+    EXPECT_EQ(second.camera.elevationDegrees, first.camera.elevationDegrees);
+    EXPECT_EQ(second.camera.fovDegrees, first.camera.fovDegrees);
+    EXPECT_EQ(second.shading.ambientStrength, first.shading.ambientStrength);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(second.shading.ambientColor[c], first.shading.ambientColor[c]);
+        EXPECT_EQ(second.shading.material.hatchBackground[c],
+                  first.shading.material.hatchBackground[c]);
+    }
+    EXPECT_EQ(second.width, 200u);
+    EXPECT_EQ(second.height, 150u);
+    EXPECT_EQ(hatch::bake::specToText(second.spec), hatch::bake::specToText(first.spec));
+    ASSERT_EQ(second.tams.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(second.tams[i].name, first.tams[i].name);
+        EXPECT_EQ(second.tams[i].path, first.tams[i].path);
+        EXPECT_EQ(hatch::bake::specToText(second.tams[i].spec),
+                  hatch::bake::specToText(first.tams[i].spec));
+    }
+    // Paths under the scene's folder are written relative to it.
+    EXPECT_TRUE(contains(text, R"("model": "quad.obj")")) << text;
+    // Written again from what was read: the same text.
+    EXPECT_EQ(render_cli::sceneFileText({second, reread, tilingOf(second)}, dir), text);
+}
+
+TEST(ViewerSceneFile, FailedWriteLeavesThePreviousFile) {
+    const std::string dir = hatch::test::scratchDir("viewer_scene_atomic");
+    const render_cli::RenderOptions options =
+        readScene(R"({"objects": [{"mesh": "torus"}]})", dir + "/a.json");
+    const std::vector<hatch::Material> materials = materialsOf(options);
+    const std::vector<float> tiling = {4.0f};
+    const std::string path = dir + "/scene.json";
+    ASSERT_TRUE(render_cli::writeSceneFile({options, materials, tiling}, path));
+    const std::vector<uint8_t> before = hatch::test::fileBytes(path);
+    EXPECT_FALSE(before.empty());
+    // The target is a folder: the write fails, and nothing is left behind.
+    std::filesystem::create_directories(dir + "/folder.json");
+    EXPECT_FALSE(render_cli::writeSceneFile({options, materials, tiling}, dir + "/folder.json"));
+    EXPECT_FALSE(
+        render_cli::writeSceneFile({options, materials, tiling}, dir + "/no/such/dir.json"));
+    EXPECT_EQ(hatch::test::fileBytes(path), before);
+    EXPECT_EQ(hatch::test::entriesOf(dir), (std::set<std::string>{"scene.json", "folder.json"}));
+}
+
+// --- scripts: parse errors ---
+
+RunResult runViewer(const std::vector<std::string>& args) {
+    return hatch::test::runProgram(viewerBinary(), args);
+}
+
+class ViewerScript : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (viewerBinary().empty())
+            GTEST_SKIP() << "hatch-viewer is not built (needs libimgui-dev and libglfw3-dev)";
+        scratch_ = hatch::test::scratchDir(
+            std::string("viewer_script_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        const std::string runtime = scratch_ + "/xdg";
+        std::filesystem::create_directories(runtime);
+        ::chmod(runtime.c_str(), 0700);
+        ::setenv("XDG_RUNTIME_DIR", runtime.c_str(), 1);
+        ::setenv("HATCH_CACHE_DIR", (hatch::test::binaryDir() + "/viewer-test-cache").c_str(), 1);
+    }
+    void requireXvfb() {
+        if (!std::filesystem::exists(kXvfbRun))
+            GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+    }
+    std::string path(const std::string& name) const { return scratch_ + "/" + name; }
+    /// Writes `script` and runs the viewer on it under xvfb-run for `frames` frames:
+    /// validation on, 320×240, the UI hidden, `scene` flags then the small TAM spec.
+    RunResult runScript(const std::string& script, uint32_t frames,
+                        const std::vector<std::string>& scene = {}) {
+        writeText(path("script.txt"), script);
+        std::vector<std::string> args = {"-a",
+                                         "-s",
+                                         "-screen 0 640x480x24",
+                                         viewerBinary(),
+                                         "--validation",
+                                         "--device",
+                                         "lavapipe",
+                                         "--width",
+                                         std::to_string(kWidth),
+                                         "--height",
+                                         std::to_string(kHeight),
+                                         "--hide-ui"};
+        args.insert(args.end(), scene.begin(), scene.end());
+        args.insert(args.end(), kSmallSpec.begin(), kSmallSpec.end());
+        args.insert(args.end(),
+                    {"--frames", std::to_string(frames), "--script", path("script.txt")});
+        return hatch::test::runProgram(kXvfbRun, args);
+    }
+    /// hatch-render's picture of `args` at 320×240 with the small TAM spec.
+    void render(std::vector<std::string> args, const std::string& out) {
+        args.insert(args.end(),
+                    {"--width", std::to_string(kWidth), "--height", std::to_string(kHeight),
+                     "--device", "lavapipe", "--validation", "--out", out});
+        args.insert(args.end(), kSmallSpec.begin(), kSmallSpec.end());
+        const RunResult run = hatch::test::runProgram(hatch::test::hatchRenderBinary(), args);
+        EXPECT_EQ(run.exitCode, 0) << run.err;
+    }
+    std::string scratch_;
+};
+
+TEST_F(ViewerScript, InvalidScriptExitsTwoBeforeAnyWindow) {
+    struct Case {
+        std::string text, message;
+    };
+    const std::vector<Case> cases = {
+        {"0 set camera distance 4\nx screenshot a.png\n",
+         ":2: the frame 'x': expected an integer in 0..1000000"},
+        {"# comment\n\n3 jump\n", ":3: unknown action 'jump' (set, load, save, screenshot, rebake, "
+                                  "discard, clip, spin, orbit, zoom)"},
+        {"0 set object 0 ink 2,0,0\n", ":1: set object 0 ink '2,0,0': "},
+        {"0 set object 0 wobble 1\n", ":1: set object: unknown key 'wobble'"},
+        {"0 set light 9 intensity 1\n", ":1: set light '9': the scene has 8 (0-7)"},
+        {"0 load preset fig9_9\n", ":1: load preset: no preset 'fig9_9' (fig3_2, "},
+        {"0 clip speed -1\n", ":1: clip speed '-1': "},
+        {"0 set camera fov\n", ":1: set camera: expected 'set camera KEY VALUE'"},
+        {"0 load scene\n", ":1: load: expected 'load scene FILE'"},
+        {"0 set object 0 ink \x1b[31m\n", ":1: set object 0 ink '\\x1b[31m': "},
+    };
+    for (const Case& c : cases) {
+        writeText(path("bad.txt"), c.text);
+        const RunResult run = runViewer({"--script", path("bad.txt"), "--frames", "1"});
+        EXPECT_EQ(run.exitCode, 2) << c.text;
+        EXPECT_EQ(run.out, "");
+        EXPECT_EQ(hatch::test::lines(run.err).size(), 1u) << run.err;
+        EXPECT_TRUE(
+            contains(run.err, "hatch-viewer: error: --script: " + path("bad.txt") + c.message))
+            << run.err;
+    }
+    const RunResult missing = runViewer({"--script", path("none.txt"), "--frames", "1"});
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_TRUE(contains(missing.err, "none.txt: no such file")) << missing.err;
+    const RunResult preset = runViewer({"--preset", "nope", "--frames", "1"});
+    EXPECT_EQ(preset.exitCode, 2);
+    EXPECT_TRUE(contains(preset.err, "--preset 'nope': no such preset")) << preset.err;
+}
+
+TEST(ViewerPresets, EveryPresetFileIsAValidScene) {
+    for (const hatch::viewer::Preset& preset : hatch::viewer::presets()) {
+        render_cli::RenderOptions options;
+        const std::string file = hatch::viewer::presetPath(preset);
+        const auto applied = render_cli::applySceneFile(file, options);
+        EXPECT_TRUE(applied) << file << ": " << (applied ? "" : applied.error().message);
+    }
+    EXPECT_NE(hatch::viewer::findPreset("fig3_2"), nullptr);
+    EXPECT_NE(hatch::viewer::findPreset("fig6_3"), nullptr);
+    EXPECT_NE(hatch::viewer::findPreset("fig6_8"), nullptr);
+    EXPECT_EQ(hatch::viewer::findPreset("fig6_99"), nullptr);
+}
+
+// --- windowed runs ---
+
+struct Rgb8 {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> pixels; ///< 3 bytes a pixel
+    const uint8_t* at(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 3]; }
+};
+
+Rgb8 readRgb(const std::string& file) {
+    Rgb8 image;
+    auto in = OIIO::ImageInput::open(file);
+    if (!in) {
+        ADD_FAILURE() << "cannot open " << file << ": " << OIIO::geterror();
+        return image;
+    }
+    image.width = uint32_t(in->spec().width);
+    image.height = uint32_t(in->spec().height);
+    image.pixels.resize(size_t(image.width) * image.height * 3);
+    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.pixels.data()))
+        ADD_FAILURE() << "cannot read " << file << ": " << in->geterror();
+    return image;
+}
+
+/// The fraction of pixels with a channel that differs by more than `threshold`.
+double changedFraction(const Rgb8& a, const Rgb8& b, int threshold = 48) {
+    if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) {
+        ADD_FAILURE() << "images of different sizes or empty";
+        return 1;
+    }
+    size_t changed = 0;
+    for (size_t i = 0; i < a.pixels.size(); i += 3)
+        for (size_t c = 0; c < 3; ++c)
+            if (std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])) > threshold) {
+                ++changed;
+                break;
+            }
+    return double(changed) / double(a.pixels.size() / 3);
+}
+
+/// Mean of channel `c` over the image, 0…255.
+double meanOf(const Rgb8& image, int c) {
+    double sum = 0;
+    for (size_t i = 0; i < image.pixels.size(); i += 3)
+        sum += image.pixels[i + size_t(c)];
+    return sum / double(std::max<size_t>(image.pixels.size() / 3, 1));
+}
+
+/// The fraction of dark pixels (ink).
+double inkOf(const Rgb8& image) {
+    size_t ink = 0;
+    for (size_t i = 0; i < image.pixels.size(); i += 3)
+        if (std::max({image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]}) < 100)
+            ++ink;
+    return double(ink) / double(std::max<size_t>(image.pixels.size() / 3, 1));
+}
+
+void expectClean(const RunResult& run) {
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_EQ(run.err, "");
+}
+
+TEST_F(ViewerScript, ActionsChangeFieldsAndTakeScreenshots) {
+    requireXvfb();
+    const RunResult run = runScript("0 screenshot " + path("a.png") +
+                                        "\n"
+                                        "1 set object 0 ink 0.8,0.1,0.1  # red strokes\n"
+                                        "1 set camera distance 6\n"
+                                        "2 screenshot " +
+                                        path("b.png") +
+                                        "\n"
+                                        "3 set object 0 phong true\n"
+                                        "3 screenshot " +
+                                        path("c.png") + "\n",
+                                    4);
+    expectClean(run);
+    for (const char* name : {"a.png", "b.png", "c.png"})
+        EXPECT_TRUE(contains(run.out, "wrote " + path(name))) << run.out;
+    const Rgb8 a = readRgb(path("a.png")), b = readRgb(path("b.png")), c = readRgb(path("c.png"));
+    ASSERT_EQ(a.width, kWidth);
+    // Grey ink at first; then red ink (red above green), and a smaller, farther knot.
+    EXPECT_NEAR(meanOf(a, 0), meanOf(a, 1), 1.0);
+    EXPECT_GT(meanOf(b, 0) - meanOf(b, 1), 2.0);
+    EXPECT_LT(inkOf(b), inkOf(a));
+    // No hatching: a continuous tone, changed from the strokes.
+    EXPECT_GT(changedFraction(b, c), 0.02);
+}
+
+TEST_F(ViewerScript, SavedSceneRendersTheSameInHatchRender) {
+    requireXvfb();
+    const RunResult run =
+        runScript("0 set object 0 tone vertex\n"
+                  "0 set light 0 direction -0.3,-0.8,-0.5\n"
+                  "0 set camera azimuth 40\n"
+                  "0 set ambient 0.1\n"
+                  "1 save scene " +
+                      path("saved.json") + "\n2 screenshot " + path("viewer.png") + "\n",
+                  3, {"--mesh", "torus"});
+    expectClean(run);
+    EXPECT_TRUE(contains(run.out, "saved " + path("saved.json"))) << run.out;
+    ASSERT_TRUE(std::filesystem::exists(path("saved.json")));
+    render({"--scene", path("saved.json")}, path("render.png"));
+    const Rgb8 viewer = readRgb(path("viewer.png")), rendered = readRgb(path("render.png"));
+    EXPECT_GT(inkOf(viewer), 0.005) << "strokes are drawn";
+    EXPECT_LT(changedFraction(viewer, rendered), 0.01);
+    // Without the edits the pictures differ: the comparison can fail.
+    render({"--mesh", "torus"}, path("unedited.png"));
+    EXPECT_GT(changedFraction(viewer, readRgb(path("unedited.png"))), 0.02);
+}
+
+TEST_F(ViewerScript, PresetMatchesHatchRenderOfItsScene) {
+    requireXvfb();
+    const RunResult run =
+        runScript("0 screenshot " + path("preset.png") + "\n", 1, {"--preset", "fig6_13"});
+    expectClean(run);
+    render({"--scene", hatch::viewer::presetPath(*hatch::viewer::findPreset("fig6_13"))},
+           path("render.png"));
+    const Rgb8 viewer = readRgb(path("preset.png")), rendered = readRgb(path("render.png"));
+    EXPECT_GT(meanOf(viewer, 0) - meanOf(viewer, 2), 1.0) << "the coloured lights show";
+    EXPECT_LT(changedFraction(viewer, rendered), 0.01);
+}
+
+TEST_F(ViewerScript, BadFilesKeepThePreviousScene) {
+    requireXvfb();
+    writeText(path("corrupt.json"), "{\"objects\": [");
+    writeText(path("invalid.json"), R"({"objects": [{"mesh": "cube"}]})");
+    writeText(path("corrupt.obj"), "v 1 2\nf 1 2 9\n");
+    writeText(path("good.json"), R"({"objects": [{"mesh": "sphere"}], "camera": {"distance": 4}})");
+    const RunResult run = runScript(
+        "0 screenshot " + path("before.png") +
+            "\n"
+            "1 load scene " +
+            path("missing.json") + "\n1 load scene " + path("corrupt.json") + "\n1 load scene " +
+            path("invalid.json") + "\n1 load model " + path("corrupt.obj") + "\n2 screenshot " +
+            path("after.png") + "\n3 load scene " + path("good.json") + "\n4 screenshot " +
+            path("good.png") + "\n",
+        5);
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    const std::vector<std::string> errors = hatch::test::lines(run.err);
+    ASSERT_EQ(errors.size(), 4u) << run.err;
+    EXPECT_TRUE(contains(errors[0], "script.txt:2: '" + path("missing.json") + "': no such file"))
+        << errors[0];
+    EXPECT_TRUE(contains(errors[1], "script.txt:3: '" + path("corrupt.json") + "': not valid JSON"))
+        << errors[1];
+    EXPECT_TRUE(contains(errors[2], "objects[0].mesh")) << errors[2];
+    EXPECT_TRUE(contains(errors[3], "script.txt:5: ")) << errors[3];
+    EXPECT_TRUE(contains(run.out, "opened " + path("good.json"))) << run.out;
+    const Rgb8 before = readRgb(path("before.png")), after = readRgb(path("after.png"));
+    EXPECT_EQ(before.pixels, after.pixels) << "the knot stays";
+    EXPECT_GT(changedFraction(before, readRgb(path("good.png"))), 0.05) << "the sphere replaced it";
+}
+
+TEST_F(ViewerScript, UnsavedChangesAreNotReplacedWithoutDiscard) {
+    requireXvfb();
+    writeText(path("good.json"), R"({"objects": [{"mesh": "sphere"}], "camera": {"distance": 4}})");
+    const RunResult run =
+        runScript("0 set object 0 phong true\n"
+                  "1 load scene " +
+                      path("good.json") + "\n2 screenshot " + path("kept.png") +
+                      "\n3 discard\n3 load scene " + path("good.json") + "\n4 screenshot " +
+                      path("replaced.png") + "\n5 set camera distance 5\n5 save scene " +
+                      path("s.json") + "\n6 load scene " + path("good.json") + "\n",
+                  7);
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    const std::vector<std::string> errors = hatch::test::lines(run.err);
+    ASSERT_EQ(errors.size(), 1u) << run.err;
+    EXPECT_TRUE(contains(errors[0], "script.txt:2: the scene has unsaved changes; not replaced"))
+        << errors[0];
+    // A saved scene is not modified: the last load goes ahead.
+    size_t opened = 0;
+    for (const std::string& line : hatch::test::lines(run.out))
+        opened += contains(line, "opened " + path("good.json"));
+    EXPECT_EQ(opened, 2u) << run.out;
+    const Rgb8 kept = readRgb(path("kept.png")), replaced = readRgb(path("replaced.png"));
+    EXPECT_GT(changedFraction(kept, replaced), 0.05);
+}
+
+TEST_F(ViewerScript, ClipTimelineAndSpin) {
+    requireXvfb();
+    const std::string bend = modelsDir() + "/bend.gltf";
+    const RunResult run = runScript("0 clip pause\n0 screenshot " + path("t0.png") +
+                                        "\n1 clip time 0.5\n1 screenshot " + path("t05.png") +
+                                        "\n2 clip time 1\n2 screenshot " + path("t1.png") +
+                                        "\n3 spin object 0 900\n3 clip play\n3 clip speed 0\n"
+                                        "4 clip speed 1\n5 screenshot " +
+                                        path("spun.png") + "\n",
+                                    6, {"--model", bend, "--animation", "bend"});
+    expectClean(run);
+    const Rgb8 t0 = readRgb(path("t0.png")), t05 = readRgb(path("t05.png")),
+               t1 = readRgb(path("t1.png")), spun = readRgb(path("spun.png"));
+    EXPECT_GT(changedFraction(t0, t05, 32), 0.005) << "the joint has turned";
+    EXPECT_EQ(t0.pixels, t1.pixels) << "the 1 s clip wraps to its start";
+    EXPECT_GT(changedFraction(t05, spun, 32), 0.005) << "the model has spun, the clip played on";
+    // hatch-render's picture of the same clip time: the strokes stay on the skinned surface.
+    render({"--model", bend, "--animation", "bend", "--animation-time", "0.5"}, path("render.png"));
+    EXPECT_LT(changedFraction(t05, readRgb(path("render.png"))), 0.01);
+}
+
+} // namespace
