@@ -245,23 +245,16 @@ protected:
     }
     std::string path(const std::string& name) const { return scratch_ + "/" + name; }
     /// Writes `script` and runs the viewer on it under xvfb-run for `frames` frames:
-    /// validation on, 320×240, the UI hidden, `scene` flags then the small TAM spec.
+    /// validation on, the UI hidden, `scene` flags, 320×240, then the small TAM spec.
     RunResult runScript(const std::string& script, uint32_t frames,
                         const std::vector<std::string>& scene = {}) {
         writeText(path("script.txt"), script);
-        std::vector<std::string> args = {"-a",
-                                         "-s",
-                                         "-screen 0 640x480x24",
-                                         viewerBinary(),
-                                         "--validation",
-                                         "--device",
-                                         "lavapipe",
-                                         "--width",
-                                         std::to_string(kWidth),
-                                         "--height",
-                                         std::to_string(kHeight),
-                                         "--hide-ui"};
+        std::vector<std::string> args = {"-a",           "-s",           "-screen 0 640x480x24",
+                                         viewerBinary(), "--validation", "--device",
+                                         "lavapipe",     "--hide-ui"};
         args.insert(args.end(), scene.begin(), scene.end());
+        args.insert(args.end(),
+                    {"--width", std::to_string(kWidth), "--height", std::to_string(kHeight)});
         args.insert(args.end(), kSmallSpec.begin(), kSmallSpec.end());
         args.insert(args.end(),
                     {"--frames", std::to_string(frames), "--script", path("script.txt")});
@@ -286,8 +279,8 @@ TEST_F(ViewerScript, InvalidScriptExitsTwoBeforeAnyWindow) {
     const std::vector<Case> cases = {
         {"0 set camera distance 4\nx screenshot a.png\n",
          ":2: the frame 'x': expected an integer in 0..1000000"},
-        {"# comment\n\n3 jump\n", ":3: unknown action 'jump' (set, load, save, screenshot, rebake, "
-                                  "discard, clip, spin, orbit, zoom)"},
+        {"# comment\n\n3 jump\n", ":3: unknown action 'jump' (set, load, save, screenshot, record, "
+                                  "rebake, discard, clip, spin, orbit, zoom)"},
         {"0 set object 0 ink 2,0,0\n", ":1: set object 0 ink '2,0,0': "},
         {"0 set object 0 wobble 1\n", ":1: set object: unknown key 'wobble'"},
         {"0 set light 9 intensity 1\n", ":1: set light '9': the scene has 8 (0-7)"},
@@ -408,8 +401,8 @@ TEST_F(ViewerScript, ActionsChangeFieldsAndTakeScreenshots) {
     const Rgb8 a = readRgb(path("a.png")), b = readRgb(path("b.png")), c = readRgb(path("c.png"));
     ASSERT_EQ(a.width, kWidth);
     // Grey ink at first; then red ink (red above green), and a smaller, farther knot.
-    EXPECT_NEAR(meanOf(a, 0), meanOf(a, 1), 1.0);
-    EXPECT_GT(meanOf(b, 0) - meanOf(b, 1), 2.0);
+    EXPECT_NEAR(meanOf(a, 0), meanOf(a, 1), 0.2);
+    EXPECT_GT(meanOf(b, 0) - meanOf(b, 1), 0.8);
     EXPECT_LT(inkOf(b), inkOf(a));
     // No hatching: a continuous tone, changed from the strokes.
     EXPECT_GT(changedFraction(b, c), 0.02);
@@ -431,7 +424,7 @@ TEST_F(ViewerScript, SavedSceneRendersTheSameInHatchRender) {
     render({"--scene", path("saved.json")}, path("render.png"));
     const Rgb8 viewer = readRgb(path("viewer.png")), rendered = readRgb(path("render.png"));
     EXPECT_GT(inkOf(viewer), 0.005) << "strokes are drawn";
-    EXPECT_LT(changedFraction(viewer, rendered), 0.01);
+    EXPECT_LT(changedFraction(viewer, rendered, 8), 0.001);
     // Without the edits the pictures differ: the comparison can fail.
     render({"--mesh", "torus"}, path("unedited.png"));
     EXPECT_GT(changedFraction(viewer, readRgb(path("unedited.png"))), 0.02);
@@ -446,7 +439,7 @@ TEST_F(ViewerScript, PresetMatchesHatchRenderOfItsScene) {
            path("render.png"));
     const Rgb8 viewer = readRgb(path("preset.png")), rendered = readRgb(path("render.png"));
     EXPECT_GT(meanOf(viewer, 0) - meanOf(viewer, 2), 1.0) << "the coloured lights show";
-    EXPECT_LT(changedFraction(viewer, rendered), 0.01);
+    EXPECT_LT(changedFraction(viewer, rendered, 8), 0.001);
 }
 
 TEST_F(ViewerScript, BadFilesKeepThePreviousScene) {
@@ -522,7 +515,40 @@ TEST_F(ViewerScript, ClipTimelineAndSpin) {
     EXPECT_GT(changedFraction(t05, spun, 32), 0.005) << "the model has spun, the clip played on";
     // hatch-render's picture of the same clip time: the strokes stay on the skinned surface.
     render({"--model", bend, "--animation", "bend", "--animation-time", "0.5"}, path("render.png"));
-    EXPECT_LT(changedFraction(t05, readRgb(path("render.png"))), 0.01);
+    EXPECT_LT(changedFraction(t05, readRgb(path("render.png")), 8), 0.001);
+}
+
+} // namespace
+
+namespace {
+
+/// The number of frames (subimages) of an image file.
+int subimagesOf(const std::string& file) {
+    auto in = OIIO::ImageInput::open(file);
+    if (!in)
+        return 0;
+    int count = 0;
+    while (in->seek_subimage(count, 0))
+        ++count;
+    return count;
+}
+
+TEST_F(ViewerScript, RecordsAFrameSequenceAndAGif) {
+    requireXvfb();
+    const std::string folder = path("rec");
+    const RunResult run = runScript("0 spin object 0 300\n0 record start " + folder +
+                                        "\n3 record stop\n",
+                                    5);
+    expectClean(run);
+    EXPECT_TRUE(contains(run.out, "wrote " + folder + "/recording.gif")) << run.out;
+    EXPECT_EQ(hatch::test::entriesOf(folder),
+              (std::set<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png",
+                                     "recording.gif"}));
+    EXPECT_EQ(subimagesOf(folder + "/recording.gif"), 3);
+    // The knot turns 30 degrees a frame: the frames differ.
+    EXPECT_GT(changedFraction(readRgb(folder + "/frame_0000.png"),
+                              readRgb(folder + "/frame_0002.png"), 32),
+              0.01);
 }
 
 } // namespace

@@ -260,6 +260,14 @@ Result<std::optional<ViewerRequest>> request(const std::vector<std::string>& wor
         return std::optional<ViewerRequest>(
             ViewerRequest{RequestKind::Screenshot, words.size() == 2 ? words[1] : "", {}});
     }
+    if (action == "record") {
+        if (words.size() == 3 && words[1] == "start")
+            return std::optional<ViewerRequest>(
+                ViewerRequest{RequestKind::RecordStart, words[2], {}});
+        if (words.size() == 2 && words[1] == "stop")
+            return std::optional<ViewerRequest>(ViewerRequest{RequestKind::RecordStop, {}, {}});
+        return wrong("record: expected 'record start FOLDER' or 'record stop'");
+    }
     if (words.size() != 1)
         return wrong(action + ": takes no arguments");
     return std::optional<ViewerRequest>(
@@ -282,11 +290,12 @@ Result<std::optional<ViewerRequest>> runAction(const std::vector<std::string>& w
     else if (action == "spin" || action == "orbit" || action == "zoom")
         applied = motion(words, edited);
     else if (action == "load" || action == "save" || action == "screenshot" || action == "rebake" ||
-             action == "discard")
+             action == "discard" || action == "record")
         return request(words);
     else
-        return wrong("unknown action " + quoted(action) +
-                     " (set, load, save, screenshot, rebake, discard, clip, spin, orbit, zoom)");
+        return wrong(
+            "unknown action " + quoted(action) +
+            " (set, load, save, screenshot, record, rebake, discard, clip, spin, orbit, zoom)");
     if (!applied)
         return applied.error();
     controls = std::move(edited);

@@ -6,6 +6,7 @@
 #include "file_drop.hpp"
 #include "frame_pass.hpp"
 #include "frame_record.hpp"
+#include "frame_recorder.hpp"
 #include "frame_ring.hpp"
 #include "gpu_timer.hpp"
 #include "imgui_layer.hpp"
@@ -98,6 +99,7 @@ private:
     /// The scene as a scene file's text, for the "modified" state.
     std::string currentText() const { return sceneText(sceneOptions_, controls_, scene_, ""); }
     void writeShot(const bake::Image8& image);
+    void stopRecording();
 
     const ViewerOptions& options_;
     render_cli::RenderOptions sceneOptions_; ///< the scene shown (options_.scene at the start)
@@ -124,6 +126,7 @@ private:
     ViewerSession session_;
     FileDrop drop_;
     std::string shotPath_; ///< a screenshot of this frame (script, F12, menu)
+    FrameRecorder recorder_;
 
     uint64_t frameIndex_ = 0;
     bool recreate_ = false;
@@ -284,7 +287,8 @@ bool Viewer::drawFrame(bool last) {
         drawTimeline(controls_.animation, poser_->clipSeconds());
     }
     session_.setCurrentText(currentText());
-    const bool copy = (last && !options_.screenshot.empty()) || !shotPath_.empty();
+    const bool copy =
+        (last && !options_.screenshot.empty()) || !shotPath_.empty() || recorder_.active();
     if (copy) {
         const VkExtent2D extent = swapchain_.extent();
         readback_ = makeReadbackBuffer(device_, VkDeviceSize(extent.width) * extent.height * 4);
@@ -301,6 +305,8 @@ bool Viewer::drawFrame(bool last) {
         bake::Image8 shot = readbackToRgb(*readback_, swapchain_.extent(), format_.format);
         if (!shotPath_.empty())
             writeShot(shot);
+        if (recorder_.active() && recorder_.add(shot))
+            stopRecording();
         if (last && !options_.screenshot.empty())
             screenshot_ = std::move(shot);
     }
@@ -315,13 +321,18 @@ void Viewer::run() {
             break;
     }
     frames_.waitAll();
+    stopRecording(); // a recording still running at the end is written
     if (options_.frames != 0)
         printSummary();
 }
 
 void Viewer::serviceRequests() {
-    session_.runScript(frameIndex_, controls_);
-    session_.setCurrentText(currentText()); // the script's edits count for "modified"
+    if (session_.runScript(frameIndex_, controls_)) {
+        session_.setCurrentText(currentText()); // the script's edits count for "modified"
+        // Compile the pipelines of materials the script changed before they are drawn.
+        unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
+               "hatch::Renderer::prepare");
+    }
     for (std::string& path : drop_.take()) {
         const bool scene = std::filesystem::path(path).extension() == ".json";
         session_.push(
@@ -350,6 +361,12 @@ void Viewer::carryOut(const ViewerRequest& request) {
         return;
     case RequestKind::Discard:
         session_.markSaved();
+        return;
+    case RequestKind::RecordStart:
+        recorder_.start(request.path, sceneOptions_.animation.framesPerSecond);
+        return;
+    case RequestKind::RecordStop:
+        stopRecording();
         return;
     case RequestKind::OpenScene:
     case RequestKind::OpenModel:
@@ -409,6 +426,15 @@ void Viewer::writeShot(const bake::Image8& image) {
     } catch (const ViewerError& error) {
         session_.report(std::string("screenshot: ") + error.what());
     }
+}
+
+void Viewer::stopRecording() {
+    if (!recorder_.active())
+        return;
+    if (auto folder = recorder_.stop(); !folder)
+        session_.report(folder.error().message);
+    else
+        std::printf("wrote %s/recording.gif\n", folder->c_str());
 }
 
 void Viewer::printSummary() const {

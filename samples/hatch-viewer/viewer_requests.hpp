@@ -8,13 +8,15 @@
 namespace hatch::viewer {
 
 enum class RequestKind {
-    OpenScene,  ///< path: a scene file
-    OpenModel,  ///< path: a model file, shown alone with the scene's TAM, lights and camera
-    LoadPreset, ///< path: a preset's name (viewer_presets.hpp)
-    SaveScene,  ///< path: the scene file to write
-    Screenshot, ///< path: the PNG of this frame; empty: the next numbered one
-    Rebake,     ///< re-bake the scene's TAM (viewer-a's live re-bake)
-    Discard,    ///< forget unsaved changes: a following open goes ahead
+    OpenScene,   ///< path: a scene file
+    OpenModel,   ///< path: a model file, shown alone with the scene's TAM, lights and camera
+    LoadPreset,  ///< path: a preset's name (viewer_presets.hpp)
+    SaveScene,   ///< path: the scene file to write
+    Screenshot,  ///< path: the PNG of this frame; empty: the next numbered one
+    Rebake,      ///< re-bake the scene's TAM (viewer-a's live re-bake)
+    RecordStart, ///< path: the folder of a recording (frame PNGs and a GIF); empty: "recording"
+    RecordStop,  ///< write the recording
+    Discard,     ///< forget unsaved changes: a following open goes ahead
 };
 
 struct ViewerRequest {

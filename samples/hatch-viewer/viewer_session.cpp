@@ -28,11 +28,12 @@ bool replacesScene(RequestKind kind) {
 ViewerSession::ViewerSession(std::optional<Script> script, bool interactive)
     : script_(std::move(script)), interactive_(interactive) {}
 
-void ViewerSession::runScript(uint64_t frame, ViewerControls& controls) {
+bool ViewerSession::runScript(uint64_t frame, ViewerControls& controls) {
     frame_ = frame;
     if (!script_ || lastScriptFrame_ == frame)
-        return;
+        return false;
     lastScriptFrame_ = frame;
+    const size_t first = nextAction_;
     while (nextAction_ < script_->actions.size() &&
            scriptBase_ + script_->actions[nextAction_].frame <= frame) {
         const ScriptAction& action = script_->actions[nextAction_++];
@@ -46,6 +47,7 @@ void ViewerSession::runScript(uint64_t frame, ViewerControls& controls) {
             push(std::move(**ran));
         }
     }
+    return nextAction_ != first;
 }
 
 void ViewerSession::startScript(Script script, uint64_t frame) {
@@ -150,6 +152,10 @@ void ViewerSession::drawMenus() {
                 else
                     startScript(std::move(*script), frame_ + 1);
             }
+            if (ImGui::MenuItem("Start recording (path: folder)"))
+                push({RequestKind::RecordStart, path_, "menu"});
+            if (ImGui::MenuItem("Stop recording (PNGs and a GIF)"))
+                push({RequestKind::RecordStop, "", "menu"});
             if (ImGui::MenuItem("Screenshot", "F12"))
                 push({RequestKind::Screenshot, "", "menu"});
             ImGui::EndMenu();

@@ -24,7 +24,8 @@ public:
 
     /// Runs the script's actions of `frame` (once per frame, however often it is called): edits
     /// of `controls` at once, requests queued. A failing action is reported and skipped.
-    void runScript(uint64_t frame, ViewerControls& controls);
+    /// Returns whether any action ran.
+    bool runScript(uint64_t frame, ViewerControls& controls);
     /// Replaces the script; its frame numbers count from `frame`.
     void startScript(Script script, uint64_t frame);
 
