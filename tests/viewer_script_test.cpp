@@ -536,9 +536,8 @@ int subimagesOf(const std::string& file) {
 TEST_F(ViewerScript, RecordsAFrameSequenceAndAGif) {
     requireXvfb();
     const std::string folder = path("rec");
-    const RunResult run = runScript("0 spin object 0 300\n0 record start " + folder +
-                                        "\n3 record stop\n",
-                                    5);
+    const RunResult run =
+        runScript("0 spin object 0 300\n0 record start " + folder + "\n3 record stop\n", 5);
     expectClean(run);
     EXPECT_TRUE(contains(run.out, "wrote " + folder + "/recording.gif")) << run.out;
     EXPECT_EQ(hatch::test::entriesOf(folder),
@@ -549,6 +548,30 @@ TEST_F(ViewerScript, RecordsAFrameSequenceAndAGif) {
     EXPECT_GT(changedFraction(readRgb(folder + "/frame_0000.png"),
                               readRgb(folder + "/frame_0002.png"), 32),
               0.01);
+}
+
+} // namespace
+
+namespace {
+
+// An object moved, turned and scaled in the viewer is saved so: hatch-render draws the saved
+// scene as the viewer showed it (a model, whose box centring comes after the transform).
+TEST_F(ViewerScript, MovedObjectIsSavedWhereItIsShown) {
+    requireXvfb();
+    const std::string bend = modelsDir() + "/bend.gltf";
+    const RunResult run =
+        runScript("0 screenshot " + path("before.png") +
+                      "\n1 set object 0 translate 0.4,-0.2,0.3\n"
+                      "1 set object 0 rotate 0,35,-20\n"
+                      "1 set object 0 scale 0.8\n"
+                      "1 save scene " +
+                      path("moved.json") + "\n2 screenshot " + path("moved.png") + "\n",
+                  3, {"--model", bend});
+    expectClean(run);
+    const Rgb8 before = readRgb(path("before.png")), moved = readRgb(path("moved.png"));
+    EXPECT_GT(changedFraction(before, moved), 0.02);
+    render({"--scene", path("moved.json")}, path("render.png"));
+    EXPECT_LT(changedFraction(moved, readRgb(path("render.png")), 8), 0.001);
 }
 
 } // namespace

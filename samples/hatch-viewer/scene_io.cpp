@@ -22,6 +22,8 @@ render_cli::RenderOptions edited(const render_cli::RenderOptions& scene,
     out.shading.ambientStrength = controls.ambientStrength;
     if (out.objects.empty())
         out.objects.push_back(render_cli::SceneObject{});
+    for (size_t i = 0; i < out.objects.size() && i < controls.transforms.size(); ++i)
+        out.objects[i].transform = controls.transforms[i];
     for (size_t i = 0; i < out.objects.size() && i < controls.materials.size(); ++i) {
         // The object's TAM by name: the scene's own is tams[0].
         const TamId tam = controls.materials[i].tam;

@@ -11,6 +11,7 @@
 #include "hatch/renderer.hpp"
 
 #include <array>
+#include <span>
 #include <vector>
 
 namespace hatch::viewer {
@@ -23,7 +24,8 @@ public:
     /// Advances the timeline by `wallSeconds` (or animation.fixedStep) since the last frame when
     /// it plays (unless its time was just set: a scrub), then poses `items` (one per content
     /// draw) and zooms `camera`.
-    void advance(AnimationControls& animation, double wallSeconds, std::vector<DrawItem>& items,
+    void advance(AnimationControls& animation, double wallSeconds,
+                 std::span<const render_cli::Transform> transforms, std::vector<DrawItem>& items,
                  render_cli::OrbitCamera& camera);
 
     /// The longest clip a skinned part plays, in seconds; 0 without clips.
@@ -34,9 +36,9 @@ public:
 
 private:
     const render_cli::SceneContent& content_;
-    std::vector<std::array<float, 3>> origins_; ///< per draw: its object's translation
-    std::vector<std::vector<float>> palettes_;  ///< per draw: this frame's joints
-    std::vector<double> spinDegrees_;           ///< per object
+    std::vector<std::array<float, 16>> placements_; ///< per draw: its model after the object's
+    std::vector<std::vector<float>> palettes_;      ///< per draw: this frame's joints
+    std::vector<double> spinDegrees_;               ///< per object
     double clipSeconds_ = 0;
     double lightOrbitDegrees_ = 0;
     double shownSeconds_ = 0; ///< the timeline's time of the last frame posed

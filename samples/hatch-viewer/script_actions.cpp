@@ -51,6 +51,25 @@ Result<void> setObject(const std::vector<std::string>& words, ViewerControls& co
     const std::string& key = words[3];
     const std::string& value = words[4];
     const std::string what = "set object " + words[2] + " " + key + " " + quoted(value) + ": ";
+    if (key == "translate" || key == "rotate" || key == "scale") {
+        render_cli::Transform& transform = controls.transforms[*index];
+        if (key == "scale") {
+            const render_cli::NumberRange positive{0.0f, render_cli::kMaxCoordinate, true};
+            auto uniform = render_cli::parseNumber(value, positive);
+            auto xyz = uniform ? Result<std::array<float, 3>>(
+                                     std::array<float, 3>{*uniform, *uniform, *uniform})
+                               : numbers3(value, positive);
+            if (!xyz)
+                return wrong(what + "expected F or X,Y,Z, each a number > 0");
+            transform.scale = *xyz;
+            return {};
+        }
+        auto xyz = numbers3(value, render_cli::kCoordinateRange);
+        if (!xyz)
+            return wrong(what + xyz.error().message);
+        (key == "translate" ? transform.translate : transform.rotateDegrees) = *xyz;
+        return {};
+    }
     if (key == "tiling") {
         auto tiling = render_cli::parseNumber(value, {0.0f, render_cli::kUnbounded, true});
         if (!tiling)
@@ -75,7 +94,7 @@ Result<void> setObject(const std::vector<std::string>& words, ViewerControls& co
                     [&](const render_cli::RenderFlag& f) { return f.name == key; });
     if (!materialKey)
         return wrong("set object: unknown key " + quoted(key) +
-                     " (a shading key of the scene format, or tiling)");
+                     " (a shading key of the scene format, tiling, translate, rotate or scale)");
     render_cli::RenderOptions scratch;
     scratch.shading.material = material;
     if (auto applied = flag->apply(value, scratch); !applied)
@@ -306,6 +325,7 @@ ViewerControls scratchControls() {
     ViewerControls controls;
     controls.materials.assign(render_cli::kMaxSceneObjects, Material{});
     controls.tiling.assign(render_cli::kMaxSceneObjects, 1.0f);
+    controls.transforms.assign(render_cli::kMaxSceneObjects, render_cli::Transform{});
     controls.lights.assign(kMaxLights, Light{});
     return controls;
 }

@@ -17,6 +17,7 @@
 #include "screenshot.hpp"
 #include "swapchain.hpp"
 #include "timeline_panel.hpp"
+#include "transform_panel.hpp"
 #include "viewer_error.hpp"
 #include "viewer_presets.hpp"
 #include "viewer_scene.hpp"
@@ -68,6 +69,9 @@ ViewerControls initialControls(const render_cli::RenderOptions& scenery, const V
     std::copy(std::begin(scenery.shading.material.hatchBackground),
               std::end(scenery.shading.material.hatchBackground), controls.background);
     controls.camera = scenery.camera;
+    for (size_t i = 0; i < controls.materials.size(); ++i)
+        controls.transforms.push_back(i < scenery.objects.size() ? scenery.objects[i].transform
+                                                                 : render_cli::Transform{});
     controls.showUi = showUi;
     return controls;
 }
@@ -278,12 +282,14 @@ bool Viewer::drawFrame(bool last) {
 
     ui_.newFrame();
     applyInput(controls_);
-    poser_->advance(controls_.animation, times_.frameMs / 1000.0, scene_.items, controls_.camera);
+    poser_->advance(controls_.animation, times_.frameMs / 1000.0, controls_.transforms,
+                    scene_.items, controls_.camera);
     session_.drawAlways();
     if (controls_.showUi) {
         drawControlPanel(controls_, scene_);
         drawFrameTimes(times_, device_.name());
         session_.drawMenus();
+        drawTransformFields(controls_);
         drawTimeline(controls_.animation, poser_->clipSeconds());
     }
     session_.setCurrentText(currentText());

@@ -24,6 +24,7 @@ struct ViewerControls {
     bool showUi = true;
     AnimationControls animation; ///< the timeline, spin, light orbit and zoom
     float pan[2] = {0, 0};       ///< the camera's sideways and upward shift, in world units
+    std::vector<render_cli::Transform> transforms; ///< per object: moved and turned in the UI
 };
 
 /// Frame times for the overlay: the last frame's, and averages over the run.

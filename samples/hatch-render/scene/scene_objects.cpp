@@ -60,12 +60,16 @@ Mat4 rotation(size_t axis, float degrees) {
     return m;
 }
 
-Mat4 objectMatrix(const Transform& t) {
+} // namespace
+
+std::array<float, 16> objectMatrix(const Transform& t) {
     const Mat4 rotate =
         multiply(rotation(2, t.rotateDegrees[2]),
                  multiply(rotation(1, t.rotateDegrees[1]), rotation(0, t.rotateDegrees[0])));
     return multiply(translation(t.translate), multiply(rotate, scaling(t.scale)));
 }
+
+namespace {
 
 /// Centres the model's box at the origin and makes its largest side 2 (like the meshes,
 /// which fit in -1..1).

@@ -40,6 +40,10 @@ struct SceneContent {
     float radius = 1.0f;
 };
 
+/// An object's transform as a column-major matrix: translate * rotate (X, then Y, then Z) *
+/// scale. A model's draws add the centring of its box after it (SceneDraw::model).
+std::array<float, 16> objectMatrix(const Transform& transform);
+
 /// The objects of `options` (at least one). A model or texture file that cannot be loaded,
 /// more than 16M triangles, or an animation clip the model does not have (resolveClip) are
 /// bad input, named by the object's origin. A model object's skinned parts play its clip
