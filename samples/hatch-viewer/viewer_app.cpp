@@ -290,7 +290,7 @@ bool Viewer::drawFrame(bool last) {
         drawFrameTimes(times_, device_.name());
         session_.drawMenus();
         drawTransformFields(controls_);
-        drawTimeline(controls_.animation, poser_->clipSeconds());
+        drawTimeline(controls_, poser_->clipSeconds());
     }
     session_.setCurrentText(currentText());
     const bool copy =

@@ -138,8 +138,10 @@ std::string viewerUsage() {
         "\n"
         "Shows meshes, models and scene files hatched with a Tonal Art Map in a window, with a\n"
         "control panel for each object's material and the first light. Drag with the left\n"
-        "mouse button to orbit, scroll to zoom. It reads the same flags and scene files as\n"
-        "hatch-render; --width and --height set the window size.\n";
+        "mouse button to orbit, with the middle or right one to pan, scroll to zoom; F12 writes\n"
+        "a screenshot; drop a scene or model file on the window to open it. It reads the same\n"
+        "flags and scene files as hatch-render (and saves scenes in that format); --width and\n"
+        "--height set the window size.\n";
     std::vector<samples::UsageLine> own;
     for (const OwnFlag& flag : kOwnFlags)
         own.push_back({samples::flagColumn(flag.name, flag.hint), flag.help});

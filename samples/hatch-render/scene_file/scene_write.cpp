@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -236,6 +237,54 @@ Json animationOf(const Animation& animation) {
     return json;
 }
 
+/// `text` (JSON as dump(2) writes it) with every array of numbers on one line: "[1.0, 0.5, 0.0]".
+std::string withFlatNumberArrays(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    bool inString = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            out += c;
+            if (c == '\\' && i + 1 < text.size())
+                out += text[++i];
+            else if (c == '"')
+                inString = false;
+            continue;
+        }
+        if (c == '"') {
+            inString = true;
+            out += c;
+            continue;
+        }
+        if (c == '[') {
+            const size_t end = text.find(']', i);
+            const std::string inner = text.substr(i + 1, end - i - 1);
+            if (end != std::string::npos &&
+                inner.find_first_not_of("0123456789.-+eE, \n") == std::string::npos) {
+                out += '[';
+                bool first = true;
+                size_t start = 0;
+                while (start < inner.size()) {
+                    const size_t comma = std::min(inner.find(',', start), inner.size());
+                    const size_t from = inner.find_first_not_of(" \n", start);
+                    if (from < comma) {
+                        const size_t to = inner.find_last_not_of(" \n", comma - 1);
+                        out.append(first ? "" : ", ").append(inner, from, to - from + 1);
+                        first = false;
+                    }
+                    start = comma + 1;
+                }
+                out += ']';
+                i = end;
+                continue;
+            }
+        }
+        out += c;
+    }
+    return out;
+}
+
 } // namespace
 
 std::string sceneFileText(const SceneSnapshot& scene, const std::string& folder) {
@@ -283,7 +332,7 @@ std::string sceneFileText(const SceneSnapshot& scene, const std::string& folder)
     }
     if (Json animation = animationOf(options.animation); !animation.empty())
         json["animation"] = std::move(animation);
-    return json.dump(2) + "\n";
+    return withFlatNumberArrays(json.dump(2)) + "\n";
 }
 
 Result<void> writeSceneFile(const SceneSnapshot& scene, const std::string& path) {
