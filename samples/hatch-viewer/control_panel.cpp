@@ -1,5 +1,7 @@
 #include "control_panel.hpp"
 
+#include "viewer_session.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -80,8 +82,9 @@ void lightFields(Light& light) {
 void drawControlPanel(ViewerControls& controls, const ViewerScene& scene) {
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     const float width = std::min(320.0f, viewport->Size.x * 0.45f);
-    ImGui::SetNextWindowPos(ImVec2(viewport->Size.x - width, 0.0f), ImGuiCond_Once);
-    ImGui::SetNextWindowSize(ImVec2(width, viewport->Size.y), ImGuiCond_Once);
+    const float top = menuBarHeight(); // below the menu bar (viewer_session.cpp)
+    ImGui::SetNextWindowPos(ImVec2(viewport->Size.x - width, top), ImGuiCond_Once);
+    ImGui::SetNextWindowSize(ImVec2(width, viewport->Size.y - top), ImGuiCond_Once);
     if (!ImGui::Begin("hatch")) {
         ImGui::End();
         return;
@@ -111,7 +114,7 @@ void drawControlPanel(ViewerControls& controls, const ViewerScene& scene) {
 }
 
 void drawFrameTimes(const FrameTimes& times, const std::string& device) {
-    ImGui::SetNextWindowPos(ImVec2(4.0f, 4.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowPos(ImVec2(4.0f, 4.0f + menuBarHeight()), ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.6f);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                                    ImGuiWindowFlags_AlwaysAutoResize |

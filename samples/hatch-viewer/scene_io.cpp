@@ -62,6 +62,8 @@ render_cli::RenderOptions sceneOfModel(const render_cli::RenderOptions& current,
     scene.objects = {model};
     scene.objectColor.reset();
     scene.tilingGiven = false;
+    scene.modelClip.reset(); // a --animation of the run names a clip of its own model
+    scene.modelClipTime.reset();
     return scene;
 }
 

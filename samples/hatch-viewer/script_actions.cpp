@@ -157,9 +157,17 @@ Result<void> setCamera(const std::vector<std::string>& words, ViewerControls& co
     if (words.size() != 4)
         return wrong("set camera: expected 'set camera KEY VALUE'");
     const std::string& key = words[2];
+    if (key == "pan") {
+        auto xy = render_cli::parseNumbers(words[3], 2, render_cli::kCoordinateRange);
+        if (!xy)
+            return wrong("set camera pan " + quoted(words[3]) + ": " + xy.error().message);
+        controls.pan[0] = (*xy)[0];
+        controls.pan[1] = (*xy)[1];
+        return {};
+    }
     if (key != "distance" && key != "azimuth" && key != "elevation" && key != "fov")
         return wrong("set camera: unknown key " + quoted(key) +
-                     " (distance, azimuth, elevation, fov)");
+                     " (distance, azimuth, elevation, fov, pan)");
     render_cli::RenderOptions scratch;
     scratch.camera = controls.camera;
     if (auto applied = render_cli::findFlag("camera-" + key)->apply(words[3], scratch); !applied)

@@ -351,14 +351,18 @@ void Viewer::serviceRequests() {
 void Viewer::carryOut(const ViewerRequest& request) {
     const std::string origin = request.origin.empty() ? "" : request.origin + ": ";
     switch (request.kind) {
-    case RequestKind::SaveScene:
-        if (auto saved = saveScene(sceneOptions_, controls_, scene_, request.path); !saved) {
+    case RequestKind::SaveScene: {
+        render_cli::RenderOptions shown = sceneOptions_; // at the window's size now
+        shown.width = swapchain_.extent().width;
+        shown.height = swapchain_.extent().height;
+        if (auto saved = saveScene(shown, controls_, scene_, request.path); !saved) {
             session_.report(origin + saved.error().message);
         } else {
             session_.markSaved();
             std::printf("saved %s\n", request.path.c_str());
         }
         return;
+    }
     case RequestKind::Screenshot:
         shotPath_ = request.path.empty() ? session_.nextScreenshotPath() : request.path;
         return;

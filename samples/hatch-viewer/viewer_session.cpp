@@ -25,6 +25,10 @@ bool replacesScene(RequestKind kind) {
 
 } // namespace
 
+float menuBarHeight() {
+    return ImGui::GetFrameHeight();
+}
+
 ViewerSession::ViewerSession(std::optional<Script> script, bool interactive)
     : script_(std::move(script)), interactive_(interactive) {}
 

@@ -16,6 +16,9 @@ struct GLFWwindow;
 
 namespace hatch::viewer {
 
+/// The height of the menu bar that ViewerSession::drawMenus draws at the top of the window.
+float menuBarHeight();
+
 class ViewerSession {
 public:
     /// `interactive`: a person may answer questions (no --frames); otherwise what would need
