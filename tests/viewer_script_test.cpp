@@ -575,3 +575,31 @@ TEST_F(ViewerScript, MovedObjectIsSavedWhereItIsShown) {
 }
 
 } // namespace
+
+namespace {
+
+// The scripted light orbit, camera orbit and zoom (thesis Figs 6.4, 6.5, 6.7) per second of the
+// timeline (1/10 s a frame in a --frames run) give the frames hatch-render's --light-orbit,
+// --orbit and --zoom give over its frames.
+TEST_F(ViewerScript, OrbitsAndZoomMatchHatchRender) {
+    requireXvfb();
+    // 150 degrees a second: 30 degrees at frame 2 (0.2 s), as frame 1 of 3 with 90 degrees.
+    RunResult run = runScript("0 orbit light 150\n2 screenshot " + path("light.png") + "\n", 3);
+    expectClean(run);
+    render({"--light-orbit", "90", "--frames", "3"}, path("light/f.png"));
+    EXPECT_LT(changedFraction(readRgb(path("light.png")), readRgb(path("light/f_0001.png")), 8),
+              0.001);
+    EXPECT_GT(changedFraction(readRgb(path("light.png")), readRgb(path("light/f_0000.png")), 8),
+              0.005)
+        << "the lights have turned";
+    run = runScript(
+        "0 orbit camera 300\n0 zoom camera 5\n2 screenshot " + path("camera.png") + "\n", 3);
+    expectClean(run);
+    // 300 degrees and 5 units a second: at frame 2 (0.2 s) 60 degrees round and at distance
+    // 3 + 1, as frame 2 of 3 with --orbit 90 and --zoom 4,4.
+    render({"--orbit", "90", "--zoom", "4,4", "--frames", "3"}, path("camera/f.png"));
+    EXPECT_LT(changedFraction(readRgb(path("camera.png")), readRgb(path("camera/f_0002.png")), 8),
+              0.001);
+}
+
+} // namespace

@@ -92,6 +92,7 @@ void ScenePoser::advance(AnimationControls& animation, double wallSeconds,
         animation.seconds += step;
     shownSeconds_ = animation.seconds;
     lightOrbitDegrees_ += step * animation.lightOrbitDegreesPerSecond;
+    cameraOrbitDegrees_ += step * animation.cameraOrbitDegreesPerSecond;
     if (animation.zoomPerSecond != 0)
         camera.distance =
             std::clamp(float(camera.distance + step * animation.zoomPerSecond), 0.05f, 1000.0f);

@@ -33,6 +33,8 @@ public:
 
     /// Degrees the lights have turned about +Y (AnimationControls::lightOrbitDegreesPerSecond).
     double lightOrbitDegrees() const { return lightOrbitDegrees_; }
+    /// Degrees the camera has orbited (AnimationControls::cameraOrbitDegreesPerSecond).
+    double cameraOrbitDegrees() const { return cameraOrbitDegrees_; }
 
 private:
     const render_cli::SceneContent& content_;
@@ -41,6 +43,7 @@ private:
     std::vector<double> spinDegrees_;               ///< per object
     double clipSeconds_ = 0;
     double lightOrbitDegrees_ = 0;
+    double cameraOrbitDegrees_ = 0;
     double shownSeconds_ = 0; ///< the timeline's time of the last frame posed
     bool advanced_ = false;   ///< a frame was posed: the next one steps
 };

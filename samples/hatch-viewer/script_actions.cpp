@@ -233,20 +233,23 @@ Result<void> clip(const std::vector<std::string>& words, AnimationControls& anim
     return wrong("clip: expected 'clip play', 'clip pause', 'clip speed F' or 'clip time SECONDS'");
 }
 
-/// spin object N DEG | orbit light DEG | zoom camera UNITS (each per second)
+/// spin object N DEG | orbit light DEG | orbit camera DEG | zoom camera UNITS (each per second)
 Result<void> motion(const std::vector<std::string>& words, ViewerControls& controls) {
-    const std::string usage = words[0] == "spin"    ? "spin object N DEGREES_PER_SECOND"
-                              : words[0] == "orbit" ? "orbit light DEGREES_PER_SECOND"
-                                                    : "zoom camera UNITS_PER_SECOND";
-    const bool spin = words[0] == "spin";
-    if (words.size() != (spin ? 4u : 3u) || words[1] != (spin                  ? "object"
-                                                         : words[0] == "orbit" ? "light"
-                                                                               : "camera"))
-        return wrong(words[0] + ": expected '" + usage + "'");
+    const std::string& action = words[0];
+    const bool spin = action == "spin";
+    const bool known = spin ? words.size() == 4 && words[1] == "object"
+                            : words.size() == 3 && (words[1] == "camera" ||
+                                                    (action == "orbit" && words[1] == "light"));
+    if (!known)
+        return wrong(action + ": expected " +
+                     (spin                ? "'spin object N DEGREES_PER_SECOND'"
+                      : action == "orbit" ? "'orbit light DEGREES_PER_SECOND' or 'orbit camera "
+                                            "DEGREES_PER_SECOND'"
+                                          : "'zoom camera UNITS_PER_SECOND'"));
     const std::string& value = words.back();
     auto number = render_cli::parseNumber(value, {-1e6f, 1e6f});
     if (!number)
-        return wrong(words[0] + " " + quoted(value) + ": " + number.error().message);
+        return wrong(action + " " + quoted(value) + ": " + number.error().message);
     AnimationControls& animation = controls.animation;
     if (spin) {
         auto index = indexOf(words[2], controls.materials.size(), "spin object");
@@ -254,8 +257,9 @@ Result<void> motion(const std::vector<std::string>& words, ViewerControls& contr
             return index.error();
         animation.spinDegreesPerSecond.resize(controls.materials.size(), 0.0f);
         animation.spinDegreesPerSecond[*index] = *number;
-    } else if (words[0] == "orbit") {
-        animation.lightOrbitDegreesPerSecond = *number;
+    } else if (action == "orbit") {
+        (words[1] == "light" ? animation.lightOrbitDegreesPerSecond
+                             : animation.cameraOrbitDegreesPerSecond) = *number;
     } else {
         animation.zoomPerSecond = *number;
     }

@@ -28,6 +28,8 @@ void drawTimeline(ViewerControls& controls, double clipSeconds) {
         }
         ImGui::SliderFloat("light orbit", &animation.lightOrbitDegreesPerSecond, -180.0f, 180.0f,
                            "%.0f deg/s");
+        ImGui::SliderFloat("camera orbit", &animation.cameraOrbitDegreesPerSecond, -180.0f, 180.0f,
+                           "%.0f deg/s");
         ImGui::SliderFloat("zoom", &animation.zoomPerSecond, -2.0f, 2.0f, "%.2f /s");
     }
     ImGui::End();

@@ -15,8 +15,9 @@ struct AnimationControls {
     double lastAdvance = 0; ///< wall-clock seconds of the last advance (internal)
     /// Per object: degrees a second about the vertical axis through the object's origin.
     std::vector<float> spinDegreesPerSecond;
-    float lightOrbitDegreesPerSecond = 0; ///< every light about +Y
-    float zoomPerSecond = 0;              ///< camera distance change a second (units)
+    float lightOrbitDegreesPerSecond = 0;  ///< every light about +Y
+    float cameraOrbitDegreesPerSecond = 0; ///< the camera's azimuth
+    float zoomPerSecond = 0;               ///< camera distance change a second (units)
     /// Non-interactive runs step the timeline by this many seconds a frame (a steady clock
     /// for tests and recordings); unset: wall-clock time.
     std::optional<double> fixedStep;

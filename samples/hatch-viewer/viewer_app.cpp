@@ -208,11 +208,12 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     view.lights = controls_.lights;
     view.width = extent.width;
     view.height = extent.height;
-    // The light orbit through hatch-render's own math: frame 1 of 2 turns the lights by half of
-    // the animation's degrees.
+    // The light and camera orbits through hatch-render's own math: frame 1 of 2 turns them by
+    // half of the animation's degrees.
     view.animation = render_cli::Animation{};
     view.animation.frames = 2;
     view.animation.lightOrbitDegrees = 2.0f * float(poser_->lightOrbitDegrees());
+    view.animation.orbitDegrees = 2.0f * float(poser_->cameraOrbitDegrees());
     render_cli::FrameView frameView = render_cli::frameView(view, 1, scene_.bounds);
     panCamera(frameView.camera, controls_.pan);
     for (DrawItem& item : scene_.items)
