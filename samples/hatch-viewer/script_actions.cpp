@@ -299,6 +299,12 @@ Result<std::optional<ViewerRequest>> request(const std::vector<std::string>& wor
             return std::optional<ViewerRequest>(ViewerRequest{RequestKind::RecordStop, {}, {}});
         return wrong("record: expected 'record start FOLDER' or 'record stop'");
     }
+    if (action == "rebake") { // the arguments go to the re-bake as they are (KEY=VALUE ...)
+        std::string arguments;
+        for (size_t i = 1; i < words.size(); ++i)
+            arguments.append(i > 1 ? " " : "").append(words[i]);
+        return std::optional<ViewerRequest>(ViewerRequest{RequestKind::Rebake, arguments, {}});
+    }
     if (words.size() != 1)
         return wrong(action + ": takes no arguments");
     return std::optional<ViewerRequest>(

@@ -13,7 +13,7 @@ enum class RequestKind {
     LoadPreset,  ///< path: a preset's name (viewer_presets.hpp)
     SaveScene,   ///< path: the scene file to write
     Screenshot,  ///< path: the PNG of this frame; empty: the next numbered one
-    Rebake,      ///< re-bake the scene's TAM (viewer-a's live re-bake)
+    Rebake,      ///< path: "[T] [KEY=VALUE ...]", a live re-bake of TAM T with spec keys changed
     RecordStart, ///< path: the folder of a recording (frame PNGs and a GIF); empty: "recording"
     RecordStop,  ///< write the recording
     Discard,     ///< forget unsaved changes: a following open goes ahead
