@@ -603,3 +603,36 @@ TEST_F(ViewerScript, OrbitsAndZoomMatchHatchRender) {
 }
 
 } // namespace
+
+namespace {
+
+/// The mean x of the dark pixels (the strokes), in pixels.
+double inkCentreX(const Rgb8& image) {
+    double sum = 0;
+    size_t count = 0;
+    for (uint32_t y = 0; y < image.height; ++y)
+        for (uint32_t x = 0; x < image.width; ++x) {
+            const uint8_t* p = image.at(x, y);
+            if (std::max({p[0], p[1], p[2]}) < 100) {
+                sum += x;
+                ++count;
+            }
+        }
+    return count == 0 ? 0 : sum / double(count);
+}
+
+// Panning (a middle or right drag; "set camera pan" in a script) moves the picture sideways.
+TEST_F(ViewerScript, PanMovesThePictureSideways) {
+    requireXvfb();
+    const RunResult run =
+        runScript("0 screenshot " + path("centre.png") + "\n1 set camera pan 0.6,0\n1 screenshot " +
+                      path("right.png") + "\n2 set camera pan -0.6,0\n" + "2 screenshot " +
+                      path("left.png") + "\n",
+                  3);
+    expectClean(run);
+    const double centre = inkCentreX(readRgb(path("centre.png")));
+    EXPECT_GT(inkCentreX(readRgb(path("right.png"))), centre + 15);
+    EXPECT_LT(inkCentreX(readRgb(path("left.png"))), centre - 15);
+}
+
+} // namespace
