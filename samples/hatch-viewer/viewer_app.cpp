@@ -292,8 +292,8 @@ bool Viewer::drawFrame(bool last) {
         session_.drawMenus();
         drawTransformFields(controls_);
         drawTimeline(controls_, poser_->clipSeconds());
+        session_.setCurrentText(currentText()); // for the menu bar's "(modified)"
     }
-    session_.setCurrentText(currentText());
     const bool copy =
         (last && !options_.screenshot.empty()) || !shotPath_.empty() || recorder_.active();
     if (copy) {
@@ -322,7 +322,11 @@ bool Viewer::drawFrame(bool last) {
 }
 
 void Viewer::run() {
-    while (!session_.mayClose(window_.get())) {
+    for (;;) {
+        if (window_.closeRequested()) // "modified" as of now, before the question
+            session_.setCurrentText(currentText());
+        if (session_.mayClose(window_.get()))
+            break;
         const bool last = options_.frames != 0 && frameIndex_ + 1 == options_.frames;
         if (drawFrame(last) && last)
             break;
@@ -384,6 +388,7 @@ void Viewer::carryOut(const ViewerRequest& request) {
     case RequestKind::LoadPreset:
         break;
     }
+    session_.setCurrentText(currentText()); // "modified" as of now
     if (!session_.mayReplace(request))
         return;
     try {
