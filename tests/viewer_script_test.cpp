@@ -247,7 +247,8 @@ protected:
     /// Writes `script` and runs the viewer on it under xvfb-run for `frames` frames:
     /// validation on, the UI hidden, `scene` flags, 320×240, then the small TAM spec.
     RunResult runScript(const std::string& script, uint32_t frames,
-                        const std::vector<std::string>& scene = {}) {
+                        const std::vector<std::string>& scene = {},
+                        const std::string& lastFrame = "") {
         writeText(path("script.txt"), script);
         std::vector<std::string> args = {"-a",           "-s",           "-screen 0 640x480x24",
                                          viewerBinary(), "--validation", "--device",
@@ -258,6 +259,8 @@ protected:
         args.insert(args.end(), kSmallSpec.begin(), kSmallSpec.end());
         args.insert(args.end(),
                     {"--frames", std::to_string(frames), "--script", path("script.txt")});
+        if (!lastFrame.empty())
+            args.insert(args.end(), {"--screenshot", lastFrame});
         return hatch::test::runProgram(kXvfbRun, args);
     }
     /// hatch-render's picture of `args` at 320×240 with the small TAM spec.
@@ -279,8 +282,10 @@ TEST_F(ViewerScript, InvalidScriptExitsTwoBeforeAnyWindow) {
     const std::vector<Case> cases = {
         {"0 set camera distance 4\nx screenshot a.png\n",
          ":2: the frame 'x': expected an integer in 0..1000000"},
-        {"# comment\n\n3 jump\n", ":3: unknown action 'jump' (set, load, save, screenshot, record, "
-                                  "rebake, discard, clip, spin, orbit, zoom)"},
+        {"# comment\n\n3 jump\n",
+         ":3: unknown action 'jump' (set, load, save, screenshot, record, discard, clip, spin, "
+         "orbit, zoom, or a viewer action: add-light, remove-light, light, object, load-tam, "
+         "rebake, cancel-rebake, export-tam, show-tam-cells)"},
         {"0 set object 0 ink 2,0,0\n", ":1: set object 0 ink '2,0,0': "},
         {"0 set object 0 wobble 1\n", ":1: set object: unknown key 'wobble'"},
         {"0 set light 9 intensity 1\n", ":1: set light '9': the scene has 8 (0-7)"},
@@ -633,6 +638,24 @@ TEST_F(ViewerScript, PanMovesThePictureSideways) {
     const double centre = inkCentreX(readRgb(path("centre.png")));
     EXPECT_GT(inkCentreX(readRgb(path("right.png"))), centre + 15);
     EXPECT_LT(inkCentreX(readRgb(path("left.png"))), centre - 15);
+}
+
+} // namespace
+
+namespace {
+
+// A script runs the control panel's actions too: a live re-bake started by the script swaps in
+// the TAM hatch-render bakes from the same spec (the run goes on until it has).
+TEST_F(ViewerScript, ScriptRunsTheLiveRebake) {
+    requireXvfb();
+    const RunResult run = runScript("0 screenshot " + path("before.png") +
+                                        "\n0 rebake style=parallel base-angle=45\n",
+                                    2, {}, path("after.png"));
+    expectClean(run);
+    render({"--style", "parallel", "--base-angle", "45"}, path("render.png"));
+    const Rgb8 before = readRgb(path("before.png")), after = readRgb(path("after.png"));
+    EXPECT_GT(changedFraction(before, after), 0.02) << "the re-baked TAM shows";
+    EXPECT_LT(changedFraction(after, readRgb(path("render.png")), 8), 0.001);
 }
 
 } // namespace

@@ -6,6 +6,7 @@
 #include "render_flags.hpp"
 #include "scene_json_parts.hpp"
 #include "value_parse.hpp"
+#include "viewer_actions.hpp"
 #include "viewer_presets.hpp"
 
 #include "hatch/samples/failure.hpp"
@@ -299,16 +300,9 @@ Result<std::optional<ViewerRequest>> request(const std::vector<std::string>& wor
             return std::optional<ViewerRequest>(ViewerRequest{RequestKind::RecordStop, {}, {}});
         return wrong("record: expected 'record start FOLDER' or 'record stop'");
     }
-    if (action == "rebake") { // the arguments go to the re-bake as they are (KEY=VALUE ...)
-        std::string arguments;
-        for (size_t i = 1; i < words.size(); ++i)
-            arguments.append(i > 1 ? " " : "").append(words[i]);
-        return std::optional<ViewerRequest>(ViewerRequest{RequestKind::Rebake, arguments, {}});
-    }
     if (words.size() != 1)
         return wrong(action + ": takes no arguments");
-    return std::optional<ViewerRequest>(
-        ViewerRequest{action == "rebake" ? RequestKind::Rebake : RequestKind::Discard, {}, {}});
+    return std::optional<ViewerRequest>(ViewerRequest{RequestKind::Discard, {}, {}});
 }
 
 } // namespace
@@ -326,13 +320,22 @@ Result<std::optional<ViewerRequest>> runAction(const std::vector<std::string>& w
         applied = clip(words, edited.animation);
     else if (action == "spin" || action == "orbit" || action == "zoom")
         applied = motion(words, edited);
-    else if (action == "load" || action == "save" || action == "screenshot" || action == "rebake" ||
+    else if (action == "load" || action == "save" || action == "screenshot" ||
              action == "discard" || action == "record")
         return request(words);
-    else
-        return wrong(
-            "unknown action " + quoted(action) +
-            " (set, load, save, screenshot, record, rebake, discard, clip, spin, orbit, zoom)");
+    else {
+        // The control panel's actions (viewer_actions.hpp: lights, materials, TAMs, re-bakes),
+        // checked when they run against the scene shown then.
+        std::string text;
+        for (const std::string& word : words)
+            text.append(text.empty() ? "" : " ").append(word);
+        if (parseScheduledAction(text))
+            return std::optional<ViewerRequest>(ViewerRequest{RequestKind::ViewerAction, text, {}});
+        return wrong("unknown action " + quoted(action) +
+                     " (set, load, save, screenshot, record, discard, clip, spin, orbit, zoom, or "
+                     "a viewer action: add-light, remove-light, light, object, load-tam, rebake, "
+                     "cancel-rebake, export-tam, show-tam-cells)");
+    }
     if (!applied)
         return applied.error();
     controls = std::move(edited);

@@ -10,18 +10,22 @@
 #include "frame_ring.hpp"
 #include "gpu_timer.hpp"
 #include "imgui_layer.hpp"
+#include "live_rebake.hpp"
 #include "orbit_input.hpp"
 #include "render_session.hpp"
 #include "scene_io.hpp"
 #include "scene_poser.hpp"
 #include "screenshot.hpp"
 #include "swapchain.hpp"
+#include "tam_panel.hpp"
 #include "timeline_panel.hpp"
 #include "transform_panel.hpp"
+#include "viewer_actions.hpp"
 #include "viewer_error.hpp"
 #include "viewer_presets.hpp"
 #include "viewer_scene.hpp"
 #include "viewer_session.hpp"
+#include "viewer_stats.hpp"
 #include "vulkan_device.hpp"
 #include "vulkan_instance.hpp"
 #include "window_system.hpp"
@@ -62,6 +66,7 @@ ViewerControls initialControls(const render_cli::RenderOptions& scenery, const V
     ViewerControls controls;
     controls.materials = scene.materials;
     controls.tiling = scene.tiling;
+    controls.objectColors.assign(scene.materials.size(), {1.0f, 1.0f, 1.0f});
     controls.lights = scenery.lights;
     std::copy(std::begin(scenery.shading.ambientColor), std::end(scenery.shading.ambientColor),
               controls.ambientColor);
@@ -104,6 +109,11 @@ private:
     std::string currentText() const { return sceneText(sceneOptions_, controls_, scene_, ""); }
     void writeShot(const bake::Image8& image);
     void stopRecording();
+    ViewerState state() { return {controls_, scene_, rebake_}; }
+    /// The --action entries of this frame, then the re-bake's requests (between frames).
+    void runActions();
+    /// A failure of an action or of the re-bake: on stderr and in the TAM section.
+    void reportFailure(const Error& error);
 
     const ViewerOptions& options_;
     render_cli::RenderOptions sceneOptions_; ///< the scene shown (options_.scene at the start)
@@ -121,8 +131,11 @@ private:
     Swapchain swapchain_;
     FrameRing frames_;
     GpuTimer timer_;
+    GpuTimer uiTimer_; ///< the UI's own GPU time, inside the pass
     ImGuiLayer ui_;
     ViewerScene scene_;
+    LiveRebake rebake_; // its job and images are destroyed after the idle wait below
+    TamCellsView cells_;
     IdleOnExit idle_;
     ViewerControls controls_;
     std::optional<GpuBuffer> readback_;
@@ -137,6 +150,11 @@ private:
     Clock::time_point lastStart_{};
     FrameTimes times_;
     TimeTotals totals_;
+    TamPanelState tamPanel_;
+    ViewerStats stats_;
+    size_t nextAction_ = 0; ///< options_.actions run so far
+    bool rebakedLastFrame_ = false;
+    double uiMs_ = 0; ///< this frame's UI: building the widgets and recording them
 };
 
 /// Moves the camera sideways and up by `pan` (world units at the camera's orientation): the
@@ -173,13 +191,22 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
       format_(chooseSurfaceFormat(device_, surface_.get())),
       pass_(makeFramePass(device_.get(), format_.format, kDepthFormat)),
       swapchain_(device_, surface_.get(), format_, pass_.get(), window_.framebufferExtent()),
-      frames_(device_), timer_(device_, kFramesInFlight),
+      frames_(device_), timer_(device_, kFramesInFlight), uiTimer_(device_, kFramesInFlight),
       ui_(window_, device_, pass_.get(), swapchain_.imageCount(), frames_),
       scene_(loadScene(device_.hatchHandles(), rendererDesc(*content_, format_.format, pass_.get()),
                        sceneOptions_, std::move(tamInput_), *content_)),
+      rebake_(device_.hatchHandles(), kFramesInFlight),
+      cells_(device_, format_.format, swapchain_.copyTarget(), kFramesInFlight),
       idle_(device_.get()), controls_(initialControls(sceneOptions_, scene_, !options.hideUi)),
       poser_(std::make_unique<ScenePoser>(*content_, sceneOptions_)),
       session_(options.script, options.frames == 0), drop_(window_.get()) {
+    tamPanel_.cells = &cells_;
+    rebake_.setSwapPath(options.rebakeSwap == "device"   ? SwapPath::Device
+                        : options.rebakeSwap == "upload" ? SwapPath::Upload
+                                                         : SwapPath::Auto);
+    tamPanel_.swapPath = int(options.rebakeSwap == "device"   ? SwapPath::Device
+                             : options.rebakeSwap == "upload" ? SwapPath::Upload
+                                                              : SwapPath::Auto);
     if (options.frames != 0) // a steady timeline: frame i shows i / fps seconds
         controls_.animation.fixedStep = 1.0 / sceneOptions_.animation.framesPerSecond;
     session_.setCurrentText(currentText());
@@ -201,6 +228,14 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     begin.extent = extent;
     std::copy(std::begin(controls_.background), std::end(controls_.background), begin.clearColor);
     begin.clearDepth = sceneOptions_.reverseZ ? 0.0f : 1.0f;
+    // A slice of a live re-bake (compute, outside the pass), and the swap once it is done.
+    const bool rebaking = rebake_.running();
+    if (auto swapped = rebake_.record(slot.cmd, scene_, frameIndex_); !swapped) {
+        reportFailure(swapped.error());
+        rebake_.requestCancel();
+    }
+    rebakedLastFrame_ = rebaking;
+    uiTimer_.reset(slot.cmd, slotIndex);
     beginFramePass(slot.cmd, begin);
 
     render_cli::RenderOptions view = sceneOptions_; // the camera and lights of this frame
@@ -216,8 +251,13 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     view.animation.orbitDegrees = 2.0f * float(poser_->cameraOrbitDegrees());
     render_cli::FrameView frameView = render_cli::frameView(view, 1, scene_.bounds);
     panCamera(frameView.camera, controls_.pan);
-    for (DrawItem& item : scene_.items)
+    for (size_t i = 0; i < scene_.items.size(); ++i) {
+        DrawItem& item = scene_.items[i];
         item.tiling = controls_.tiling[item.material];
+        for (int c = 0; c < 3; ++c)
+            item.objectColor[c] =
+                scene_.itemColors[i][size_t(c)] * controls_.objectColors[item.material][size_t(c)];
+    }
     FrameParams params;
     params.camera = frameView.camera;
     params.lights = frameView.lights;
@@ -230,14 +270,23 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     pass.extent = extent;
     if (sceneOptions_.reverseZ)
         pass.depthCompare = VK_COMPARE_OP_GREATER;
+    // The pipeline variants the edited materials and lights need, compiled before the draw
+    // (which would compile them too, with a warning); nothing to do when none is missing.
+    unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
+           "hatch::Renderer::prepare");
     unwrap(scene_.renderer.recordInPass(slot.cmd, pass, params, scene_.items),
            "hatch::Renderer::recordInPass");
+    const Clock::time_point uiStart = Clock::now();
+    uiTimer_.beginAfter(slot.cmd, slotIndex);
     ui_.record(slot.cmd); // after hatch, in the same pass: the UI is on top
+    uiTimer_.end(slot.cmd, slotIndex);
+    uiMs_ += millisecondsSince(uiStart);
 
+    const ImageOverlay* cells = cells_.overlayFor(slotIndex, extent); // the TAM's cells
     if (copy)
-        endFrameWithCopy(slot.cmd, swapchain_.image(image), extent, *readback_);
+        endFrameWithCopy(slot.cmd, swapchain_.image(image), extent, *readback_, cells);
     else
-        endFrameForPresent(slot.cmd, swapchain_.image(image));
+        endFrameForPresent(slot.cmd, swapchain_.image(image), cells);
     timer_.end(slot.cmd, slotIndex);
 }
 
@@ -264,7 +313,14 @@ bool Viewer::drawFrame(bool last) {
         times_.gpuKnown = true;
         totals_.gpuMs += *gpu;
         ++totals_.gpuFrames;
+        if (frameIndex_ >= kFramesInFlight) {
+            rebake_.observeGpuTime(frameIndex_ - kFramesInFlight, *gpu);
+            stats_.addGpuTime(frameIndex_ - kFramesInFlight, *gpu);
+        }
     }
+    if (const auto ui = uiTimer_.read(slotIndex); ui && frameIndex_ >= kFramesInFlight)
+        stats_.addUiGpuTime(frameIndex_ - kFramesInFlight, *ui);
+    runActions();
     uint32_t image = 0;
     const VkResult acquired = swapchain_.acquire(slot.imageAcquired.get(), image);
     if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
@@ -278,9 +334,11 @@ bool Viewer::drawFrame(bool last) {
         times_.frameMs = std::chrono::duration<double, std::milli>(start - lastStart_).count();
         totals_.frameMs += times_.frameMs;
         ++totals_.frames;
+        stats_.addFrameTime(frameIndex_, times_.frameMs, rebakedLastFrame_);
     }
     lastStart_ = start;
 
+    const Clock::time_point uiStart = Clock::now();
     ui_.newFrame();
     applyInput(controls_);
     poser_->advance(controls_.animation, times_.frameMs / 1000.0, controls_.transforms,
@@ -288,12 +346,15 @@ bool Viewer::drawFrame(bool last) {
     session_.drawAlways();
     if (controls_.showUi) {
         drawControlPanel(controls_, scene_);
+        ViewerState edits = state();
+        drawTamSection(edits, tamPanel_);
         drawFrameTimes(times_, device_.name());
         session_.drawMenus();
         drawTransformFields(controls_);
         drawTimeline(controls_, poser_->clipSeconds());
         session_.setCurrentText(currentText()); // for the menu bar's "(modified)"
     }
+    uiMs_ = millisecondsSince(uiStart);
     const bool copy =
         (last && !options_.screenshot.empty()) || !shotPath_.empty() || recorder_.active();
     if (copy) {
@@ -301,6 +362,7 @@ bool Viewer::drawFrame(bool last) {
         readback_ = makeReadbackBuffer(device_, VkDeviceSize(extent.width) * extent.height * 4);
     }
     recordFrame(slot, image, copy);
+    stats_.addFrame(frameIndex_, uiMs_, rebakedLastFrame_);
     frames_.submit(slot, slot.imageAcquired.get(), swapchain_.renderFinished(image));
     times_.cpuMs = millisecondsSince(start);
     totals_.cpuMs += times_.cpuMs;
@@ -327,7 +389,10 @@ void Viewer::run() {
             session_.setCurrentText(currentText());
         if (session_.mayClose(window_.get()))
             break;
-        const bool last = options_.frames != 0 && frameIndex_ + 1 == options_.frames;
+        // --frames N: at least N frames, and on until every --action ran and a re-bake they
+        // started has swapped in.
+        const bool busy = nextAction_ < options_.actions.size() || rebake_.running();
+        const bool last = options_.frames != 0 && frameIndex_ + 1 >= options_.frames && !busy;
         if (drawFrame(last) && last)
             break;
     }
@@ -335,6 +400,33 @@ void Viewer::run() {
     stopRecording(); // a recording still running at the end is written
     if (options_.frames != 0)
         printSummary();
+    if (options_.stats)
+        stats_.print(stdout, rebake_.report());
+}
+
+void Viewer::runActions() {
+    while (nextAction_ < options_.actions.size() &&
+           options_.actions[nextAction_].frame <= frameIndex_) {
+        const ScheduledAction& action = options_.actions[nextAction_++];
+        ViewerState edits = state();
+        if (auto done = runAction(edits, action.text); !done)
+            reportFailure(
+                Error{done.error().code, "action '" + action.text + "': " + done.error().message});
+    }
+    if (rebake_.needsIdle())
+        frames_.waitAll(); // the job's recorded commands must be done before it is dropped
+    if (auto applied = rebake_.applyRequests(); !applied)
+        reportFailure(applied.error());
+    if (auto swapped = rebake_.swapBetweenFrames(scene_, frameIndex_); !swapped) {
+        reportFailure(swapped.error());
+        rebake_.requestCancel();
+    }
+}
+
+void Viewer::reportFailure(const Error& error) {
+    std::fprintf(stderr, "hatch-viewer: %s\n", error.message.c_str());
+    tamPanel_.message = error.message;
+    tamPanel_.messageIsError = true;
 }
 
 void Viewer::serviceRequests() {
@@ -371,9 +463,12 @@ void Viewer::carryOut(const ViewerRequest& request) {
     case RequestKind::Screenshot:
         shotPath_ = request.path.empty() ? session_.nextScreenshotPath() : request.path;
         return;
-    case RequestKind::Rebake:
-        session_.report(origin + "rebake: the live re-bake is not wired into the viewer yet");
+    case RequestKind::ViewerAction: {
+        ViewerState edits = state();
+        if (auto done = runAction(edits, request.path); !done)
+            session_.report(origin + request.path + ": " + done.error().message);
         return;
+    }
     case RequestKind::Discard:
         session_.markSaved();
         return;
@@ -417,7 +512,10 @@ void Viewer::carryOut(const ViewerRequest& request) {
 void Viewer::replaceScene(render_cli::RenderOptions next) {
     render_cli::TamInput tam = take(render_cli::prepareTam(next));
     auto content = std::make_unique<render_cli::SceneContent>(take(render_cli::buildScene(next)));
-    frames_.waitAll(); // the old scene's resources are no longer in use
+    frames_.waitAll();       // the old scene's resources are no longer in use
+    rebake_.requestCancel(); // a re-bake in flight replaces a TAM of the old scene: stopped
+    if (auto applied = rebake_.applyRequests(); !applied)
+        reportFailure(applied.error());
     ViewerScene scene =
         loadScene(device_.hatchHandles(), rendererDesc(*content, format_.format, pass_.get()), next,
                   std::move(tam), *content);

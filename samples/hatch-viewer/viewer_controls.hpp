@@ -7,6 +7,7 @@
 
 #include "hatch/renderer.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@ namespace hatch::viewer {
 struct ViewerControls {
     std::vector<Material> materials; ///< one per object
     std::vector<float> tiling;       ///< per object: its items' DrawItem::tiling
+    /// Per object: multiplies its items' DrawItem::objectColor (as the scene made them).
+    std::vector<std::array<float, 3>> objectColors;
     std::vector<Light> lights;
     float ambientColor[3] = {1, 1, 1};
     float ambientStrength = 0.0f;
@@ -25,6 +28,9 @@ struct ViewerControls {
     AnimationControls animation; ///< the timeline, spin, light orbit and zoom
     float pan[2] = {0, 0};       ///< the camera's sideways and upward shift, in world units
     std::vector<render_cli::Transform> transforms; ///< per object: moved and turned in the UI
+    /// Open the TAM section and its cell view on the next UI frame (then cleared).
+    bool openTamCells = false;
+    size_t tamCellsOf = 0; ///< with openTamCells: the TAM to show
 };
 
 /// Frame times for the overlay: the last frame's, and averages over the run.

@@ -4,6 +4,7 @@
 
 #include "render_flags.hpp"
 #include "value_parse.hpp"
+#include "viewer_actions.hpp"
 #include "viewer_presets.hpp"
 
 #include "hatch/bake/spec_text.hpp"
@@ -30,11 +31,18 @@ struct OwnFlag {
     const char* help;
 };
 
-constexpr std::array<OwnFlag, 5> kOwnFlags = {{
+constexpr std::array<OwnFlag, 8> kOwnFlags = {{
     {"frames", "N",
      "render N frames without waiting for input, then exit (non-interactive runs and tests)"},
     {"screenshot", "FILE.png", "with --frames: write the last frame (as presented) to FILE.png"},
     {"hide-ui", "", "start with the control panel and the frame-time overlay hidden (key: F1)"},
+    {"action", "[@FRAME ]TEXT",
+     "run a viewer action before frame FRAME (default 0), e.g. 'add-light spot', 'object 0 "
+     "surface off', 'load-tam a.ktx2', 'rebake style=parallel' (repeatable; docs/viewer.md)"},
+    {"stats", "", "print frame, UI and re-bake times at exit (median, longest, totals)"},
+    {"rebake-swap", "auto|device|upload",
+     "how a live re-bake's TAM replaces the old one: packed on the GPU in the frame "
+     "(updateTam(cmd, ...)), or uploaded from its read-back; auto: upload on CPU devices"},
     {"script", "FILE",
      "run the timed actions of FILE (one 'FRAME ACTION ...' a line; docs/viewer.md)"},
     {"preset", "NAME",
@@ -108,6 +116,19 @@ parseViewerArgs(std::span<const std::string_view> args) {
                 return badInput("--preset " + samples::quoted(flag.value) + ": no such preset (" +
                                 presetNames() + ")");
             rest.push_back("--scene=" + presetPath(*preset));
+        } else if (flag.name == "action") {
+            auto action = parseScheduledAction(flag.value);
+            if (!action)
+                return badInput("--action " + samples::quoted(flag.value) + ": " +
+                                action.error().message);
+            options.actions.push_back(std::move(*action));
+        } else if (flag.name == "stats") {
+            options.stats = true;
+        } else if (flag.name == "rebake-swap") {
+            if (flag.value != "auto" && flag.value != "device" && flag.value != "upload")
+                return badInput("--rebake-swap " + samples::quoted(flag.value) +
+                                ": expected auto, device or upload");
+            options.rebakeSwap = flag.value;
         } else if (std::find(kRefused.begin(), kRefused.end(), flag.name) != kRefused.end()) {
             return badInput("--" + flag.name + " is a hatch-render flag that hatch-viewer does " +
                             "not take");
@@ -137,11 +158,11 @@ std::string viewerUsage() {
         "                    [--tam FILE.ktx2 | --<spec key> VALUE ...] [OPTIONS]\n"
         "\n"
         "Shows meshes, models and scene files hatched with a Tonal Art Map in a window, with a\n"
-        "control panel for each object's material and the first light. Drag with the left\n"
-        "mouse button to orbit, with the middle or right one to pan, scroll to zoom; F12 writes\n"
-        "a screenshot; drop a scene or model file on the window to open it. It reads the same\n"
-        "flags and scene files as hatch-render (and saves scenes in that format); --width and\n"
-        "--height set the window size.\n";
+        "control panel for each object's material, the lights and the TAMs (load, re-bake\n"
+        "live, export). Drag with the left mouse button to orbit, with the middle or right one\n"
+        "to pan, scroll to zoom; F12 writes a screenshot; drop a scene or model file on the\n"
+        "window to open it. It reads the same flags and scene files as hatch-render (and saves\n"
+        "scenes in that format); --width and --height set the window size.\n";
     std::vector<samples::UsageLine> own;
     for (const OwnFlag& flag : kOwnFlags)
         own.push_back({samples::flagColumn(flag.name, flag.hint), flag.help});
