@@ -659,3 +659,30 @@ TEST_F(ViewerScript, ScriptRunsTheLiveRebake) {
 }
 
 } // namespace
+
+namespace {
+
+// The panel's edits are saved too: a live re-bake's spec and an object colour, so hatch-render
+// draws the saved scene as the viewer showed it.
+TEST_F(ViewerScript, SavedSceneCarriesTheRebakeAndTheObjectColour) {
+    requireXvfb();
+    const RunResult run =
+        runScript("0 rebake style=parallel base-angle=45\n"
+                  "0 object 0 color 0.9,0.3,0.2\n"
+                  "0 object 0 show-object-color true\n"
+                  "end save scene " +
+                      path("saved.json") + "\nend screenshot " + path("viewer.png") + "\n",
+                  2);
+    expectClean(run);
+    ASSERT_TRUE(std::filesystem::exists(path("saved.json"))) << run.out;
+    // Saved after the swap ("end"): the re-bake's spec is in the file.
+    const std::vector<uint8_t> bytes = hatch::test::fileBytes(path("saved.json"));
+    const std::string saved(bytes.begin(), bytes.end());
+    EXPECT_TRUE(contains(saved, R"("style": "parallel")")) << saved;
+    render({"--scene", path("saved.json")}, path("render.png"));
+    const Rgb8 viewer = readRgb(path("viewer.png"));
+    EXPECT_GT(meanOf(viewer, 0) - meanOf(viewer, 2), 1.0) << "the object colour shows";
+    EXPECT_LT(changedFraction(viewer, readRgb(path("render.png")), 8), 0.001);
+}
+
+} // namespace

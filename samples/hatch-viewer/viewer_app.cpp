@@ -101,7 +101,7 @@ private:
     void recordFrame(FrameSlot& slot, uint32_t image, bool copy);
     void printSummary() const;
     /// The script's actions of this frame, dropped files, then every request queued.
-    void serviceRequests();
+    void serviceRequests(bool last);
     void carryOut(const ViewerRequest& request);
     /// Builds the scene of `next` and swaps it in; throws ViewerError (the old scene stays).
     void replaceScene(render_cli::RenderOptions next);
@@ -293,7 +293,7 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
 /// One frame; false when it was skipped (minimised, or the swapchain was out of date).
 bool Viewer::drawFrame(bool last) {
     window_.pollEvents();
-    serviceRequests();
+    serviceRequests(last);
     const VkExtent2D wanted = window_.framebufferExtent();
     if (wanted.width == 0 || wanted.height == 0) { // minimised: nothing to draw into
         window_.waitEvents();
@@ -429,8 +429,8 @@ void Viewer::reportFailure(const Error& error) {
     tamPanel_.messageIsError = true;
 }
 
-void Viewer::serviceRequests() {
-    if (session_.runScript(frameIndex_, controls_)) {
+void Viewer::serviceRequests(bool last) {
+    if (session_.runScript(frameIndex_, controls_, last)) {
         session_.setCurrentText(currentText()); // the script's edits count for "modified"
         // Compile the pipelines of materials the script changed before they are drawn.
         unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),

@@ -65,10 +65,12 @@ Result<Script> parseScript(std::string_view text, const std::string& path) {
             continue;
         }
         const std::string where = file + ":" + std::to_string(lineNumber);
-        auto frame = render_cli::parseCount(words[0], 0, kMaxScriptFrame);
+        auto frame = words[0] == "end" ? Result<uint32_t>(kLastFrame)
+                                       : render_cli::parseCount(words[0], 0, kMaxScriptFrame);
         if (!frame)
             return makeError(where + ": the frame " + samples::quoted(words[0]) + ": " +
-                             frame.error().message + " (a line is 'FRAME ACTION ...')");
+                             frame.error().message +
+                             " (a line is 'FRAME ACTION ...', FRAME a number or 'end')");
         words.erase(words.begin());
         if (auto checked = runAction(words, scratch); !checked)
             return makeError(where + ": " + checked.error().message);

@@ -1,5 +1,6 @@
 // Script files of timed actions for non-interactive runs (--script FILE): one action a line,
-// "FRAME ACTION ARGUMENTS", applied before frame FRAME (0-based) is drawn. The format and every
+// "FRAME ACTION ARGUMENTS", applied before frame FRAME (0-based) is drawn; FRAME "end": before
+// the last frame of a --frames run. The format and every
 // action: docs/viewer.md "Script files".
 #pragma once
 
@@ -12,8 +13,12 @@
 
 namespace hatch::viewer {
 
+/// ScriptAction::frame of an "end" line: the run's last frame (--frames), after every other
+/// action and once a re-bake they started has swapped in.
+inline constexpr uint32_t kLastFrame = UINT32_MAX;
+
 struct ScriptAction {
-    uint32_t frame = 0;
+    uint32_t frame = 0;             ///< or kLastFrame
     uint32_t line = 0;              ///< 1-based, for messages
     std::vector<std::string> words; ///< the action and its arguments ("set", "camera", …)
     std::string where;              ///< "FILE:LINE" (escaped), for messages

@@ -32,14 +32,16 @@ float menuBarHeight() {
 ViewerSession::ViewerSession(std::optional<Script> script, bool interactive)
     : script_(std::move(script)), interactive_(interactive) {}
 
-bool ViewerSession::runScript(uint64_t frame, ViewerControls& controls) {
+bool ViewerSession::runScript(uint64_t frame, ViewerControls& controls, bool last) {
     frame_ = frame;
     if (!script_ || lastScriptFrame_ == frame)
         return false;
     lastScriptFrame_ = frame;
     const size_t first = nextAction_;
     while (nextAction_ < script_->actions.size() &&
-           scriptBase_ + script_->actions[nextAction_].frame <= frame) {
+           (script_->actions[nextAction_].frame == kLastFrame
+                ? last
+                : scriptBase_ + script_->actions[nextAction_].frame <= frame)) {
         const ScriptAction& action = script_->actions[nextAction_++];
         auto ran = runAction(action.words, controls);
         if (!ran) {

@@ -28,7 +28,8 @@ public:
     /// Runs the script's actions of `frame` (once per frame, however often it is called): edits
     /// of `controls` at once, requests queued. A failing action is reported and skipped.
     /// Returns whether any action ran.
-    bool runScript(uint64_t frame, ViewerControls& controls);
+    /// `last`: the run's last frame, when the "end" actions run too.
+    bool runScript(uint64_t frame, ViewerControls& controls, bool last = false);
     /// Replaces the script; its frame numbers count from `frame`.
     void startScript(Script script, uint64_t frame);
 
