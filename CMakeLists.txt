@@ -24,6 +24,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(bake)
+add_subdirectory(form)
 
 if(HATCH_INSTALL)
   include(HatchInstall)
@@ -31,6 +32,7 @@ endif()
 
 if(HATCH_BUILD_SAMPLES)
   add_subdirectory(samples)
+  add_subdirectory(tools/mapping-quality) # needs the samples' model loader and CLI plumbing
 endif()
 
 if(HATCH_BUILD_TESTS)

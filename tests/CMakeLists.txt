@@ -6,7 +6,7 @@ file(GLOB HATCH_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suppo
 add_library(hatch_test_support STATIC ${HATCH_TEST_SUPPORT})
 target_include_directories(hatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO) # image_compare reads/writes PNGs
-target_link_libraries(hatch_test_support PUBLIC hatch_bake hatch_context GTest::gtest
+target_link_libraries(hatch_test_support PUBLIC hatch_bake hatch_context hatch_form GTest::gtest
                                          PRIVATE PkgConfig::OIIO)
 # White-box tests (stroke_raster_test, texture_layout_test) include private headers.
 target_include_directories(hatch_test_support PUBLIC ${PROJECT_SOURCE_DIR}/bake/src
@@ -20,6 +20,9 @@ target_compile_definitions(hatch_test_support PUBLIC
 file(GLOB HATCH_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${HATCH_TESTS})
   get_filename_component(name ${src} NAME_WE)
+  if(name MATCHES "^mapping_quality_" AND NOT TARGET hatch_mapping_quality)
+    continue() # the tool is built with the samples
+  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE hatch_test_support GTest::gtest_main)
   hatch_warnings(${name})
@@ -40,6 +43,15 @@ foreach(src ${HATCH_TESTS})
     target_link_libraries(${name} PRIVATE hatch_assets assimp::assimp)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/samples/assets/src)
   endif()
+  if(name MATCHES "^mapping_quality_")
+    find_package(nlohmann_json REQUIRED CONFIG) # the CLI test reads the JSON table
+    target_link_libraries(${name} PRIVATE hatch_mapping_quality nlohmann_json::nlohmann_json)
+    if(TARGET hatch-mapping-quality)
+      add_dependencies(${name} hatch-mapping-quality)
+      target_compile_definitions(${name} PRIVATE
+        HATCH_MAPPING_QUALITY_EXE="$<TARGET_FILE:hatch-mapping-quality>")
+    endif()
+  endif()
   if(name STREQUAL "render_scene_test" AND TARGET hatch-render)
     add_dependencies(${name} hatch-render)
   endif()
@@ -58,8 +70,10 @@ if(CLANG_FORMAT)
   file(GLOB_RECURSE HATCH_FORMATTED_SOURCES CONFIGURE_DEPENDS
     ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.hpp
     ${PROJECT_SOURCE_DIR}/bake/*.cpp ${PROJECT_SOURCE_DIR}/bake/*.hpp
+    ${PROJECT_SOURCE_DIR}/form/*.cpp ${PROJECT_SOURCE_DIR}/form/*.hpp
     ${PROJECT_SOURCE_DIR}/samples/*.cpp ${PROJECT_SOURCE_DIR}/samples/*.hpp
     ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
+    ${PROJECT_SOURCE_DIR}/tools/mapping-quality/*.cpp ${PROJECT_SOURCE_DIR}/tools/mapping-quality/*.hpp
     ${PROJECT_SOURCE_DIR}/shaders/*.h)
   add_test(NAME ClangFormat.SourcesAreFormatted
     COMMAND ${CLANG_FORMAT} --dry-run --Werror ${HATCH_FORMATTED_SOURCES})

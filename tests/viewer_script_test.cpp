@@ -101,6 +101,7 @@ void expectSameMaterial(const hatch::Material& a, const hatch::Material& b, size
     EXPECT_EQ(a.boxFilterTransition, b.boxFilterTransition);
     EXPECT_EQ(a.surface, b.surface);
     EXPECT_EQ(a.mapping, b.mapping);
+    EXPECT_EQ(a.tilingUnit, b.tilingUnit);
     EXPECT_EQ(a.outlineWidth, b.outlineWidth);
     EXPECT_EQ(a.doubleSided, b.doubleSided);
 }
@@ -118,7 +119,8 @@ const char* kRichScene = R"({
      "shading": {"phong": true, "lookup": "both", "combine": "sum", "ink": [0.8, 0.1, 0.1],
                  "outline-width": 1.5, "box-cell": 8, "box-switch": "hard", "tone": "vertex"}},
     {"model": "quad.obj", "normalize": false, "texture": "off", "tam": "file",
-     "shading": {"show-light-colors": true, "spec-index": 7.25, "mapping": "triplanar"}}
+     "shading": {"show-light-colors": true, "spec-index": 7.25, "mapping": "field",
+                 "tiling-unit": "unit"}}
   ],
   "lights": [
     {"type": "directional", "direction": [0.2, -0.7, -0.7], "color": [1, 0.95, 0.6], "intensity": 0.45},

@@ -104,7 +104,10 @@ Json materialKeys(const Material& material) {
                                                    {SurfaceTexture::Hatched, "hatched"}});
     shading["mapping"] = nameOf(material.mapping, {{TextureMapping::Auto, "auto"},
                                                    {TextureMapping::Uv, "uv"},
-                                                   {TextureMapping::Triplanar, "triplanar"}});
+                                                   {TextureMapping::Triplanar, "triplanar"},
+                                                   {TextureMapping::Field, "field"}});
+    shading["tiling-unit"] = nameOf(
+        material.tilingUnit, {{TilingUnit::ObjectSize, "size"}, {TilingUnit::ObjectUnit, "unit"}});
     shading["outline-width"] = number(material.outlineWidth);
     shading["outline-color"] = numbers(material.outlineColor);
     return shading;
