@@ -153,6 +153,27 @@ if(TARGET vulkan_fault_cli_test)
   endif()
 endif()
 
+# hatch-viewer's scene files, scripts, presets and animation (viewer_script_test): the scene
+# writer and hatch-render's reader in-process, the viewer and hatch-render under xvfb-run.
+if(TARGET viewer_script_test)
+  if(NOT TARGET PkgConfig::OIIO)
+    pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  endif()
+  target_sources(viewer_script_test PRIVATE
+    ${PROJECT_SOURCE_DIR}/samples/hatch-viewer/viewer_presets.cpp)
+  target_include_directories(viewer_script_test PRIVATE ${PROJECT_SOURCE_DIR}/samples/hatch-viewer)
+  target_compile_definitions(viewer_script_test PRIVATE
+    HATCH_VIEWER_PRESET_DIR="${PROJECT_SOURCE_DIR}/docs/figures/thesis")
+  target_link_libraries(viewer_script_test PRIVATE PkgConfig::OIIO hatch_render_scene)
+  if(TARGET hatch-render)
+    add_dependencies(viewer_script_test hatch-render)
+  endif()
+  if(TARGET hatch-viewer)
+    add_dependencies(viewer_script_test hatch-viewer)
+    target_compile_definitions(viewer_script_test PRIVATE
+      HATCH_VIEWER_EXE="$<TARGET_FILE:hatch-viewer>")
+  endif()
+endif()
 # GPU-assisted validation (shader instrumentation by the validation layer) on lavapipe: suites
 # of the baker and the renderer again under it, and the check that the layer really
 # instrumented the device. renderer_test and skinning_test are not among them: all their tests

@@ -3,20 +3,28 @@
 #include "viewer_app.hpp"
 
 #include "control_panel.hpp"
+#include "file_drop.hpp"
 #include "frame_pass.hpp"
 #include "frame_record.hpp"
+#include "frame_recorder.hpp"
 #include "frame_ring.hpp"
 #include "gpu_timer.hpp"
 #include "imgui_layer.hpp"
 #include "live_rebake.hpp"
 #include "orbit_input.hpp"
 #include "render_session.hpp"
+#include "scene_io.hpp"
+#include "scene_poser.hpp"
 #include "screenshot.hpp"
 #include "swapchain.hpp"
 #include "tam_panel.hpp"
+#include "timeline_panel.hpp"
+#include "transform_panel.hpp"
 #include "viewer_actions.hpp"
 #include "viewer_error.hpp"
+#include "viewer_presets.hpp"
 #include "viewer_scene.hpp"
+#include "viewer_session.hpp"
 #include "viewer_stats.hpp"
 #include "vulkan_device.hpp"
 #include "vulkan_instance.hpp"
@@ -25,7 +33,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <optional>
+#include <utility>
 
 namespace hatch::viewer {
 
@@ -50,8 +61,8 @@ private:
     VkDevice device_;
 };
 
-ViewerControls initialControls(const ViewerOptions& options, const ViewerScene& scene) {
-    const render_cli::RenderOptions& scenery = options.scene;
+ViewerControls initialControls(const render_cli::RenderOptions& scenery, const ViewerScene& scene,
+                               bool showUi) {
     ViewerControls controls;
     controls.materials = scene.materials;
     controls.tiling = scene.tiling;
@@ -63,7 +74,10 @@ ViewerControls initialControls(const ViewerOptions& options, const ViewerScene& 
     std::copy(std::begin(scenery.shading.material.hatchBackground),
               std::end(scenery.shading.material.hatchBackground), controls.background);
     controls.camera = scenery.camera;
-    controls.showUi = !options.hideUi;
+    for (size_t i = 0; i < controls.materials.size(); ++i)
+        controls.transforms.push_back(i < scenery.objects.size() ? scenery.objects[i].transform
+                                                                 : render_cli::Transform{});
+    controls.showUi = showUi;
     return controls;
 }
 
@@ -86,6 +100,15 @@ private:
     bool drawFrame(bool last);
     void recordFrame(FrameSlot& slot, uint32_t image, bool copy);
     void printSummary() const;
+    /// The script's actions of this frame, dropped files, then every request queued.
+    void serviceRequests(bool last);
+    void carryOut(const ViewerRequest& request);
+    /// Builds the scene of `next` and swaps it in; throws ViewerError (the old scene stays).
+    void replaceScene(render_cli::RenderOptions next);
+    /// The scene as a scene file's text, for the "modified" state.
+    std::string currentText() const { return sceneText(sceneOptions_, controls_, scene_, ""); }
+    void writeShot(const bake::Image8& image);
+    void stopRecording();
     ViewerState state() { return {controls_, scene_, rebake_}; }
     /// The --action entries of this frame, then the re-bake's requests (between frames).
     void runActions();
@@ -93,8 +116,9 @@ private:
     void reportFailure(const Error& error);
 
     const ViewerOptions& options_;
+    render_cli::RenderOptions sceneOptions_; ///< the scene shown (options_.scene at the start)
     render_cli::TamInput tamInput_;
-    render_cli::SceneContent content_;
+    std::unique_ptr<render_cli::SceneContent> content_;
     std::optional<bake::Image8> screenshot_;
     // Set up in this order, torn down in reverse.
     Glfw glfw_;
@@ -115,6 +139,11 @@ private:
     IdleOnExit idle_;
     ViewerControls controls_;
     std::optional<GpuBuffer> readback_;
+    std::unique_ptr<ScenePoser> poser_;
+    ViewerSession session_;
+    FileDrop drop_;
+    std::string shotPath_; ///< a screenshot of this frame (script, F12, menu)
+    FrameRecorder recorder_;
 
     uint64_t frameIndex_ = 0;
     bool recreate_ = false;
@@ -128,6 +157,17 @@ private:
     double uiMs_ = 0; ///< this frame's UI: building the widgets and recording them
 };
 
+/// Moves the camera sideways and up by `pan` (world units at the camera's orientation): the
+/// view's translation, and the position the shading uses.
+void panCamera(Camera& camera, const float (&pan)[2]) {
+    if (pan[0] == 0 && pan[1] == 0)
+        return;
+    camera.view[12] += pan[0];
+    camera.view[13] += pan[1];
+    for (int i = 0; i < 3; ++i) // -R^T (t + p) = position - R^T p; R's rows are view[i], view[4+i]…
+        camera.position[i] -= pan[0] * camera.view[i * 4] + pan[1] * camera.view[i * 4 + 1];
+}
+
 RendererDesc rendererDesc(const render_cli::SceneContent& content, VkFormat color,
                           VkRenderPass pass) {
     RendererDesc desc = render_cli::rendererDescFor(content);
@@ -140,10 +180,11 @@ RendererDesc rendererDesc(const render_cli::SceneContent& content, VkFormat colo
 }
 
 Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
-    : options_(options),
+    : options_(options), sceneOptions_(options.scene),
       // Everything that can be bad input is checked before any window or device work.
-      tamInput_(take(render_cli::prepareTam(options.scene))),
-      content_(take(render_cli::buildScene(options.scene))),
+      tamInput_(take(render_cli::prepareTam(sceneOptions_))),
+      content_(
+          std::make_unique<render_cli::SceneContent>(take(render_cli::buildScene(sceneOptions_)))),
       instance_(glfw_.instanceExtensions(), options.scene.validation, log),
       window_(glfw_, options.scene.width, options.scene.height, "hatch-viewer"),
       surface_(instance_.get(), window_), device_(glfw_, instance_.get(), options.scene.device),
@@ -152,11 +193,13 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
       swapchain_(device_, surface_.get(), format_, pass_.get(), window_.framebufferExtent()),
       frames_(device_), timer_(device_, kFramesInFlight), uiTimer_(device_, kFramesInFlight),
       ui_(window_, device_, pass_.get(), swapchain_.imageCount(), frames_),
-      scene_(loadScene(device_.hatchHandles(), rendererDesc(content_, format_.format, pass_.get()),
-                       options.scene, std::move(tamInput_), content_)),
+      scene_(loadScene(device_.hatchHandles(), rendererDesc(*content_, format_.format, pass_.get()),
+                       sceneOptions_, std::move(tamInput_), *content_)),
       rebake_(device_.hatchHandles(), kFramesInFlight),
       cells_(device_, format_.format, swapchain_.copyTarget(), kFramesInFlight),
-      idle_(device_.get()), controls_(initialControls(options, scene_)) {
+      idle_(device_.get()), controls_(initialControls(sceneOptions_, scene_, !options.hideUi)),
+      poser_(std::make_unique<ScenePoser>(*content_, sceneOptions_)),
+      session_(options.script, options.frames == 0), drop_(window_.get()) {
     tamPanel_.cells = &cells_;
     rebake_.setSwapPath(options.rebakeSwap == "device"   ? SwapPath::Device
                         : options.rebakeSwap == "upload" ? SwapPath::Upload
@@ -164,6 +207,10 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
     tamPanel_.swapPath = int(options.rebakeSwap == "device"   ? SwapPath::Device
                              : options.rebakeSwap == "upload" ? SwapPath::Upload
                                                               : SwapPath::Auto);
+    if (options.frames != 0) // a steady timeline: frame i shows i / fps seconds
+        controls_.animation.fixedStep = 1.0 / sceneOptions_.animation.framesPerSecond;
+    session_.setCurrentText(currentText());
+    session_.markSaved();
     // Compile the pipelines of the first frame's materials before it.
     unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
            "hatch::Renderer::prepare");
@@ -180,7 +227,7 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     begin.framebuffer = swapchain_.framebuffer(image);
     begin.extent = extent;
     std::copy(std::begin(controls_.background), std::end(controls_.background), begin.clearColor);
-    begin.clearDepth = options_.scene.reverseZ ? 0.0f : 1.0f;
+    begin.clearDepth = sceneOptions_.reverseZ ? 0.0f : 1.0f;
     // A slice of a live re-bake (compute, outside the pass), and the swap once it is done.
     const bool rebaking = rebake_.running();
     if (auto swapped = rebake_.record(slot.cmd, scene_, frameIndex_); !swapped) {
@@ -191,12 +238,19 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     uiTimer_.reset(slot.cmd, slotIndex);
     beginFramePass(slot.cmd, begin);
 
-    render_cli::RenderOptions view = options_.scene; // the camera and lights of this frame
+    render_cli::RenderOptions view = sceneOptions_; // the camera and lights of this frame
     view.camera = controls_.camera;
     view.lights = controls_.lights;
     view.width = extent.width;
     view.height = extent.height;
-    const render_cli::FrameView frameView = render_cli::frameView(view, 0, scene_.bounds);
+    // The light and camera orbits through hatch-render's own math: frame 1 of 2 turns them by
+    // half of the animation's degrees.
+    view.animation = render_cli::Animation{};
+    view.animation.frames = 2;
+    view.animation.lightOrbitDegrees = 2.0f * float(poser_->lightOrbitDegrees());
+    view.animation.orbitDegrees = 2.0f * float(poser_->cameraOrbitDegrees());
+    render_cli::FrameView frameView = render_cli::frameView(view, 1, scene_.bounds);
+    panCamera(frameView.camera, controls_.pan);
     for (size_t i = 0; i < scene_.items.size(); ++i) {
         DrawItem& item = scene_.items[i];
         item.tiling = controls_.tiling[item.material];
@@ -214,7 +268,7 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     params.frameIndex = frameIndex_;
     PassState pass;
     pass.extent = extent;
-    if (options_.scene.reverseZ)
+    if (sceneOptions_.reverseZ)
         pass.depthCompare = VK_COMPARE_OP_GREATER;
     // The pipeline variants the edited materials and lights need, compiled before the draw
     // (which would compile them too, with a warning); nothing to do when none is missing.
@@ -239,6 +293,7 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
 /// One frame; false when it was skipped (minimised, or the swapchain was out of date).
 bool Viewer::drawFrame(bool last) {
     window_.pollEvents();
+    serviceRequests(last);
     const VkExtent2D wanted = window_.framebufferExtent();
     if (wanted.width == 0 || wanted.height == 0) { // minimised: nothing to draw into
         window_.waitEvents();
@@ -286,14 +341,22 @@ bool Viewer::drawFrame(bool last) {
     const Clock::time_point uiStart = Clock::now();
     ui_.newFrame();
     applyInput(controls_);
+    poser_->advance(controls_.animation, times_.frameMs / 1000.0, controls_.transforms,
+                    scene_.items, controls_.camera);
+    session_.drawAlways();
     if (controls_.showUi) {
         drawControlPanel(controls_, scene_);
         ViewerState edits = state();
         drawTamSection(edits, tamPanel_);
         drawFrameTimes(times_, device_.name());
+        session_.drawMenus();
+        drawTransformFields(controls_);
+        drawTimeline(controls_, poser_->clipSeconds());
+        session_.setCurrentText(currentText()); // for the menu bar's "(modified)"
     }
     uiMs_ = millisecondsSince(uiStart);
-    const bool copy = last && !options_.screenshot.empty();
+    const bool copy =
+        (last && !options_.screenshot.empty()) || !shotPath_.empty() || recorder_.active();
     if (copy) {
         const VkExtent2D extent = swapchain_.extent();
         readback_ = makeReadbackBuffer(device_, VkDeviceSize(extent.width) * extent.height * 4);
@@ -308,14 +371,24 @@ bool Viewer::drawFrame(bool last) {
     recreate_ = recreate_ || presented != VK_SUCCESS;
     if (copy) {
         frames_.waitAll();
-        screenshot_ = readbackToRgb(*readback_, swapchain_.extent(), format_.format);
+        bake::Image8 shot = readbackToRgb(*readback_, swapchain_.extent(), format_.format);
+        if (!shotPath_.empty())
+            writeShot(shot);
+        if (recorder_.active() && recorder_.add(shot))
+            stopRecording();
+        if (last && !options_.screenshot.empty())
+            screenshot_ = std::move(shot);
     }
     ++frameIndex_;
     return true;
 }
 
 void Viewer::run() {
-    while (!window_.closeRequested()) {
+    for (;;) {
+        if (window_.closeRequested()) // "modified" as of now, before the question
+            session_.setCurrentText(currentText());
+        if (session_.mayClose(window_.get()))
+            break;
         // --frames N: at least N frames, and on until every --action ran and a re-bake they
         // started has swapped in.
         const bool busy = nextAction_ < options_.actions.size() || rebake_.running();
@@ -324,6 +397,7 @@ void Viewer::run() {
             break;
     }
     frames_.waitAll();
+    stopRecording(); // a recording still running at the end is written
     if (options_.frames != 0)
         printSummary();
     if (options_.stats)
@@ -353,6 +427,128 @@ void Viewer::reportFailure(const Error& error) {
     std::fprintf(stderr, "hatch-viewer: %s\n", error.message.c_str());
     tamPanel_.message = error.message;
     tamPanel_.messageIsError = true;
+}
+
+void Viewer::serviceRequests(bool last) {
+    if (session_.runScript(frameIndex_, controls_, last)) {
+        session_.setCurrentText(currentText()); // the script's edits count for "modified"
+        // Compile the pipelines of materials the script changed before they are drawn.
+        unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
+               "hatch::Renderer::prepare");
+    }
+    for (std::string& path : drop_.take()) {
+        const bool scene = std::filesystem::path(path).extension() == ".json";
+        session_.push(
+            {scene ? RequestKind::OpenScene : RequestKind::OpenModel, std::move(path), "drop"});
+    }
+    while (const auto request = session_.next())
+        carryOut(*request);
+}
+
+void Viewer::carryOut(const ViewerRequest& request) {
+    const std::string origin = request.origin.empty() ? "" : request.origin + ": ";
+    switch (request.kind) {
+    case RequestKind::SaveScene: {
+        render_cli::RenderOptions shown = sceneOptions_; // at the window's size now
+        shown.width = swapchain_.extent().width;
+        shown.height = swapchain_.extent().height;
+        if (auto saved = saveScene(shown, controls_, scene_, request.path); !saved) {
+            session_.report(origin + saved.error().message);
+        } else {
+            session_.markSaved();
+            std::printf("saved %s\n", request.path.c_str());
+        }
+        return;
+    }
+    case RequestKind::Screenshot:
+        shotPath_ = request.path.empty() ? session_.nextScreenshotPath() : request.path;
+        return;
+    case RequestKind::ViewerAction: {
+        ViewerState edits = state();
+        if (auto done = runAction(edits, request.path); !done)
+            session_.report(origin + request.path + ": " + done.error().message);
+        return;
+    }
+    case RequestKind::Discard:
+        session_.markSaved();
+        return;
+    case RequestKind::RecordStart:
+        recorder_.start(request.path, sceneOptions_.animation.framesPerSecond);
+        return;
+    case RequestKind::RecordStop:
+        stopRecording();
+        return;
+    case RequestKind::OpenScene:
+    case RequestKind::OpenModel:
+    case RequestKind::LoadPreset:
+        break;
+    }
+    session_.setCurrentText(currentText()); // "modified" as of now
+    if (!session_.mayReplace(request))
+        return;
+    try {
+        render_cli::RenderOptions next;
+        if (request.kind == RequestKind::OpenModel) {
+            next = sceneOfModel(sceneOptions_, request.path);
+        } else {
+            const Preset* preset = findPreset(request.path);
+            const std::string path = request.kind == RequestKind::LoadPreset && preset
+                                         ? presetPath(*preset)
+                                         : request.path;
+            auto read = sceneFromFile(options_.scene, path);
+            if (!read) {
+                session_.report(origin + read.error().message);
+                return;
+            }
+            next = std::move(*read);
+        }
+        replaceScene(std::move(next));
+        std::printf("opened %s\n", request.path.c_str());
+    } catch (const ViewerError& error) {
+        session_.report(origin + error.what());
+    }
+}
+
+void Viewer::replaceScene(render_cli::RenderOptions next) {
+    render_cli::TamInput tam = take(render_cli::prepareTam(next));
+    auto content = std::make_unique<render_cli::SceneContent>(take(render_cli::buildScene(next)));
+    frames_.waitAll();       // the old scene's resources are no longer in use
+    rebake_.requestCancel(); // a re-bake in flight replaces a TAM of the old scene: stopped
+    if (auto applied = rebake_.applyRequests(); !applied)
+        reportFailure(applied.error());
+    ViewerScene scene =
+        loadScene(device_.hatchHandles(), rendererDesc(*content, format_.format, pass_.get()), next,
+                  std::move(tam), *content);
+    ViewerControls controls = initialControls(next, scene, controls_.showUi);
+    controls.animation.fixedStep = controls_.animation.fixedStep;
+    unwrap(scene.renderer.prepare(controls.materials, controls.lights), "hatch::Renderer::prepare");
+    poser_.reset();
+    scene_ = std::move(scene);
+    content_ = std::move(content);
+    sceneOptions_ = std::move(next);
+    controls_ = std::move(controls);
+    poser_ = std::make_unique<ScenePoser>(*content_, sceneOptions_);
+    session_.setCurrentText(currentText());
+    session_.markSaved();
+}
+
+void Viewer::writeShot(const bake::Image8& image) {
+    const std::string path = std::exchange(shotPath_, std::string());
+    try {
+        writeScreenshot(image, path);
+        std::printf("wrote %s\n", path.c_str());
+    } catch (const ViewerError& error) {
+        session_.report(std::string("screenshot: ") + error.what());
+    }
+}
+
+void Viewer::stopRecording() {
+    if (!recorder_.active())
+        return;
+    if (auto folder = recorder_.stop(); !folder)
+        session_.report(folder.error().message);
+    else
+        std::printf("wrote %s/recording.gif\n", folder->c_str());
 }
 
 void Viewer::printSummary() const {

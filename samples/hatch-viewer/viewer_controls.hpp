@@ -3,6 +3,7 @@
 #pragma once
 
 #include "render_options.hpp"
+#include "viewer_animation.hpp"
 
 #include "hatch/renderer.hpp"
 
@@ -24,6 +25,9 @@ struct ViewerControls {
     render_cli::OrbitCamera camera;
     int selectedObject = 0;
     bool showUi = true;
+    AnimationControls animation; ///< the timeline, spin, light orbit and zoom
+    float pan[2] = {0, 0};       ///< the camera's sideways and upward shift, in world units
+    std::vector<render_cli::Transform> transforms; ///< per object: moved and turned in the UI
     /// Open the TAM section and its cell view on the next UI frame (then cleared).
     bool openTamCells = false;
     size_t tamCellsOf = 0; ///< with openTamCells: the TAM to show

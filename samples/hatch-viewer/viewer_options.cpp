@@ -5,6 +5,7 @@
 #include "render_flags.hpp"
 #include "value_parse.hpp"
 #include "viewer_actions.hpp"
+#include "viewer_presets.hpp"
 
 #include "hatch/bake/spec_text.hpp"
 #include "hatch/samples/flag_split.hpp"
@@ -30,7 +31,7 @@ struct OwnFlag {
     const char* help;
 };
 
-constexpr std::array<OwnFlag, 6> kOwnFlags = {{
+constexpr std::array<OwnFlag, 8> kOwnFlags = {{
     {"frames", "N",
      "render N frames without waiting for input, then exit (non-interactive runs and tests)"},
     {"screenshot", "FILE.png", "with --frames: write the last frame (as presented) to FILE.png"},
@@ -42,6 +43,10 @@ constexpr std::array<OwnFlag, 6> kOwnFlags = {{
     {"rebake-swap", "auto|device|upload",
      "how a live re-bake's TAM replaces the old one: packed on the GPU in the frame "
      "(updateTam(cmd, ...)), or uploaded from its read-back; auto: upload on CPU devices"},
+    {"script", "FILE",
+     "run the timed actions of FILE (one 'FRAME ACTION ...' a line; docs/viewer.md)"},
+    {"preset", "NAME",
+     "open a preset, a thesis figure's scene file (as --scene; the Presets menu lists them)"},
 }};
 
 /// hatch-render's flags that have no meaning in the viewer (yet).
@@ -100,6 +105,17 @@ parseViewerArgs(std::span<const std::string_view> args) {
             options.screenshot = flag.value;
         } else if (flag.name == "hide-ui") {
             options.hideUi = true;
+        } else if (flag.name == "script") {
+            auto script = readScript(flag.value);
+            if (!script)
+                return badInput("--script: " + script.error().message);
+            options.script = std::move(*script);
+        } else if (flag.name == "preset") {
+            const Preset* preset = findPreset(flag.value);
+            if (!preset)
+                return badInput("--preset " + samples::quoted(flag.value) + ": no such preset (" +
+                                presetNames() + ")");
+            rest.push_back("--scene=" + presetPath(*preset));
         } else if (flag.name == "action") {
             auto action = parseScheduledAction(flag.value);
             if (!action)
@@ -143,8 +159,10 @@ std::string viewerUsage() {
         "\n"
         "Shows meshes, models and scene files hatched with a Tonal Art Map in a window, with a\n"
         "control panel for each object's material, the lights and the TAMs (load, re-bake\n"
-        "live, export). Drag with the left mouse button to orbit, scroll to zoom. It reads the\n"
-        "same flags and scene files as hatch-render; --width and --height set the window size.\n";
+        "live, export). Drag with the left mouse button to orbit, with the middle or right one\n"
+        "to pan, scroll to zoom; F12 writes a screenshot; drop a scene or model file on the\n"
+        "window to open it. It reads the same flags and scene files as hatch-render (and saves\n"
+        "scenes in that format); --width and --height set the window size.\n";
     std::vector<samples::UsageLine> own;
     for (const OwnFlag& flag : kOwnFlags)
         own.push_back({samples::flagColumn(flag.name, flag.hint), flag.help});

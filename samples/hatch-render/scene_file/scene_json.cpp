@@ -66,6 +66,7 @@ constexpr FlagKey kShadingFlags[] = {
     {"box-switch", JsonType::Text, "box-switch"},
     {"surface", JsonType::Text, "surface"},
     {"mapping", JsonType::Text, "mapping"},
+    {"tiling-unit", JsonType::Text, "tiling-unit"},
     {"outline-width", JsonType::Number, "outline-width"},
     {"outline-color", JsonType::Numbers3, "outline-color"},
 };
