@@ -174,13 +174,13 @@ if(TARGET viewer_script_test)
       HATCH_VIEWER_EXE="$<TARGET_FILE:hatch-viewer>")
   endif()
 endif()
-# GPU-assisted validation (shader instrumentation by the validation layer) on lavapipe: suites
-# of the baker and the renderer again under it, and the check that the layer really
-# instrumented the device. renderer_test and skinning_test are not among them: all their tests
-# pass under it, then the process crashes inside the layer's vkDestroyDevice in lavapipe
-# (docs/testing.md, "GPU-assisted validation").
-set(HATCH_GPU_ASSISTED_SUITES gpu_assisted_test bake_invariants_test renderer_frames_test
-                              tam_from_image_test)
+# GPU-assisted validation (shader instrumentation by the validation layer) on lavapipe: the
+# renderer's suites again under it, and the check that the layer really instrumented the device.
+# Suites that bake on the GPU are not among them: the layer's instrumented copy of the bake's
+# control shader is invalid SPIR-V ("Invalid back or cross-edge in the CFG") and lavapipe
+# refuses it (docs/testing.md, "GPU-assisted validation").
+set(HATCH_GPU_ASSISTED_SUITES gpu_assisted_test renderer_test renderer_frames_test
+                              render_golden_test skinning_test)
 foreach(suite ${HATCH_GPU_ASSISTED_SUITES})
   if(TARGET ${suite})
     add_test(NAME GpuAssistedValidation.${suite} COMMAND ${suite})

@@ -12,7 +12,20 @@ namespace {
 /// A context created on first use; a failure to create it is remembered and reported to every
 /// caller.
 struct LazyContext {
+    LazyContext(bool synchronizationValidation) : synchronization(synchronizationValidation) {}
+    LazyContext(const LazyContext&) = delete;
+    LazyContext& operator=(const LazyContext&) = delete;
+    // Under GPU-assisted validation the device is left to the process's exit: on lavapipe
+    // (Mesa 22.3, layers 1.3.239) the layer crashes in its own vkDestroyDevice, inside the
+    // driver, after every test has passed (docs/testing.md). Plain and synchronization
+    // validation runs destroy it, and the layer checks that nothing was left alive.
+    ~LazyContext() {
+        if (gpuAssisted)
+            (void)context.release();
+    }
+
     bool synchronization = false;
+    bool gpuAssisted = std::getenv("HATCH_GPU_ASSISTED_VALIDATION") != nullptr;
     bool tried = false;
     std::unique_ptr<HeadlessContext> context;
     std::string error;
@@ -25,7 +38,7 @@ struct LazyContext {
             options.validation = true;
             options.synchronizationValidation = synchronization;
             // A suite runs again with GPU-assisted validation (tests/CMakeLists.txt).
-            options.gpuAssistedValidation = std::getenv("HATCH_GPU_ASSISTED_VALIDATION") != nullptr;
+            options.gpuAssistedValidation = gpuAssisted;
             options.printDevice = false;
             auto created = HeadlessContext::create(options);
             if (created)

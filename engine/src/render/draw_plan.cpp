@@ -49,9 +49,9 @@ Result<const TamImages*> materialTam(const PlanResources& r, const Material& m, 
 /// for triplanar and field coordinates (object-space lengths) counted across the mesh's
 /// bounding size, 1 / that size.
 float tilingUnitScale(const Material& m, const GpuMesh& mesh) {
-    const bool objectSpace = m.mapping == TextureMapping::Triplanar ||
-                             m.mapping == TextureMapping::Field ||
-                             (m.mapping == TextureMapping::Auto && !mesh.hasUvs);
+    const bool objectSpace =
+        m.mapping == TextureMapping::Triplanar || m.mapping == TextureMapping::Field ||
+        (m.mapping == TextureMapping::Auto && (!mesh.hasUvs || !mesh.uvsFitAuto));
     if (!objectSpace || m.tilingUnit == TilingUnit::ObjectUnit)
         return 1.0f;
     return 1.0f / mesh.boundingSize;
