@@ -23,12 +23,25 @@ bool enumCombo(const char* label, Enum& value, const char* const (&names)[N]) {
     return changed;
 }
 
+/// Praun's per-vertex tone blends at most this many tones (draw() refuses more).
+constexpr uint32_t kMaxPerVertexTones = 16;
+
+/// The tone count of the TAM `id` (0 when the scene has no such TAM).
+uint32_t toneCountOf(const ViewerScene& scene, TamId id) {
+    for (const SceneTam& tam : scene.tams)
+        if (tam.id == id)
+            return tam.tam.toneCount;
+    return 0;
+}
+
 void materialFields(Material& material, float& tiling, const ViewerScene& scene) {
     static constexpr const char* kLookup[] = {"diffuse", "specular", "diffuse + specular"};
     static constexpr const char* kCombine[] = {"max", "sum"};
     static constexpr const char* kTone[] = {"per vertex (Praun)", "per fragment", "filtered",
                                             "interpolated lookup"};
     ImGui::Checkbox("hatching", &material.hatching);
+    const ToneEvaluation toneBefore = material.tone;
+    const TamId tamBefore = material.tam;
     if (scene.tams.size() > 1) {
         int current = 0;
         for (size_t i = 0; i < scene.tams.size(); ++i)
@@ -46,6 +59,16 @@ void materialFields(Material& material, float& tiling, const ViewerScene& scene)
         material.specularStrength = std::max(material.specularStrength, 0.01f);
     enumCombo("combine", material.combine, kCombine);
     enumCombo("tone", material.tone, kTone);
+    // A choice the renderer would refuse (per-vertex tone on a TAM of more than 16 tones) is
+    // not taken: the draw would fail and end the viewer.
+    if (material.tone == ToneEvaluation::PerVertex &&
+        toneCountOf(scene, material.tam) > kMaxPerVertexTones &&
+        (material.tone != toneBefore || material.tam != tamBefore)) {
+        material.tone = toneBefore;
+        material.tam = tamBefore;
+    }
+    if (toneCountOf(scene, material.tam) > kMaxPerVertexTones)
+        ImGui::TextDisabled("per vertex: TAMs of at most %u tones", kMaxPerVertexTones);
     ImGui::ColorEdit3("ink", material.hatchForeground);
     ImGui::ColorEdit3("paper", material.hatchBackground);
     ImGui::SliderFloat("tiling", &tiling, 0.125f, 32.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
