@@ -356,7 +356,8 @@ TEST_F(ViewerControls, ExportsTheTamAsKtx2AndContactSheet) {
     const hatch::bake::SheetRect size = hatch::bake::contactSheetSize(tam->spec, {});
     EXPECT_EQ(png.width, size.width);
     EXPECT_EQ(png.height, size.height);
-    EXPECT_GT(statsOf(png).ink, 0.01) << "the sheet shows no strokes";
+    EXPECT_GT(statsOf(png, Rect{0, 0, png.width, png.height}).ink, 0.01)
+        << "the sheet shows no strokes";
     // A failed export leaves nothing behind.
     EXPECT_FALSE(std::filesystem::exists(scratch_ + "/no-such-folder"));
 }

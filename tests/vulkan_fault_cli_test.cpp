@@ -35,6 +35,8 @@ const std::vector<std::string> kTinySpec = {"--finest-size",     "16", "--level-
 struct FaultCounts {
     uint64_t creations = 0;
     uint64_t submissions = 0;
+    uint64_t injected = 0;
+    bool read = false; ///< the file had a line: the program destroyed its device
 };
 
 /// No fault layer and no fault planned for the programs this test process starts next.
@@ -75,11 +77,13 @@ FaultCounts readCounts(const std::string& path) {
     std::ifstream in(path);
     std::string line;
     while (std::getline(in, line)) {
-        unsigned long long creations = 0, submissions = 0;
-        if (std::sscanf(line.c_str(), "creations=%llu submissions=%llu", &creations,
-                        &submissions) == 2) {
+        unsigned long long creations = 0, submissions = 0, injected = 0;
+        if (std::sscanf(line.c_str(), "creations=%llu submissions=%llu injected=%llu", &creations,
+                        &submissions, &injected) == 3) {
             counts.creations += creations;
             counts.submissions += submissions;
+            counts.injected += injected;
+            counts.read = true;
         }
     }
     return counts;
@@ -100,23 +104,40 @@ RunResult runWith(const FaultTarget& target) {
 }
 
 /// A faulted run: exit 1 with one error line (the last one; a bake's progress lines may come
-/// before it), the earlier outputs untouched.
-void expectCleanFailure(const FaultTarget& target,
+/// before it), the earlier outputs untouched. A run that made fewer calls than the planned N
+/// (the layer injected nothing: a bake's fence waits while it polls its progress depend on
+/// timing) must instead succeed, and then rewrites the same bytes. Returns whether the fault
+/// was injected.
+bool expectCleanFailure(const FaultTarget& target,
                         const std::map<std::string, std::vector<uint8_t>>& before,
-                        const std::string& fault) {
+                        const std::string& countsFile, const std::string& fault) {
     SCOPED_TRACE(fault);
+    fs::remove(countsFile);
+    ::setenv("HATCH_FAULT_COUNTS", countsFile.c_str(), 1);
     const RunResult run = runWith(target);
+    ::unsetenv("HATCH_FAULT_COUNTS");
+    const FaultCounts counts = readCounts(countsFile);
     EXPECT_FALSE(run.timedOut);
+    // A program that did not destroy its device wrote no counts: count that as injected.
+    const bool injected = !counts.read || counts.injected > 0;
+    if (!injected) {
+        EXPECT_EQ(run.exitCode, 0) << run.err;
+        EXPECT_EQ(snapshot(target.outputDir), before);
+        return false;
+    }
     EXPECT_EQ(run.exitCode, 1) << run.err;
     const std::string errorStart = target.name + ": error: ";
     const auto errLines = lines(run.err);
-    ASSERT_FALSE(errLines.empty());
+    EXPECT_FALSE(errLines.empty());
+    if (errLines.empty())
+        return true;
     size_t errorLines = 0;
     for (const std::string& line : errLines)
         errorLines += line.rfind(errorStart, 0) == 0 ? 1 : 0;
     EXPECT_EQ(errorLines, 1u) << run.err;
     EXPECT_EQ(errLines.back().rfind(errorStart, 0), 0u) << run.err;
     EXPECT_EQ(snapshot(target.outputDir), before);
+    return true;
 }
 
 /// Runs `target` once to count its calls and make the earlier outputs, then with each
@@ -135,23 +156,32 @@ void faultEveryCall(const FaultTarget& target) {
     const auto before = snapshot(target.outputDir);
     ASSERT_FALSE(before.empty());
 
+    // Resource creations do not depend on timing: every one of them must be injected.
     for (uint64_t n = 1; n <= counts.creations; ++n) {
         ::setenv("HATCH_FAULT_OOM_AT", std::to_string(n).c_str(), 1);
-        expectCleanFailure(target, before,
-                           "creation " + std::to_string(n) + " of " +
-                               std::to_string(counts.creations) + " out of device memory");
+        const bool injected =
+            expectCleanFailure(target, before, countsFile,
+                               "creation " + std::to_string(n) + " of " +
+                                   std::to_string(counts.creations) + " out of device memory");
+        EXPECT_TRUE(injected) << "creation " << n << " was not reached";
         if (::testing::Test::HasFailure())
             return;
     }
     ::unsetenv("HATCH_FAULT_OOM_AT");
+    // The first submission always comes; later waits may be fewer in a faster run.
+    uint64_t injectedLosses = 0;
     for (uint64_t n = 1; n <= counts.submissions; ++n) {
         ::setenv("HATCH_FAULT_LOST_AT", std::to_string(n).c_str(), 1);
-        expectCleanFailure(target, before,
-                           "device lost at submission or wait " + std::to_string(n) + " of " +
-                               std::to_string(counts.submissions));
+        injectedLosses +=
+            expectCleanFailure(target, before, countsFile,
+                               "device lost at submission or wait " + std::to_string(n) + " of " +
+                                   std::to_string(counts.submissions))
+                ? 1
+                : 0;
         if (::testing::Test::HasFailure())
             return;
     }
+    EXPECT_GE(injectedLosses, 1u);
     ::unsetenv("HATCH_FAULT_LOST_AT");
     ::setenv("HATCH_FAULT_OOM_AT", std::to_string(counts.creations + 1).c_str(), 1);
     const RunResult pastTheEnd = runWith(target);

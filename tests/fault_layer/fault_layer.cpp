@@ -11,8 +11,11 @@
 //                          wait, fence status and idle wait returns VK_ERROR_DEVICE_LOST; the
 //                          work already submitted is drained first, so that a program which
 //                          then frees its resources frees idle ones, as after a real loss.
-//   HATCH_FAULT_COUNTS=FILE at each vkDestroyDevice, appends "creations=A submissions=B": the
-//                          calls counted, for a test that loops N over all of them.
+//   HATCH_FAULT_COUNTS=FILE at each vkDestroyDevice, appends "creations=A submissions=B
+//                          injected=C": the calls counted, for a test that loops N over all of
+//                          them, and how many faults this process injected (0 when its run
+//                          made fewer calls than N: the number of fence waits of a bake that
+//                          polls its progress depends on timing).
 // Counting starts at 1 and covers every device of the process.
 //
 // The driver never sees an injected failure, so the faults exercise the program's handling,
@@ -82,6 +85,7 @@ struct LayerState {
     std::atomic<uint64_t> creations{0};
     std::atomic<uint64_t> submissions{0};
     std::atomic<bool> lost{false};
+    std::atomic<uint64_t> injected{0};
 };
 
 LayerState& state() {
@@ -119,7 +123,10 @@ DeviceTable& deviceTable(const void* handle) {
 // True when this resource-creating call is the one to fail.
 bool failThisCreation() {
     const uint64_t n = ++state().creations;
-    return state().plan.oomAt != 0 && n == state().plan.oomAt;
+    const bool fail = state().plan.oomAt != 0 && n == state().plan.oomAt;
+    if (fail)
+        ++state().injected;
+    return fail;
 }
 
 // True when the device is (now) lost; on the transition, drains the real device.
@@ -127,8 +134,10 @@ bool deviceLostAt(DeviceTable& table, bool countsAsSubmission) {
     LayerState& s = state();
     if (countsAsSubmission) {
         const uint64_t n = ++s.submissions;
-        if (s.plan.lostAt != 0 && n >= s.plan.lostAt && !s.lost.exchange(true))
+        if (s.plan.lostAt != 0 && n >= s.plan.lostAt && !s.lost.exchange(true)) {
+            ++s.injected;
             table.deviceWaitIdle(table.device);
+        }
     }
     return s.lost.load();
 }
@@ -323,9 +332,10 @@ void appendCounts() {
     if (s.plan.countsFile.empty())
         return;
     if (FILE* file = std::fopen(s.plan.countsFile.c_str(), "a")) {
-        std::fprintf(file, "creations=%llu submissions=%llu\n",
+        std::fprintf(file, "creations=%llu submissions=%llu injected=%llu\n",
                      static_cast<unsigned long long>(s.creations.load()),
-                     static_cast<unsigned long long>(s.submissions.load()));
+                     static_cast<unsigned long long>(s.submissions.load()),
+                     static_cast<unsigned long long>(s.injected.load()));
         std::fclose(file);
     }
 }
