@@ -46,12 +46,9 @@ Result<const TamImages*> materialTam(const PlanResources& r, const Material& m, 
 }
 
 /// What the tiling is multiplied by for the shaders: 1 for UV mapping and per-unit tiling;
-/// for triplanar and field coordinates (object-space lengths) counted across the mesh's
-/// bounding size, 1 / that size.
-float tilingUnitScale(const Material& m, const GpuMesh& mesh) {
-    const bool objectSpace =
-        m.mapping == TextureMapping::Triplanar || m.mapping == TextureMapping::Field ||
-        (m.mapping == TextureMapping::Auto && (!mesh.hasUvs || !mesh.uvsFitAuto));
+/// for object-space coordinates (triplanar and field, as the chosen variant maps them)
+/// counted across the mesh's bounding size, 1 / that size.
+float tilingUnitScale(const Material& m, const GpuMesh& mesh, bool objectSpace) {
     if (!objectSpace || m.tilingUnit == TilingUnit::ObjectUnit)
         return 1.0f;
     return 1.0f / mesh.boundingSize;
@@ -125,8 +122,10 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
             pipeline = *compiled;
             use.surfaceOn[traits.index()] =
                 variant.surface != SurfaceTexture::Off || variant.cutout;
+            use.objectSpace[traits.index()] = variant.triplanar || variant.field;
         }
-        auto push = packDraw(item, material.tiling, tilingUnitScale(material, *mesh));
+        auto push = packDraw(item, material.tiling,
+                             tilingUnitScale(material, *mesh, use.objectSpace[traits.index()]));
         if (!push)
             return push.error();
         push->normalMatrix[7] = float(plan.joints); // relative to the view's first joint

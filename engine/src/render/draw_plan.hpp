@@ -23,6 +23,8 @@ struct MaterialUseSlot {
     float boxFirstMip = 0;
     std::array<VkPipeline, kItemTraitCombinations> pipelines{}; ///< by ItemTraits::index()
     std::array<bool, kItemTraitCombinations> surfaceOn{};       ///< the variant samples the texture
+    /// The variant maps the TAM by object-space coordinates (triplanar or field).
+    std::array<bool, kItemTraitCombinations> objectSpace{};
 };
 
 struct PlannedItem {
