@@ -153,7 +153,7 @@ TEST_F(RendererFeaturesTest, AutoFallsBackFromUnfitUvs) {
 
 // Material::alphaCutoff: where the item's texture is transparent (the left half of every
 // texture repetition here) the surface is cut away and the background shows; elsewhere the
-// image is the uncut one. The depth prepass cannot draw a cutout: draw() refuses it.
+// image is the uncut one; with the depth prepass too.
 TEST_F(RendererFeaturesTest, AlphaCutoffCutsWhereTheTextureIsTransparent) {
     const std::vector<uint8_t> rgba = {255, 255, 255, 0, 255, 255, 255, 255}; // 2x1
     auto texture = renderer_->uploadTexture({2, 1, rgba, true});
@@ -188,18 +188,14 @@ TEST_F(RendererFeaturesTest, AlphaCutoffCutsWhereTheTextureIsTransparent) {
     EXPECT_LT(double(removed) / double(sphere), 0.7);
     EXPECT_EQ(changed, 0u) << "what is not cut is drawn as before";
 
+    // The depth prepass cuts the same texels (renderer_cutout_test.cpp has the outline).
     FrameParams frame;
     shading.tam = tamId_;
+    frame.camera = cameraAt({0, 0, 3}, 1.0f);
+    frame.lights = std::span(&light, 1);
     frame.materials = std::span(&shading, 1);
-    frame.frameIndex = nextFrame();
     frame.depthPrepass = true;
-    Result<void> drawn;
-    auto pixels = offscreen_->render([&](VkCommandBuffer cmd) {
-        drawn = renderer_->draw(cmd, offscreen_->target(), frame, std::span(&item, 1));
-    });
-    ASSERT_TRUE(pixels.ok());
-    ASSERT_FALSE(drawn.ok());
-    EXPECT_EQ(drawn.error().code, ErrorCode::Unsupported);
+    EXPECT_EQ(renderFrame(frame, std::span(&item, 1)), cut);
 }
 
 // Rigid motion moves the strokes with the surface (no swimming, docs/rendering.md): rotating the

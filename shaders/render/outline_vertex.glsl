@@ -5,6 +5,8 @@
 // outline width, show around the silhouette and behind nothing else (front faces culled).
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+layout(location = 2) out vec2 outUv; // for a cutout's alpha (outline.frag)
 
 #include "skinning.glsl"
 
@@ -19,4 +21,5 @@ void main() {
     vec2 direction = len > 1e-8 ? screen / len : vec2(0.0);
     clip.xy += direction * itemMaterial().outline.a * 2.0 / frame.viewport.xy * clip.w;
     gl_Position = clip;
+    outUv = inUv;
 }

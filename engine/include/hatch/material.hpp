@@ -124,9 +124,9 @@ struct Material {
     /// Above 0: a cutout (leaves, glTF alphaMode MASK): fragments where the item's surface
     /// texture (DrawItem::texture, on the mesh's UVs) has an alpha below it are discarded,
     /// whatever `surface` shows. 0 (the default) cuts nothing; items without a texture or a
-    /// mesh without UVs are not cut. In [0, 1]. The outline hull and the depth prepass do not
-    /// see the cutout: draw() refuses a cutout with FrameParams::depthPrepass, and an outline
-    /// follows the whole mesh.
+    /// mesh without UVs are not cut. In [0, 1]. The outline hull and the depth prepass cut
+    /// the same fragments away (they sample the texture's alpha on the UVs too), so a cut-away
+    /// texel is neither outlined nor hides what lies behind it.
     float alphaCutoff = 0.0f;
 };
 

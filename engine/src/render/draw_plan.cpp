@@ -123,6 +123,7 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
             use.surfaceOn[traits.index()] =
                 variant.surface != SurfaceTexture::Off || variant.cutout;
             use.objectSpace[traits.index()] = variant.triplanar || variant.field;
+            use.cutout[traits.index()] = variant.cutout;
         }
         auto push = packDraw(item, material.tiling,
                              tilingUnitScale(material, *mesh, use.objectSpace[traits.index()]));
@@ -135,25 +136,21 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
         p.tamSet = use.tam->set.set;
         const TextureId texture = use.surfaceOn[traits.index()] ? item.texture : kNoTexture;
         p.textureSet = r.textures.set(texture);
+        p.cutout = use.cutout[traits.index()];
         p.cull = material.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
         p.mesh = mesh;
         p.item = i;
         p.material = item.material;
         p.push = *push;
         if (material.outlineWidth > 0) {
-            auto outline = r.pipelines.outline(skinned);
+            auto outline = r.pipelines.outline(skinned, p.cutout);
             if (!outline)
                 return outline.error();
             p.outline = *outline;
             plan.anyOutline = true;
         }
-        if (frame.depthPrepass && material.alphaCutoff > 0.0f)
-            return makeError(ErrorCode::Unsupported,
-                             "draw: material " + std::to_string(item.material) +
-                                 " is a cutout (alphaCutoff), which the depth prepass cannot "
-                                 "draw; turn FrameParams::depthPrepass off");
         if (frame.depthPrepass) {
-            auto prepass = r.pipelines.prepass(skinned);
+            auto prepass = r.pipelines.prepass(skinned, p.cutout);
             if (!prepass)
                 return prepass.error();
             p.prepass = *prepass;
@@ -207,12 +204,17 @@ Result<void> preparePipelines(const PlanResources& r, std::span<const Material> 
                             if (auto p = r.pipelines.hatch(v, false); !p)
                                 return p.error();
                         }
-            if (m.outlineWidth > 0)
-                if (auto p = r.pipelines.outline(skinned); !p)
-                    return p.error();
-            if (depthPrepass)
-                if (auto p = r.pipelines.prepass(skinned); !p)
-                    return p.error();
+            // A cutout material cuts items with a texture on a mesh with UVs, not the others.
+            for (bool cutout : {false, true}) {
+                if (cutout && !(m.alphaCutoff > 0.0f))
+                    break;
+                if (m.outlineWidth > 0)
+                    if (auto p = r.pipelines.outline(skinned, cutout); !p)
+                        return p.error();
+                if (depthPrepass)
+                    if (auto p = r.pipelines.prepass(skinned, cutout); !p)
+                        return p.error();
+            }
         }
     }
     return {};

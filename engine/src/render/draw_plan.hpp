@@ -25,6 +25,8 @@ struct MaterialUseSlot {
     std::array<bool, kItemTraitCombinations> surfaceOn{};       ///< the variant samples the texture
     /// The variant maps the TAM by object-space coordinates (triplanar or field).
     std::array<bool, kItemTraitCombinations> objectSpace{};
+    /// The variant is a cutout: the outline and the prepass discard by the texture's alpha too.
+    std::array<bool, kItemTraitCombinations> cutout{};
 };
 
 struct PlannedItem {
@@ -32,7 +34,8 @@ struct PlannedItem {
     VkPipeline outline = VK_NULL_HANDLE; ///< VK_NULL_HANDLE without an outline
     VkPipeline prepass = VK_NULL_HANDLE; ///< VK_NULL_HANDLE without a depth prepass
     VkDescriptorSet tamSet = VK_NULL_HANDLE;
-    VkDescriptorSet textureSet = VK_NULL_HANDLE;
+    VkDescriptorSet textureSet = VK_NULL_HANDLE; ///< also read by cutout outlines and prepasses
+    bool cutout = false; ///< the outline and prepass pipelines read textureSet
     VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
     const GpuMesh* mesh = nullptr;
     uint32_t item = 0;           ///< index into the draw's items (joint palettes)

@@ -102,6 +102,8 @@ void recordPass(const RecordContext& c, VkCommandBuffer cmd, const PassState& pa
             const PlannedItem& p = plan.items[i];
             bind.pipeline(p.prepass);
             bind.material(p.materialOffset);
+            if (p.cutout)
+                bind.set(2, p.textureSet);
             bind.cull(p.cull);
             bind.draw(p);
         }
@@ -131,6 +133,8 @@ void recordPass(const RecordContext& c, VkCommandBuffer cmd, const PassState& pa
             if (const PlannedItem& p = plan.items[i]; p.outline != VK_NULL_HANDLE) {
                 bind.pipeline(p.outline);
                 bind.material(p.materialOffset);
+                if (p.cutout)
+                    bind.set(2, p.textureSet);
                 bind.draw(p);
             }
     }

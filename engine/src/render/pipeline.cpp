@@ -1,5 +1,8 @@
 #include "render/pipeline.hpp"
 
+#include <hatch_spv/depth_cutout_frag.h>
+#include <hatch_spv/depth_cutout_skinned_vert.h>
+#include <hatch_spv/depth_cutout_vert.h>
 #include <hatch_spv/depth_skinned_vert.h>
 #include <hatch_spv/depth_vert.h>
 #include <hatch_spv/hatch_field_skinned_vert.h>
@@ -40,9 +43,10 @@ struct PipelineShape {
     VkShaderModule vert = VK_NULL_HANDLE;
     VkShaderModule frag = VK_NULL_HANDLE;
     const VkSpecializationInfo* specialization = nullptr;
-    uint32_t attributeCount = 3; ///< position, normal[, uv]
-    bool skinned = false;        ///< joints and weights from binding 1
-    bool field = false;          ///< lapped patch coordinates from binding 2
+    /// The Vertex attributes read, a bit per location: position 1, normal 2, uv 4.
+    uint32_t attributes = 7;
+    bool skinned = false; ///< joints and weights from binding 1
+    bool field = false;   ///< lapped patch coordinates from binding 2
     bool colorWrite = true;
     const char* name = "";
 };
@@ -74,8 +78,10 @@ Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipeline
         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
         {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
     }};
-    std::vector<VkVertexInputAttributeDescription> attributes(
-        vertexAttributes.begin(), vertexAttributes.begin() + shape.attributeCount);
+    std::vector<VkVertexInputAttributeDescription> attributes;
+    for (const VkVertexInputAttributeDescription& a : vertexAttributes)
+        if (shape.attributes & (1u << a.location))
+            attributes.push_back(a);
     if (shape.skinned) {
         attributes.push_back(
             {3, 1, VK_FORMAT_R16G16B16A16_UINT, uint32_t(offsetof(VertexSkin, joints))});
@@ -168,7 +174,7 @@ Result<RenderShaders> RenderShaders::create(const vk::DeviceRef& d) {
         const char* name;
         vk::Unique<VkShaderModule> RenderShaders::*slot;
     };
-    const std::array<Source, 15> sources{{
+    const std::array<Source, 18> sources{{
         {hatch_spv_hatch_field_vert, "vkCreateShaderModule hatch_field.vert",
          &RenderShaders::hatchFieldVert},
         {hatch_spv_hatch_field_skinned_vert, "vkCreateShaderModule hatch_field_skinned.vert",
@@ -195,6 +201,12 @@ Result<RenderShaders> RenderShaders::create(const vk::DeviceRef& d) {
         {hatch_spv_depth_vert, "vkCreateShaderModule depth.vert", &RenderShaders::depthVert},
         {hatch_spv_depth_skinned_vert, "vkCreateShaderModule depth_skinned.vert",
          &RenderShaders::depthSkinnedVert},
+        {hatch_spv_depth_cutout_vert, "vkCreateShaderModule depth_cutout.vert",
+         &RenderShaders::depthCutoutVert},
+        {hatch_spv_depth_cutout_skinned_vert, "vkCreateShaderModule depth_cutout_skinned.vert",
+         &RenderShaders::depthCutoutSkinnedVert},
+        {hatch_spv_depth_cutout_frag, "vkCreateShaderModule depth_cutout.frag",
+         &RenderShaders::depthCutoutFrag},
     }};
     RenderShaders shaders;
     for (const Source& source : sources) {
@@ -247,25 +259,35 @@ createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipe
 Result<vk::Unique<VkPipeline>> createDepthPrepassPipeline(const vk::DeviceRef& d,
                                                           const RenderShaders& shaders,
                                                           VkPipelineLayout layout,
-                                                          const RendererDesc& desc, bool skinned) {
+                                                          const RendererDesc& desc, bool skinned,
+                                                          bool cutout) {
     PipelineShape shape;
-    shape.vert = skinned ? shaders.depthSkinnedVert.get() : shaders.depthVert.get();
+    if (cutout) { // the UVs too, and a fragment shader that discards what the cutout cuts
+        shape.vert = skinned ? shaders.depthCutoutSkinnedVert.get() : shaders.depthCutoutVert.get();
+        shape.frag = shaders.depthCutoutFrag.get();
+        shape.attributes = 1 | 4; // position, uv
+    } else {
+        shape.vert = skinned ? shaders.depthSkinnedVert.get() : shaders.depthVert.get();
+        shape.attributes = 1; // position
+    }
     shape.skinned = skinned;
-    shape.attributeCount = 1;
     shape.colorWrite = false;
     shape.name = "vkCreateGraphicsPipelines (depth prepass)";
     return createPipeline(d, layout, desc, shape);
 }
 
-Result<vk::Unique<VkPipeline>> createOutlinePipeline(const vk::DeviceRef& d,
-                                                     const RenderShaders& shaders,
-                                                     VkPipelineLayout layout,
-                                                     const RendererDesc& desc, bool skinned) {
+Result<vk::Unique<VkPipeline>>
+createOutlinePipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipelineLayout layout,
+                      const RendererDesc& desc, bool skinned, bool cutout) {
+    // ALPHA_CUTOUT (constant 11 of render_common.glsl) in outline.frag.
+    const VkBool32 cut = cutout ? VK_TRUE : VK_FALSE;
+    const VkSpecializationMapEntry entry{11, 0, sizeof(VkBool32)};
+    const VkSpecializationInfo specialization{1, &entry, sizeof cut, &cut};
     PipelineShape shape;
     shape.vert = skinned ? shaders.outlineSkinnedVert.get() : shaders.outlineVert.get();
     shape.skinned = skinned;
     shape.frag = shaders.outlineFrag.get();
-    shape.attributeCount = 2;
+    shape.specialization = &specialization;
     shape.name = "vkCreateGraphicsPipelines (outline)";
     return createPipeline(d, layout, desc, shape);
 }

@@ -21,6 +21,8 @@ struct RenderShaders {
     vk::Unique<VkShaderModule> weightsVert, weightsSkinnedVert, weightsFrag;
     vk::Unique<VkShaderModule> outlineVert, outlineSkinnedVert, outlineFrag;
     vk::Unique<VkShaderModule> depthVert, depthSkinnedVert;
+    /// The depth prepass of cutouts: UVs passed on, and a fragment shader that discards.
+    vk::Unique<VkShaderModule> depthCutoutVert, depthCutoutSkinnedVert, depthCutoutFrag;
 
     static Result<RenderShaders> create(const vk::DeviceRef& device);
 };
@@ -33,17 +35,19 @@ Result<vk::Unique<VkPipeline>> createHatchPipeline(const vk::DeviceRef& device,
                                                    const PipelineVariant& variant);
 
 /// The depth prepass: positions only, no fragment shader, no colour writes; for rigid or
-/// skinned meshes.
+/// skinned meshes. A `cutout` prepass also reads the UVs and discards the fragments whose
+/// surface-texture alpha is below the material's cutoff (depth_cutout.frag), as shading does.
 Result<vk::Unique<VkPipeline>> createDepthPrepassPipeline(const vk::DeviceRef& device,
                                                           const RenderShaders& shaders,
                                                           VkPipelineLayout layout,
-                                                          const RendererDesc& desc, bool skinned);
+                                                          const RendererDesc& desc, bool skinned,
+                                                          bool cutout);
 
 /// The outline pipeline: front faces culled, the hull pushed out by the outline width; for
-/// rigid or skinned meshes.
-Result<vk::Unique<VkPipeline>> createOutlinePipeline(const vk::DeviceRef& device,
-                                                     const RenderShaders& shaders,
-                                                     VkPipelineLayout layout,
-                                                     const RendererDesc& desc, bool skinned);
+/// rigid or skinned meshes. A `cutout` hull discards where the surface texture's alpha is
+/// below the material's cutoff, so only the kept parts are outlined.
+Result<vk::Unique<VkPipeline>>
+createOutlinePipeline(const vk::DeviceRef& device, const RenderShaders& shaders,
+                      VkPipelineLayout layout, const RendererDesc& desc, bool skinned, bool cutout);
 
 } // namespace hatch::detail

@@ -37,15 +37,15 @@ Result<VkPipeline> PipelineSet::hatch(const PipelineVariant& variant, bool durin
     return slot.get();
 }
 
-Result<VkPipeline> PipelineSet::outline(bool skinned) {
-    return compiledOnce(outline_[skinned], [&] {
-        return createOutlinePipeline(device_, shaders_, layout_, desc_, skinned);
+Result<VkPipeline> PipelineSet::outline(bool skinned, bool cutout) {
+    return compiledOnce(outline_[size_t(skinned) * 2 + size_t(cutout)], [&] {
+        return createOutlinePipeline(device_, shaders_, layout_, desc_, skinned, cutout);
     });
 }
 
-Result<VkPipeline> PipelineSet::prepass(bool skinned) {
-    return compiledOnce(prepass_[skinned], [&] {
-        return createDepthPrepassPipeline(device_, shaders_, layout_, desc_, skinned);
+Result<VkPipeline> PipelineSet::prepass(bool skinned, bool cutout) {
+    return compiledOnce(prepass_[size_t(skinned) * 2 + size_t(cutout)], [&] {
+        return createDepthPrepassPipeline(device_, shaders_, layout_, desc_, skinned, cutout);
     });
 }
 

@@ -19,8 +19,9 @@ public:
 
     /// `duringDraw`: compiling now is a hitch worth telling the host about.
     Result<VkPipeline> hatch(const PipelineVariant& variant, bool duringDraw);
-    Result<VkPipeline> outline(bool skinned);
-    Result<VkPipeline> prepass(bool skinned);
+    /// `cutout`: the variant that discards by the surface texture's alpha.
+    Result<VkPipeline> outline(bool skinned, bool cutout);
+    Result<VkPipeline> prepass(bool skinned, bool cutout);
     uint32_t count() const;
 
 private:
@@ -33,8 +34,8 @@ private:
     RendererDesc desc_;
     const MessageCallback* onMessage_ = nullptr;
     std::unordered_map<uint32_t, vk::Unique<VkPipeline>> hatch_; ///< by PipelineVariant::key
-    std::array<vk::Unique<VkPipeline>, 2> outline_;              ///< [skinned]
-    std::array<vk::Unique<VkPipeline>, 2> prepass_;              ///< [skinned]
+    std::array<vk::Unique<VkPipeline>, 4> outline_;              ///< [skinned * 2 + cutout]
+    std::array<vk::Unique<VkPipeline>, 4> prepass_;              ///< [skinned * 2 + cutout]
 };
 
 } // namespace hatch::detail
