@@ -27,3 +27,7 @@ execute_process(COMMAND ${WORK_DIR}/build/render_consumer ${WORK_DIR} RESULT_VAR
 if(r)
   message(FATAL_ERROR "render consumer run failed: ${r}")
 endif()
+execute_process(COMMAND ${WORK_DIR}/build/form_consumer RESULT_VARIABLE r)
+if(r)
+  message(FATAL_ERROR "form consumer run failed: ${r}")
+endif()

@@ -7,6 +7,6 @@ add_library(hatch_form STATIC ${HATCH_FORM_SOURCES})
 add_library(hatch::form ALIAS hatch_form)
 target_include_directories(hatch_form PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hatch_form PUBLIC hatch PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
+target_link_libraries(hatch_form PUBLIC hatch PRIVATE Eigen3::Eigen)
 set_target_properties(hatch_form PROPERTIES POSITION_INDEPENDENT_CODE ON)
 hatch_warnings(hatch_form)

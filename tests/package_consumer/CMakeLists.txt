@@ -9,3 +9,6 @@ target_link_libraries(consumer PRIVATE hatch::bake hatch::context)
 # A program that only renders: the renderer and the light TAM library, nothing else.
 add_executable(render_consumer render_consumer.cpp)
 target_link_libraries(render_consumer PRIVATE hatch::hatch hatch::tam)
+# The form library (cross fields, stroke mappings), which brings Eigen3 through the package.
+add_executable(form_consumer form_consumer.cpp)
+target_link_libraries(form_consumer PRIVATE hatch::form)
