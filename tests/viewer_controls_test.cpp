@@ -3,7 +3,9 @@
 // lavapipe with the validation layers, at 320×240 with a small TAM. Each change is checked on
 // the screenshots with image statistics against the picture without it; the re-bake's picture
 // is also compared with hatch-render's image of the re-baked spec.
+#include "image_compare.hpp"
 #include "process_runner.hpp"
+#include "test_models.hpp"
 #include "test_paths.hpp"
 
 #include "hatch/bake/baker.hpp"
@@ -338,6 +340,48 @@ TEST_F(ViewerControls, RebakeSwapsTheTamAndMatchesHatchRender) {
     EXPECT_LT(changedFraction(after, reference), 0.2 * swapped);
     EXPECT_NEAR(statsOf(after).ink, statsOf(reference).ink, 0.01);
     EXPECT_NEAR(contrastOf(after), contrastOf(reference), 0.1 * contrastOf(reference));
+}
+
+// A cutout model (an alpha-masked leaf whose texture is transparent on its left half): the
+// viewer draws its parts with the same double-sided and cutout material copies as hatch-render
+// (render_cli::drawWithPartMaterials), so the leaf has its hole, and the picture is
+// hatch-render's.
+TEST_F(ViewerControls, CutoutModelHasHolesAsInHatchRender) {
+    hatch::test::RgbaImage leaf{2, 1, {128, 128, 128, 0, 128, 128, 128, 255}};
+    ASSERT_TRUE(hatch::test::writePng(leaf, scratch_ + "/leaf.png"));
+    for (const char* mode : {"MASK", "OPAQUE"})
+        hatch::test::writeText(scratch_ + "/" + mode + ".gltf",
+                               hatch::test::texturedLeafGltf("leaf.png", mode));
+    const std::vector<std::string> view = {"--camera-elevation", "0"};
+    auto model = [&](const char* mode) {
+        std::vector<std::string> args = {"--model", scratch_ + "/" + mode + ".gltf"};
+        args.insert(args.end(), view.begin(), view.end());
+        return args;
+    };
+    const Rgb8 opaque = screenshot("opaque", model("OPAQUE"));
+    const Rgb8 masked = screenshot("masked", model("MASK"));
+
+    const std::string rendered = scratch_ + "/render.png";
+    std::vector<std::string> args = {"--validation",
+                                     "--device",
+                                     "lavapipe",
+                                     "--width",
+                                     std::to_string(kWidth),
+                                     "--height",
+                                     std::to_string(kHeight),
+                                     "--out",
+                                     rendered};
+    args.insert(args.end(), kSmallSpec.begin(), kSmallSpec.end());
+    const std::vector<std::string> maskedArgs = model("MASK");
+    args.insert(args.end(), maskedArgs.begin(), maskedArgs.end());
+    const RunResult render = hatch::test::runHatchRender(args);
+    ASSERT_EQ(render.exitCode, 0) << render.err;
+    const Rgb8 reference = readRgb(rendered);
+    if (opaque.pixels.empty() || masked.pixels.empty() || reference.pixels.empty())
+        return;
+    const double hole = changedFraction(opaque, masked);
+    EXPECT_GT(hole, 0.05) << "the masked half of the leaf is not cut away";
+    EXPECT_LT(changedFraction(masked, reference), 0.2 * hole) << "hatch-render cuts elsewhere";
 }
 
 TEST_F(ViewerControls, ExportsTheTamAsKtx2AndContactSheet) {

@@ -7,6 +7,7 @@
 //
 //   hatch-bench-render [--device auto|lavapipe|gpu|NAME] [--frames N] [--size WxH]
 //                      [--scene FILE.json]
+#include "part_materials.hpp"
 #include "render_options.hpp"
 #include "render_session.hpp"
 #include "scene.hpp"
@@ -207,13 +208,25 @@ int main(int argc, char** argv) {
         materials[m].mapping = modes[m].mapping;
         materials[m].outlineWidth = modes[m].outlineWidth;
     }
+    // Each mode's material and the copies the model's double-sided and cutout parts ask for,
+    // as hatch-render draws them (render_cli::applyPartMaterials). The copies depend on the
+    // parts and on the material's doubleSided and alphaCutoff, which no mode switches, so
+    // every mode maps the items alike and the three item lists take mode 0's indices.
+    std::vector<std::vector<Material>> modeMaterials(modeCount);
+    for (size_t m = 0; m < modeCount; ++m) {
+        render_cli::PartMaterialDraw parts;
+        render_cli::drawWithPartMaterials(std::span(&materials[m], 1), items, sceneContent, parts);
+        modeMaterials[m] = std::move(parts.materials);
+        if (m == 0)
+            for (size_t i = 0; i < items.size(); ++i)
+                items[i].material = skinnedItems[i].material = fieldItems[i].material =
+                    parts.items[i].material;
+    }
     // Compile every variant before timing; how long that takes is the hitch a draw() with
     // new options would otherwise have.
     const auto compileStart = std::chrono::steady_clock::now();
     for (size_t m = 0; m < modeCount; ++m)
-        if (auto r =
-                renderer->prepare(std::span(&materials[m], 1), view.lights, modes[m].depthPrepass);
-            !r)
+        if (auto r = renderer->prepare(modeMaterials[m], view.lights, modes[m].depthPrepass); !r)
             return fail(r.error().message);
     const double compileMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - compileStart)
@@ -230,7 +243,7 @@ int main(int argc, char** argv) {
         for (size_t m = 0; m < modeCount; ++m) {
             FrameParams frame;
             frame.camera = view.camera;
-            frame.materials = std::span(&materials[m], 1);
+            frame.materials = modeMaterials[m];
             frame.depthPrepass = modes[m].depthPrepass;
             std::copy(std::begin(scene.shading.ambientColor), std::end(scene.shading.ambientColor),
                       frame.ambientColor);

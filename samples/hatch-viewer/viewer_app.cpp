@@ -12,6 +12,7 @@
 #include "imgui_layer.hpp"
 #include "live_rebake.hpp"
 #include "orbit_input.hpp"
+#include "part_materials.hpp"
 #include "render_session.hpp"
 #include "scene_io.hpp"
 #include "scene_poser.hpp"
@@ -134,6 +135,9 @@ private:
     GpuTimer uiTimer_; ///< the UI's own GPU time, inside the pass
     ImGuiLayer ui_;
     ViewerScene scene_;
+    /// This frame's materials and items with the parts' double-sided and cutout copies
+    /// (render_cli::drawWithPartMaterials): what the renderer draws.
+    render_cli::PartMaterialDraw drawn_;
     LiveRebake rebake_; // its job and images are destroyed after the idle wait below
     TamCellsView cells_;
     IdleOnExit idle_;
@@ -258,10 +262,11 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
             item.objectColor[c] =
                 scene_.itemColors[i][size_t(c)] * controls_.objectColors[item.material][size_t(c)];
     }
+    render_cli::drawWithPartMaterials(controls_.materials, scene_.items, *content_, drawn_);
     FrameParams params;
     params.camera = frameView.camera;
     params.lights = frameView.lights;
-    params.materials = controls_.materials;
+    params.materials = drawn_.materials;
     std::copy(std::begin(controls_.ambientColor), std::end(controls_.ambientColor),
               params.ambientColor);
     params.ambientStrength = controls_.ambientStrength;
@@ -272,9 +277,8 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
         pass.depthCompare = VK_COMPARE_OP_GREATER;
     // The pipeline variants the edited materials and lights need, compiled before the draw
     // (which would compile them too, with a warning); nothing to do when none is missing.
-    unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
-           "hatch::Renderer::prepare");
-    unwrap(scene_.renderer.recordInPass(slot.cmd, pass, params, scene_.items),
+    unwrap(scene_.renderer.prepare(drawn_.materials, controls_.lights), "hatch::Renderer::prepare");
+    unwrap(scene_.renderer.recordInPass(slot.cmd, pass, params, drawn_.items),
            "hatch::Renderer::recordInPass");
     const Clock::time_point uiStart = Clock::now();
     uiTimer_.beginAfter(slot.cmd, slotIndex);

@@ -32,4 +32,11 @@ void applyPartMaterials(std::vector<Material>& materials, std::vector<DrawItem>&
     }
 }
 
+void drawWithPartMaterials(std::span<const Material> materials, std::span<const DrawItem> items,
+                           const SceneContent& content, PartMaterialDraw& into) {
+    into.materials.assign(materials.begin(), materials.end());
+    into.items.assign(items.begin(), items.end());
+    applyPartMaterials(into.materials, into.items, content);
+}
+
 } // namespace hatch::render_cli
