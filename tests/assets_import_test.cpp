@@ -125,11 +125,20 @@ TEST(AssetsImport, DoubleSidedAlphaAndVertexColoursComeFromTheMaterials) {
     EXPECT_NEAR(glass->alphaCutoff, 0.5f, 1e-6f);
     EXPECT_EQ(painted->alphaMode, AlphaMode::Opaque);
     EXPECT_FALSE(painted->doubleSided);
-    // The vertex colours' mean (half red, half blue) times the factor.
+    // The factor alone; the vertex colours (half red, half blue) per vertex, in file order.
     EXPECT_EQ(painted->vertexColors, 4u);
-    EXPECT_NEAR(painted->baseColor[0], 0.25f, 1e-5f);
-    EXPECT_NEAR(painted->baseColor[1], 0.0f, 1e-5f);
-    EXPECT_NEAR(painted->baseColor[2], 0.25f, 1e-5f);
+    EXPECT_NEAR(painted->baseColor[0], 0.5f, 1e-5f);
+    EXPECT_NEAR(painted->baseColor[1], 0.5f, 1e-5f);
+    EXPECT_NEAR(painted->baseColor[2], 0.5f, 1e-5f);
+    ASSERT_EQ(painted->mesh.colors.size(), painted->mesh.vertices.size());
+    size_t red = 0, blue = 0;
+    for (const VertexColor& c : painted->mesh.colors) {
+        red += c.rgba[0] == 255 && c.rgba[1] == 0 && c.rgba[2] == 0 ? 1 : 0;
+        blue += c.rgba[0] == 0 && c.rgba[1] == 0 && c.rgba[2] == 255 ? 1 : 0;
+    }
+    EXPECT_EQ(red, 2u);
+    EXPECT_EQ(blue, 2u);
+    EXPECT_TRUE(leaf->mesh.colors.empty());
     EXPECT_EQ(leaf->vertexColors, 0u);
     EXPECT_NEAR(leaf->baseColor[1], 1.0f, 1e-6f);
     ASSERT_EQ(model.warnings.size(), 1u);

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -92,7 +93,7 @@ TEST(RenderImport, InfoReportsEachMesh) {
     EXPECT_TRUE(contains(run.out, "auto mapping: uv, double-sided, alpha mask (cutoff 0.30)"))
         << run.out;
     EXPECT_TRUE(contains(run.out, "mesh 'painted'")) << run.out;
-    EXPECT_TRUE(contains(run.out, "vertex colours averaged into the object colour (4)")) << run.out;
+    EXPECT_TRUE(contains(run.out, "per-vertex colours (4)")) << run.out;
     EXPECT_TRUE(contains(run.out, "warning: --model: mesh 'glass': alpha blending (BLEND) is "
                                   "taken as a cutout"))
         << run.out;
@@ -182,6 +183,49 @@ TEST(RenderImport, AlphaMaskCutsTheLeaf) {
     // The quad covers a good part of the image; the mask removes about half of it.
     EXPECT_LT(opaque, 0.8);
     EXPECT_GT(mask - opaque, 0.5 * (1 - opaque) * 0.6) << "opaque " << opaque << " mask " << mask;
+}
+
+// A PLY quad whose left vertices are red and right ones blue (MeshData::colors), drawn with
+// --show-object-color: the picture is red on the left and blue on the right, not the mean's
+// purple all over (what the import drew before the per-vertex colour stream).
+TEST(RenderImport, VertexColoursShowPerVertex) {
+    const std::string dir = hatch::test::scratchDir("render_import_vertex_colours");
+    writeText(dir + "/quad.ply", "ply\nformat ascii 1.0\nelement vertex 4\n"
+                                 "property float x\nproperty float y\nproperty float z\n"
+                                 "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+                                 "element face 2\nproperty list uchar int vertex_indices\n"
+                                 "end_header\n"
+                                 "-1 -1 0 255 0 0\n1 -1 0 0 0 255\n1 1 0 0 0 255\n"
+                                 "-1 1 0 255 0 0\n3 0 1 2\n3 0 2 3\n");
+    const std::string out = dir + "/quad.png";
+    const RunResult run =
+        render({"--model", dir + "/quad.ply", "--width", "64", "--height", "64",
+                "--camera-elevation", "0", "--show-object-color", "--validation", "--out", out});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(run.err.find("warning") == std::string::npos) << run.err;
+    const auto image = hatch::test::readPng(out);
+    ASSERT_TRUE(image);
+    // Per column band: mean red minus blue over the pixels the quad colours (not grey).
+    auto redOverBlue = [&](uint32_t x0, uint32_t x1, size_t& coloured) {
+        double sum = 0;
+        coloured = 0;
+        for (uint32_t y = 0; y < image->height; ++y)
+            for (uint32_t x = x0; x < x1; ++x) {
+                const int r = image->at(x, y, 0), g = image->at(x, y, 1), b = image->at(x, y, 2);
+                if (std::max({r, g, b}) - std::min({r, g, b}) < 40)
+                    continue;
+                sum += r - b;
+                ++coloured;
+            }
+        return coloured ? sum / double(coloured) : 0.0;
+    };
+    size_t left = 0, right = 0;
+    const double leftBias = redOverBlue(0, image->width / 4, left);
+    const double rightBias = redOverBlue(image->width * 3 / 4, image->width, right);
+    ASSERT_GT(left, 20u);
+    ASSERT_GT(right, 20u);
+    EXPECT_GT(leftBias, 80.0) << "the left of the quad is red";
+    EXPECT_LT(rightBias, -80.0) << "the right of the quad is blue";
 }
 
 TEST(RenderImport, DoubleSidedPartSeenFromBehindKeepsItsHatching) {

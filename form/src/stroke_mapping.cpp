@@ -177,6 +177,8 @@ Result<StrokeMapping> buildStrokeMapping(const MeshData& mesh,
             out.sourceVertex.push_back(corner[k]);
             if (!mesh.skin.empty())
                 result.skin.push_back(mesh.skin[corner[k]]);
+            if (!mesh.colors.empty())
+                result.colors.push_back(mesh.colors[corner[k]]);
         }
     }
     out.field = std::move(*field);

@@ -126,6 +126,8 @@ Result<StrokeMapping> decodeStrokeMapping(std::span<const uint8_t> bytes, uint64
         m.patchCoords.push_back(get<VertexPatchCoords>(bytes, at));
         if (!input.skin.empty())
             m.skin.push_back(input.skin[source]);
+        if (!input.colors.empty())
+            m.colors.push_back(input.colors[source]);
     }
     m.indices.reserve(indices);
     for (uint64_t i = 0; i < indices; ++i)

@@ -1,5 +1,6 @@
 // The hatching fragment shader (hatch.frag; hatch_weights.frag defines TONE_WEIGHTS for
-// Praun's per-vertex blend weights).
+// Praun's per-vertex blend weights; the *_colors.frag forms define VERTEX_COLORS: the object
+// colour interpolated from the vertices' colours).
 #include "render_common.glsl"
 
 // The item's TAM as tone pairs: layer k holds tone k - 1 (white for k = 0) in r, tone k in g,
@@ -21,6 +22,10 @@ layout(location = 7) in vec2 inPatchWeights;
 #include "tone_weights.glsl"
 layout(location = 8) in vec4 inLighterWeights[TONE_WEIGHT_VECS];
 layout(location = 8 + TONE_WEIGHT_VECS) in vec4 inDarkerWeights[TONE_WEIGHT_VECS];
+#endif
+
+#ifdef VERTEX_COLORS
+layout(location = 16) in vec3 inObjectColor;
 #endif
 
 layout(location = 0) out vec4 outColor;
@@ -152,7 +157,11 @@ void main() {
     vec4 surface = SURFACE != SURFACE_OFF ? texture(surfaceTexture, inUv) : vec4(1.0);
     if (ALPHA_CUTOUT && texture(surfaceTexture, inUv).a < uintBitsToFloat(material.modes.w))
         discard;
+#ifdef VERTEX_COLORS
+    vec3 objectColor = inObjectColor;
+#else
     vec3 objectColor = draw.objectColor.rgb;
+#endif
 
     vec3 lightColor;
     float lookup;

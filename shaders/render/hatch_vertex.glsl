@@ -1,6 +1,7 @@
 // The hatching vertex shader (hatch.vert; hatch_skinned.vert defines SKINNED; the
 // hatch_weights*.vert forms define TONE_WEIGHTS for per-vertex tone blend weights; the
-// *_field*.vert forms define FIELD_MAPPING and read the lapped patch coordinates, binding 2).
+// *_field*.vert forms define FIELD_MAPPING and read the lapped patch coordinates, binding 2;
+// the *_colors.vert forms define VERTEX_COLORS and read the per-vertex colours, binding 3).
 #include "render_common.glsl"
 
 layout(location = 0) in vec3 inPosition;
@@ -12,6 +13,11 @@ layout(location = 2) in vec2 inUv;
 #ifdef FIELD_MAPPING
 layout(location = 5) in vec4 inPatchCoords; // MeshData::patchCoords: two slots' (x, y) …
 layout(location = 6) in vec2 inPatchWeights; // … and their splotch weights
+#endif
+
+#ifdef VERTEX_COLORS
+layout(location = 7) in vec4 inColor;          // MeshData::colors (RGBA8 unorm)
+layout(location = 16) out vec3 outObjectColor; // the object colour times the vertex's
 #endif
 
 layout(location = 0) out vec3 outWorld;
@@ -46,11 +52,16 @@ void main() {
     outPatchCoords = vec4(0.0);
     outPatchWeights = vec2(1.0, 0.0);
 #endif
+    vec3 objectColor = draw.objectColor.rgb;
+#ifdef VERTEX_COLORS
+    objectColor *= inColor.rgb;
+    outObjectColor = objectColor;
+#endif
     outVertexLookup = vec4(0.0);
     if (SHADING_PATH == PATH_PER_VERTEX || SHADING_PATH == PATH_INTERPOLATED_LOOKUP) {
         MaterialRecord m = itemMaterial();
         vec3 lightColor;
-        float v = hatchLookup(m, outWorld, outNormal, draw.objectColor.rgb, lightColor);
+        float v = hatchLookup(m, outWorld, outNormal, objectColor, lightColor);
         outVertexLookup = vec4(v, lightColor);
 #ifdef TONE_WEIGHTS
         // The Appendix B blend of this vertex: layer k, 1 - w on its lighter tone (r), w on its

@@ -59,6 +59,14 @@ static_assert(sizeof(VertexPatchCoords) == 24, "VertexPatchCoords must stay 24 b
 static_assert(std::is_standard_layout_v<VertexPatchCoords>,
               "VertexPatchCoords must be standard layout");
 
+/// The colour of one vertex (MeshData::colors): RGBA8, 0 … 255 standing for 0 … 1, in the
+/// space of DrawItem::objectColor (linear, as glTF's COLOR_0), which it multiplies. 4 bytes
+/// (the GPU layout: VK_FORMAT_R8G8B8A8_UNORM). The alpha is kept but not drawn.
+struct VertexColor {
+    uint8_t rgba[4] = {255, 255, 255, 255};
+};
+static_assert(sizeof(VertexColor) == 4, "VertexColor must stay 4 bytes (it is the GPU layout)");
+
 /// The most joints one skinned mesh may have.
 inline constexpr uint32_t kMaxJointsPerMesh = 1024;
 
@@ -81,6 +89,11 @@ struct MeshData {
     /// Optional: empty, or one entry per vertex, the stroke coordinates that
     /// TextureMapping::Field draws with (draw() refuses that mapping for a mesh without them).
     std::vector<VertexPatchCoords> patchCoords;
+    /// Optional: empty, or one colour per vertex. The renderer multiplies the item's object
+    /// colour by it, interpolated over the faces (what Material::showObjectColor shows and
+    /// Material::objectColorInLookup darkens by). A mesh without colours draws with pipelines
+    /// that neither read nor interpolate them.
+    std::vector<VertexColor> colors;
 };
 
 /// A UV sphere of the given radius.
@@ -201,7 +214,8 @@ UvQuality measureUvQuality(const MeshData& mesh);
 /// kMaxJointsPerMesh with skin (or not 0 without), a joint index not below jointCount, or
 /// weights that are negative, not finite or do not sum to 1 within 1e-3; for patchCoords, a
 /// size that is neither 0 nor the vertex count, or a non-finite coordinate or weight, or a
-/// negative weight, or a vertex whose weights are both 0.
+/// negative weight, or a vertex whose weights are both 0; colors of a size that is neither 0
+/// nor the vertex count.
 std::string validateMesh(const MeshData& mesh);
 
 } // namespace hatch

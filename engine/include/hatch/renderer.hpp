@@ -247,8 +247,9 @@ public:
     /// Compiles the pipeline variants that `materials` with `lights` need for meshes with and
     /// without UVs, so the first draw() with these options does not. Only the number of
     /// lights of each type matters, not their positions, colours or order. The skinned
-    /// variants are compiled too once a skinned mesh has been uploaded, so upload meshes
-    /// first. draw() compiles missing variants itself (and says so through onMessage).
+    /// variants are compiled too once a skinned mesh has been uploaded, and the vertex-colour
+    /// ones once a mesh with MeshData::colors has, so upload meshes first. draw() compiles missing
+    /// variants itself (and says so through onMessage).
     Result<void> prepare(std::span<const Material> materials, std::span<const Light> lights,
                          bool depthPrepass = false);
 

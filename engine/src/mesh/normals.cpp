@@ -147,6 +147,13 @@ void computeTangents(MeshData& mesh) {
 
 namespace {
 
+std::string validateColors(const MeshData& mesh) {
+    if (mesh.colors.empty() || mesh.colors.size() == mesh.vertices.size())
+        return {};
+    return "colors has " + std::to_string(mesh.colors.size()) + " entries for " +
+           std::to_string(mesh.vertices.size()) + " vertices";
+}
+
 std::string validatePatchCoords(const MeshData& mesh) {
     if (mesh.patchCoords.empty())
         return {};
@@ -195,6 +202,8 @@ std::string validateMesh(const MeshData& mesh) {
     }
     if (std::string skin = detail::validateSkin(mesh); !skin.empty())
         return skin;
+    if (std::string colors = validateColors(mesh); !colors.empty())
+        return colors;
     return validatePatchCoords(mesh);
 }
 

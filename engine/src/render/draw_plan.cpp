@@ -110,8 +110,9 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
         const bool skinned = mesh->jointCount > 0;
         if (auto palette = checkPalette(item, mesh->jointCount); !palette)
             return palette.error();
-        const ItemTraits traits{mesh->hasUvs, skinned, item.texture != kNoTexture, hasPatchCoords,
-                                mesh->uvsFitAuto};
+        const ItemTraits traits{
+            mesh->hasUvs,   skinned,          item.texture != kNoTexture,
+            hasPatchCoords, mesh->uvsFitAuto, mesh->colors.get() != VK_NULL_HANDLE};
         VkPipeline& pipeline = use.pipelines[traits.index()];
         if (pipeline == VK_NULL_HANDLE) {
             const PipelineVariant variant =
@@ -170,7 +171,8 @@ Result<void> planDraw(const PlanResources& r, const FrameParams& frame,
 }
 
 Result<void> preparePipelines(const PlanResources& r, std::span<const Material> materials,
-                              std::span<const Light> lights, bool depthPrepass, bool skinnedToo) {
+                              std::span<const Light> lights, bool depthPrepass, bool skinnedToo,
+                              bool colorsToo) {
     if (lights.size() > kMaxLights)
         return makeError("prepare: " + std::to_string(lights.size()) + " lights given; at most " +
                          std::to_string(kMaxLights) + " are supported");
@@ -191,19 +193,22 @@ Result<void> preparePipelines(const PlanResources& r, std::span<const Material> 
             for (bool hasUvs : {true, false})
                 for (bool hasTexture : {false, true})
                     for (bool hasPatchCoords : {false, true})
-                        for (bool uvsFitAuto : {true, false}) {
-                            if (hasPatchCoords && m.mapping != TextureMapping::Field)
-                                continue; // the same variants as without
-                            // Only Auto on a mesh with UVs tells the two apart.
-                            if (!uvsFitAuto && !(hasUvs && m.mapping == TextureMapping::Auto))
-                                continue;
-                            const ItemTraits traits{hasUvs, skinned, hasTexture, hasPatchCoords,
-                                                    uvsFitAuto};
-                            const PipelineVariant v = chooseVariant(
-                                m, counts, traits, (*tam)->shape.mipLevels, boxFirstMip);
-                            if (auto p = r.pipelines.hatch(v, false); !p)
-                                return p.error();
-                        }
+                        for (bool uvsFitAuto : {true, false})
+                            for (bool hasColors : {false, true}) {
+                                if (hasColors && !colorsToo)
+                                    continue;
+                                if (hasPatchCoords && m.mapping != TextureMapping::Field)
+                                    continue; // the same variants as without
+                                // Only Auto on a mesh with UVs tells the two apart.
+                                if (!uvsFitAuto && !(hasUvs && m.mapping == TextureMapping::Auto))
+                                    continue;
+                                const ItemTraits traits{hasUvs,         skinned,    hasTexture,
+                                                        hasPatchCoords, uvsFitAuto, hasColors};
+                                const PipelineVariant v = chooseVariant(
+                                    m, counts, traits, (*tam)->shape.mipLevels, boxFirstMip);
+                                if (auto p = r.pipelines.hatch(v, false); !p)
+                                    return p.error();
+                            }
             // A cutout material cuts items with a texture on a mesh with UVs, not the others.
             for (bool cutout : {false, true}) {
                 if (cutout && !(m.alphaCutoff > 0.0f))

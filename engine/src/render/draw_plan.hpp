@@ -67,8 +67,10 @@ struct DrawPlan {
 Result<void> planDraw(const PlanResources& resources, const FrameParams& frame,
                       std::span<const DrawItem> items, DrawPlan& plan);
 
-/// Compiles what `materials` under `lights` need for every kind of mesh (Renderer::prepare).
+/// Compiles what `materials` under `lights` need for every kind of mesh (Renderer::prepare);
+/// the skinned and the vertex-colour variants only when asked for.
 Result<void> preparePipelines(const PlanResources& resources, std::span<const Material> materials,
-                              std::span<const Light> lights, bool depthPrepass, bool skinnedToo);
+                              std::span<const Light> lights, bool depthPrepass, bool skinnedToo,
+                              bool colorsToo);
 
 } // namespace hatch::detail

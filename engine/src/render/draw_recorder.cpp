@@ -64,6 +64,11 @@ public:
                 const VkDeviceSize zero = 0;
                 c_.fn.vkCmdBindVertexBuffers(cmd_, 2, 1, &patchCoords, &zero);
             }
+            if (mesh.colors.get() != VK_NULL_HANDLE) { // binding 3, read by the colour variants
+                const VkBuffer colors = mesh.colors.get();
+                const VkDeviceSize zero = 0;
+                c_.fn.vkCmdBindVertexBuffers(cmd_, 3, 1, &colors, &zero);
+            }
             c_.fn.vkCmdBindIndexBuffer(cmd_, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
             mesh_ = &mesh;
         }

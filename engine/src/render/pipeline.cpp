@@ -5,14 +5,24 @@
 #include <hatch_spv/depth_cutout_vert.h>
 #include <hatch_spv/depth_skinned_vert.h>
 #include <hatch_spv/depth_vert.h>
+#include <hatch_spv/hatch_colors_frag.h>
+#include <hatch_spv/hatch_colors_vert.h>
+#include <hatch_spv/hatch_field_colors_vert.h>
+#include <hatch_spv/hatch_field_skinned_colors_vert.h>
 #include <hatch_spv/hatch_field_skinned_vert.h>
 #include <hatch_spv/hatch_field_vert.h>
 #include <hatch_spv/hatch_frag.h>
+#include <hatch_spv/hatch_skinned_colors_vert.h>
 #include <hatch_spv/hatch_skinned_vert.h>
 #include <hatch_spv/hatch_vert.h>
+#include <hatch_spv/hatch_weights_colors_frag.h>
+#include <hatch_spv/hatch_weights_colors_vert.h>
+#include <hatch_spv/hatch_weights_field_colors_vert.h>
+#include <hatch_spv/hatch_weights_field_skinned_colors_vert.h>
 #include <hatch_spv/hatch_weights_field_skinned_vert.h>
 #include <hatch_spv/hatch_weights_field_vert.h>
 #include <hatch_spv/hatch_weights_frag.h>
+#include <hatch_spv/hatch_weights_skinned_colors_vert.h>
 #include <hatch_spv/hatch_weights_skinned_vert.h>
 #include <hatch_spv/hatch_weights_vert.h>
 #include <hatch_spv/outline_frag.h>
@@ -47,6 +57,7 @@ struct PipelineShape {
     uint32_t attributes = 7;
     bool skinned = false; ///< joints and weights from binding 1
     bool field = false;   ///< lapped patch coordinates from binding 2
+    bool colors = false;  ///< per-vertex colours from binding 3
     bool colorWrite = true;
     const char* name = "";
 };
@@ -71,6 +82,8 @@ Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipeline
         bindings.push_back({1, sizeof(VertexSkin), VK_VERTEX_INPUT_RATE_VERTEX});
     if (shape.field)
         bindings.push_back({2, sizeof(VertexPatchCoords), VK_VERTEX_INPUT_RATE_VERTEX});
+    if (shape.colors)
+        bindings.push_back({3, sizeof(VertexColor), VK_VERTEX_INPUT_RATE_VERTEX});
     // The tangent stays in the vertex layout for normal-mapped surfaces; no shader reads it
     // yet, so it is not bound as an attribute.
     const std::array<VkVertexInputAttributeDescription, 3> vertexAttributes{{
@@ -94,6 +107,8 @@ Result<vk::Unique<VkPipeline>> createPipeline(const vk::DeviceRef& d, VkPipeline
         attributes.push_back(
             {6, 2, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(VertexPatchCoords, weights))});
     }
+    if (shape.colors)
+        attributes.push_back({7, 3, VK_FORMAT_R8G8B8A8_UNORM, 0});
     VkPipelineVertexInputStateCreateInfo vertexInput{
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = uint32_t(bindings.size());
@@ -174,7 +189,31 @@ Result<RenderShaders> RenderShaders::create(const vk::DeviceRef& d) {
         const char* name;
         vk::Unique<VkShaderModule> RenderShaders::*slot;
     };
-    const std::array<Source, 18> sources{{
+    const std::array<Source, 28> sources{{
+        {hatch_spv_hatch_colors_vert, "vkCreateShaderModule hatch_colors.vert",
+         &RenderShaders::hatchColorsVert},
+        {hatch_spv_hatch_skinned_colors_vert, "vkCreateShaderModule hatch_skinned_colors.vert",
+         &RenderShaders::hatchSkinnedColorsVert},
+        {hatch_spv_hatch_field_colors_vert, "vkCreateShaderModule hatch_field_colors.vert",
+         &RenderShaders::hatchFieldColorsVert},
+        {hatch_spv_hatch_field_skinned_colors_vert,
+         "vkCreateShaderModule hatch_field_skinned_colors.vert",
+         &RenderShaders::hatchFieldSkinnedColorsVert},
+        {hatch_spv_hatch_weights_colors_vert, "vkCreateShaderModule hatch_weights_colors.vert",
+         &RenderShaders::weightsColorsVert},
+        {hatch_spv_hatch_weights_skinned_colors_vert,
+         "vkCreateShaderModule hatch_weights_skinned_colors.vert",
+         &RenderShaders::weightsSkinnedColorsVert},
+        {hatch_spv_hatch_weights_field_colors_vert,
+         "vkCreateShaderModule hatch_weights_field_colors.vert",
+         &RenderShaders::weightsFieldColorsVert},
+        {hatch_spv_hatch_weights_field_skinned_colors_vert,
+         "vkCreateShaderModule hatch_weights_field_skinned_colors.vert",
+         &RenderShaders::weightsFieldSkinnedColorsVert},
+        {hatch_spv_hatch_colors_frag, "vkCreateShaderModule hatch_colors.frag",
+         &RenderShaders::hatchColorsFrag},
+        {hatch_spv_hatch_weights_colors_frag, "vkCreateShaderModule hatch_weights_colors.frag",
+         &RenderShaders::weightsColorsFrag},
         {hatch_spv_hatch_field_vert, "vkCreateShaderModule hatch_field.vert",
          &RenderShaders::hatchFieldVert},
         {hatch_spv_hatch_field_skinned_vert, "vkCreateShaderModule hatch_field_skinned.vert",
@@ -238,19 +277,38 @@ createHatchPipeline(const vk::DeviceRef& d, const RenderShaders& shaders, VkPipe
     }};
     const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
                                               sizeof values, &values};
+    using Module = vk::Unique<VkShaderModule> RenderShaders::*;
+    // [weights][field][skinned][colours]
+    constexpr std::array<Module, 16> vertexShaders{&RenderShaders::hatchVert,
+                                                   &RenderShaders::hatchColorsVert,
+                                                   &RenderShaders::hatchSkinnedVert,
+                                                   &RenderShaders::hatchSkinnedColorsVert,
+                                                   &RenderShaders::hatchFieldVert,
+                                                   &RenderShaders::hatchFieldColorsVert,
+                                                   &RenderShaders::hatchFieldSkinnedVert,
+                                                   &RenderShaders::hatchFieldSkinnedColorsVert,
+                                                   &RenderShaders::weightsVert,
+                                                   &RenderShaders::weightsColorsVert,
+                                                   &RenderShaders::weightsSkinnedVert,
+                                                   &RenderShaders::weightsSkinnedColorsVert,
+                                                   &RenderShaders::weightsFieldVert,
+                                                   &RenderShaders::weightsFieldColorsVert,
+                                                   &RenderShaders::weightsFieldSkinnedVert,
+                                                   &RenderShaders::weightsFieldSkinnedColorsVert};
+    constexpr std::array<Module, 4> fragmentShaders{
+        // [weights][colours]
+        &RenderShaders::hatchFrag, &RenderShaders::hatchColorsFrag, &RenderShaders::weightsFrag,
+        &RenderShaders::weightsColorsFrag};
     PipelineShape shape;
-    const bool weights = variant.path == ShadingPath::PerVertex;
-    const RenderShaders& s = shaders;
-    if (variant.field)
-        shape.vert = weights
-                         ? (variant.skinned ? s.weightsFieldSkinnedVert : s.weightsFieldVert).get()
-                         : (variant.skinned ? s.hatchFieldSkinnedVert : s.hatchFieldVert).get();
-    else
-        shape.vert = weights ? (variant.skinned ? s.weightsSkinnedVert : s.weightsVert).get()
-                             : (variant.skinned ? s.hatchSkinnedVert : s.hatchVert).get();
-    shape.frag = weights ? s.weightsFrag.get() : s.hatchFrag.get();
+    const size_t weights = variant.path == ShadingPath::PerVertex ? 1 : 0;
+    const size_t colors = variant.vertexColors ? 1 : 0;
+    shape.vert = (shaders.*vertexShaders[weights * 8 + size_t(variant.field) * 4 +
+                                         size_t(variant.skinned) * 2 + colors])
+                     .get();
+    shape.frag = (shaders.*fragmentShaders[weights * 2 + colors]).get();
     shape.skinned = variant.skinned;
     shape.field = variant.field;
+    shape.colors = variant.vertexColors;
     shape.specialization = &specialization;
     shape.name = "vkCreateGraphicsPipelines (hatch)";
     return createPipeline(d, layout, desc, shape);

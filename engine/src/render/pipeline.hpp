@@ -19,6 +19,10 @@ struct RenderShaders {
         weightsFieldSkinnedVert;
     /// Praun's per-vertex blend weights (ShadingPath::PerVertex).
     vk::Unique<VkShaderModule> weightsVert, weightsSkinnedVert, weightsFrag;
+    /// The same, reading and interpolating per-vertex colours (binding 3).
+    vk::Unique<VkShaderModule> hatchColorsVert, hatchSkinnedColorsVert, hatchFieldColorsVert,
+        hatchFieldSkinnedColorsVert, weightsColorsVert, weightsSkinnedColorsVert,
+        weightsFieldColorsVert, weightsFieldSkinnedColorsVert, hatchColorsFrag, weightsColorsFrag;
     vk::Unique<VkShaderModule> outlineVert, outlineSkinnedVert, outlineFrag;
     vk::Unique<VkShaderModule> depthVert, depthSkinnedVert;
     /// The depth prepass of cutouts: UVs passed on, and a fragment shader that discards.

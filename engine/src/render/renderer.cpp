@@ -296,7 +296,10 @@ Result<void> Renderer::prepare(std::span<const Material> materials, std::span<co
                                bool depthPrepass) {
     Impl& m = *impl_;
     const bool skinnedToo = m.meshes.any([](const GpuMesh& mesh) { return mesh.jointCount > 0; });
-    return preparePipelines(m.planResources(), materials, lights, depthPrepass, skinnedToo);
+    const bool colorsToo =
+        m.meshes.any([](const GpuMesh& mesh) { return mesh.colors.get() != VK_NULL_HANDLE; });
+    return preparePipelines(m.planResources(), materials, lights, depthPrepass, skinnedToo,
+                            colorsToo);
 }
 
 Result<void> Renderer::Impl::record(VkCommandBuffer cmd, const PassState& pass,

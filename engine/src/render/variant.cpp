@@ -73,6 +73,7 @@ PipelineVariant chooseVariant(const Material& m, const LightCounts& lights,
     v.lightColors = m.showLightColors;
     v.skinned = traits.meshIsSkinned;
     v.cutout = m.alphaCutoff > 0.0f && traits.itemHasTexture && traits.meshHasUvs;
+    v.vertexColors = traits.meshHasColors;
     return v;
 }
 

@@ -37,6 +37,9 @@ struct PipelineVariant {
     bool skinned = false;     ///< the mesh is skinned (joints and weights, a joint palette)
     bool field = false;       ///< TextureMapping::Field: lapped patch coordinates (binding 2)
     bool cutout = false;      ///< fragments are cut by the surface texture's alpha
+    /// Per-vertex colours (MeshData::colors, binding 3) multiply the object colour: the
+    /// *_colors shaders, which read and interpolate them.
+    bool vertexColors = false;
 
     /// A key that tells variants apart.
     uint32_t key() const {
@@ -44,7 +47,7 @@ struct PipelineVariant {
                (lodBias ? 32u : 0u) | (uint32_t(surface) << 6) | lights.directional << 8 |
                lights.point << 12 | lights.spot << 16 | (specular ? 1u << 20 : 0u) |
                (lightColors ? 1u << 21 : 0u) | (skinned ? 1u << 22 : 0u) | (field ? 1u << 23 : 0u) |
-               (cutout ? 1u << 24 : 0u);
+               (cutout ? 1u << 24 : 0u) | (vertexColors ? 1u << 25 : 0u);
     }
 };
 
@@ -73,13 +76,15 @@ struct ItemTraits {
     bool meshHasPatchCoords = false;
     /// TextureMapping::Auto may map by the mesh's UVs (GpuMesh::uvsFitAuto).
     bool meshUvsFitAuto = true;
-    /// Packed as a 5-bit index (for per-draw caches of variants).
+    bool meshHasColors = false; ///< MeshData::colors
+    /// Packed as a 6-bit index (for per-draw caches of variants).
     uint32_t index() const {
         return (meshHasUvs ? 1u : 0u) | (meshIsSkinned ? 2u : 0u) | (itemHasTexture ? 4u : 0u) |
-               (meshHasPatchCoords ? 8u : 0u) | (meshUvsFitAuto ? 16u : 0u);
+               (meshHasPatchCoords ? 8u : 0u) | (meshUvsFitAuto ? 16u : 0u) |
+               (meshHasColors ? 32u : 0u);
     }
 };
-inline constexpr size_t kItemTraitCombinations = 32;
+inline constexpr size_t kItemTraitCombinations = 64;
 
 /// The variant that draws an item with `traits` in `material` under `lights`, for a TAM of
 /// `tamMipLevels` mips whose box-filter switch starts at mip `boxFirstMip` (see

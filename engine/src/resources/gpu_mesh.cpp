@@ -69,9 +69,17 @@ Result<GpuMesh> uploadGpuMesh(const vk::MemoryContext& memory, const vk::Dispatc
             return staged.error();
         patchCoords = std::move(*staged);
     }
+    std::optional<StagedBuffer> colors;
+    if (!mesh.colors.empty()) {
+        auto staged = stagedBuffer(memory, bytesOf(mesh.colors), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        if (!staged)
+            return staged.error();
+        colors = std::move(*staged);
+    }
     auto r = submit([&](VkCommandBuffer cmd) {
-        for (const StagedBuffer* b : {&*vertices, &*indices, skin ? &*skin : nullptr,
-                                      patchCoords ? &*patchCoords : nullptr})
+        for (const StagedBuffer* b :
+             {&*vertices, &*indices, skin ? &*skin : nullptr, patchCoords ? &*patchCoords : nullptr,
+              colors ? &*colors : nullptr})
             if (b) {
                 const VkBufferCopy all{0, 0, b->device.size()};
                 fn.vkCmdCopyBuffer(cmd, b->stage.get(), b->device.get(), 1, &all);
@@ -100,6 +108,8 @@ Result<GpuMesh> uploadGpuMesh(const vk::MemoryContext& memory, const vk::Dispatc
     }
     if (patchCoords)
         gpu.patchCoords = std::move(patchCoords->device);
+    if (colors)
+        gpu.colors = std::move(colors->device);
     gpu.boundingSize = boundingSize(mesh);
     return gpu;
 }

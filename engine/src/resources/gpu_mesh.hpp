@@ -19,6 +19,7 @@ struct GpuMesh {
     vk::Buffer skin;         ///< VertexSkin per vertex (binding 1) when skinned
     uint32_t jointCount = 0; ///< 0: rigid
     vk::Buffer patchCoords;  ///< VertexPatchCoords per vertex (binding 2) when the mesh has them
+    vk::Buffer colors;       ///< VertexColor per vertex (binding 3) when the mesh has them
     /// The largest side of the vertices' bounding box (TilingUnit::ObjectSize), > 0.
     float boundingSize = 1;
 };

@@ -75,28 +75,22 @@ Upright uprightFor(const ImportedScene& imported, const ImportOptions& options) 
     return upright;
 }
 
-/// The mean of the mesh's first vertex-colour set, linear RGBA clamped to [0, 1]; nullopt
-/// without one (or when no colour is finite).
-std::optional<std::array<float, 4>> meanVertexColor(const aiMesh& mesh) {
-    if (!mesh.HasVertexColors(0) || mesh.mNumVertices == 0)
-        return std::nullopt;
-    std::array<double, 4> sum{0, 0, 0, 0};
-    size_t counted = 0;
+/// The mesh's first vertex-colour set as RGBA8 (MeshData::colors: convertPart keeps assimp's
+/// vertex order), each channel clamped to [0, 1]; a channel that is not finite is taken as 1.
+/// Empty without one.
+std::vector<VertexColor> vertexColors(const aiMesh& mesh) {
+    std::vector<VertexColor> colors;
+    if (!mesh.HasVertexColors(0))
+        return colors;
+    auto byte = [](float x) {
+        return uint8_t(std::lround(std::isfinite(x) ? std::clamp(x, 0.0f, 1.0f) * 255.0f : 255.0f));
+    };
+    colors.reserve(mesh.mNumVertices);
     for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
         const aiColor4D& c = mesh.mColors[0][i];
-        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) ||
-            !std::isfinite(c.a))
-            continue;
-        sum[0] += std::clamp(c.r, 0.0f, 1.0f);
-        sum[1] += std::clamp(c.g, 0.0f, 1.0f);
-        sum[2] += std::clamp(c.b, 0.0f, 1.0f);
-        sum[3] += std::clamp(c.a, 0.0f, 1.0f);
-        ++counted;
+        colors.push_back({{byte(c.r), byte(c.g), byte(c.b), byte(c.a)}});
     }
-    if (counted == 0)
-        return std::nullopt;
-    return std::array<float, 4>{float(sum[0] / double(counted)), float(sum[1] / double(counted)),
-                                float(sum[2] / double(counted)), float(sum[3] / double(counted))};
+    return colors;
 }
 
 /// The instance's mesh: flattened into model space, or for a mesh with bones in its bind
@@ -182,13 +176,11 @@ Result<Model> buildModel(const fs::path& path, const ImportedScene& imported,
         Part part = std::move(*converted);
         if (part.mesh.indices.empty())
             continue; // points or lines only
+        part.mesh.colors = vertexColors(source);
+        part.vertexColors = part.mesh.colors.size();
         if (const std::string problem = validateMesh(part.mesh); !problem.empty())
             return modelError(
                 path, std::string("mesh '").append(part.name).append("': ").append(problem));
-        if (const auto mean = meanVertexColor(source)) {
-            part.baseColor = *mean;
-            part.vertexColors = source.mNumVertices;
-        }
         if (source.mMaterialIndex < scene.mNumMaterials) {
             const MaterialInfo material = readMaterial(*scene.mMaterials[source.mMaterialIndex]);
             if (auto applied = applyMaterial(material, part, textures, options, model.warnings,

@@ -53,7 +53,7 @@ std::string meshLine(const SceneDraw& draw) {
     if (draw.alpha != assets::AlphaMode::Opaque)
         line += format(" (cutoff %.2f)", draw.alphaCutoff);
     if (draw.vertexColors > 0)
-        line += format(", vertex colours averaged into the object colour (%zu)", draw.vertexColors);
+        line += format(", per-vertex colours (%zu)", draw.vertexColors);
     if (draw.texture)
         line += ", textured";
     return line + "\n";

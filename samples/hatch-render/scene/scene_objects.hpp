@@ -33,7 +33,7 @@ struct SceneDraw {
     bool doubleSided = false; ///< drawn with its object's material made double-sided
     assets::AlphaMode alpha = assets::AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
-    size_t vertexColors = 0; ///< vertex colours averaged into `color`
+    size_t vertexColors = 0; ///< the mesh's per-vertex colours (MeshData::colors)
 };
 
 /// What the import made of one model object (for --info).

@@ -59,8 +59,8 @@ enum class AlphaMode {
 struct Part {
     std::string name; ///< the node's name, or the mesh's
     MeshData mesh;    ///< valid: validateMesh(mesh) is empty
-    /// Linear RGBA: baseColorFactor / diffuse colour, times the mean of the mesh's vertex
-    /// colours (COLOR_0 in glTF, vertex colours in OBJ, PLY, Collada) where it has them.
+    /// Linear RGBA: baseColorFactor / diffuse colour (the mesh's vertex colours, where it
+    /// has them, are in mesh.colors and multiply it per vertex).
     std::array<float, 4> baseColor{1, 1, 1, 1};
     std::optional<uint32_t> texture; ///< index into Model::textures
     uint32_t node = 0;               ///< the node instancing it, in Skeleton::nodes
@@ -72,8 +72,8 @@ struct Part {
     /// Mask: texels whose alpha is below it are cut out (glTF alphaCutoff, default 0.5).
     /// Blend: 0.5 as well.
     float alphaCutoff = 0.5f;
-    /// The vertex colours baseColor took its mean of (0 when the mesh has none): the mean
-    /// stands for them, since hatch shades one object colour per draw.
+    /// How many vertex colours the mesh carries (MeshData::colors: COLOR_0 in glTF, vertex
+    /// colours in OBJ, PLY, Collada); 0 when it has none.
     size_t vertexColors = 0;
 };
 

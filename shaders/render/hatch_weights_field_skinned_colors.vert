@@ -1,0 +1,7 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#define SKINNED
+#define TONE_WEIGHTS
+#define FIELD_MAPPING
+#define VERTEX_COLORS
+#include "hatch_vertex.glsl"
