@@ -257,11 +257,12 @@ public:
     /// synchronization contract above). Items are drawn sorted by pipeline, TAM and texture.
     ///
     /// Each combination of tone evaluation (or no hatching), mapping, box-filter blending,
-    /// surface texture use, skinning and the number of lights of each type is a pipeline
-    /// variant specialised at compile time (specialization constants), so unused features cost
-    /// nothing and the light loops unroll. A variant is compiled the first time a draw needs
-    /// it, which can take milliseconds to tens of milliseconds; call prepare() ahead of time
-    /// to avoid that hitch.
+    /// surface texture use, alpha cutout, skinning, per-vertex colours (MeshData::colors)
+    /// and the number of lights of each type is a pipeline variant specialised at compile
+    /// time (specialization constants; shader forms for the optional vertex streams), so
+    /// unused features cost nothing and the light loops unroll. A variant is compiled the first
+    /// time a draw needs it, which can take milliseconds to tens of milliseconds; call prepare()
+    /// ahead of time to avoid that hitch.
     Result<void> draw(VkCommandBuffer cmd, const RenderTarget& target, const FrameParams& frame,
                       std::span<const DrawItem> items);
 
