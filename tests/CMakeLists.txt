@@ -180,7 +180,8 @@ endif()
 # control shader is invalid SPIR-V ("Invalid back or cross-edge in the CFG") and lavapipe
 # refuses it (docs/testing.md, "GPU-assisted validation").
 set(HATCH_GPU_ASSISTED_SUITES gpu_assisted_test renderer_test renderer_frames_test
-                              renderer_cutout_test render_golden_test skinning_test)
+                              renderer_cutout_test renderer_vertex_colors_test render_golden_test
+                              skinning_test)
 foreach(suite ${HATCH_GPU_ASSISTED_SUITES})
   if(TARGET ${suite})
     add_test(NAME GpuAssistedValidation.${suite} COMMAND ${suite})
