@@ -7,7 +7,10 @@
 #include "hatch/mesh.hpp"
 #include "renderer_fixture.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace {
@@ -156,6 +159,52 @@ TEST_F(FieldMappingTest, StrokeDensityIgnoresTheMeshUnitsByDefault) {
         const double perUnitLarge = roughness(draw(m, b), kSize);
         // Ten times the repetitions: far finer than a pixel, the strokes average to grey.
         EXPECT_LT(perUnitLarge, 0.5 * perUnitSmall) << "mapping " << int(mapping);
+    }
+}
+
+TEST_F(FieldMappingTest, SingleSlotTrianglesDrawTheTwoSlotImage) {
+    // The same knot mapped with two slots on every triangle (two TAM lookups per fragment) and
+    // with the default single-slot bound (one lookup where the second slot's blend share stays
+    // below 1/512). That share bounds the change of the hatching value h in [0, 1], and so of
+    // each colour channel (h bg + (1 - h) fg, both in [0, 1]) to under half an 8-bit level:
+    // after rounding, at most 1.
+    const MeshData knot = makeTrefoilKnot(192, 16);
+    form::StrokeMappingOptions both;
+    both.singleSlotShare = 0;
+    auto twoSlot = form::buildStrokeMapping(knot, both);
+    auto oneSlot = form::buildStrokeMapping(knot);
+    ASSERT_TRUE(twoSlot && oneSlot);
+    // Measured: 1,025 of its 6,144 triangles take one lookup.
+    ASSERT_GT(oneSlot->singleSlotTriangles, twoSlot->singleSlotTriangles + knot.indices.size() / 30)
+        << "a tenth of the triangles or more should take one lookup";
+    const MeshId reference = upload(twoSlot->mesh), optimised = upload(oneSlot->mesh);
+    struct Case {
+        const char* name;
+        ToneEvaluation tone;
+        uint32_t boxFilterCellSize;
+    };
+    for (const Case& c : {Case{"per-vertex", ToneEvaluation::PerVertex, 0},
+                          Case{"per-fragment", ToneEvaluation::PerFragment, 0},
+                          Case{"filtered", ToneEvaluation::Filtered, 0},
+                          Case{"box filter", ToneEvaluation::Filtered, 16}}) {
+        Material m;
+        m.mapping = TextureMapping::Field;
+        m.tiling = 8;
+        m.tone = c.tone;
+        m.boxFilterCellSize = c.boxFilterCellSize;
+        const auto expected = draw(m, DrawItem{reference}), actual = draw(m, DrawItem{optimised});
+        ASSERT_EQ(actual.size(), expected.size());
+        int worst = 0;
+        size_t differing = 0;
+        for (size_t i = 0; i < actual.size(); ++i) {
+            const int d = std::abs(int(actual[i]) - int(expected[i]));
+            worst = std::max(worst, d);
+            differing += d != 0 ? 1 : 0;
+        }
+        std::printf("%s: %zu of %zu channel values differ, by at most %d\n", c.name, differing,
+                    actual.size(), worst);
+        EXPECT_LE(worst, 1) << c.name;
+        EXPECT_GT(roughness(actual, kSize), 5.0) << c.name << ": strokes expected";
     }
 }
 

@@ -176,12 +176,103 @@ TEST(FormStrokeMapping, IsDeterministic) {
               0);
 }
 
+/// The fragment shader's blend share of weight `other` against `kept` (weights^16, normalised).
+double blendShare(double kept, double other) {
+    const double a = std::pow(kept, 16.0), b = std::pow(other, 16.0);
+    return a + b > 0 ? b / (a + b) : 0.0;
+}
+
+bool sameCoords(const hatch::VertexPatchCoords& a, int slotA, const hatch::VertexPatchCoords& b,
+                int slotB) {
+    return a.coords[2 * slotA] == b.coords[2 * slotB] &&
+           a.coords[2 * slotA + 1] == b.coords[2 * slotB + 1];
+}
+
+/// Single-slot triangles (second weight exactly 0 at every corner) against the same mapping
+/// with two slots everywhere (singleSlotShare 0): they keep one of its slots unchanged and the
+/// slot they drop has a blend share below the bound at every corner (so, the weights being
+/// linear, everywhere on the triangle); two-slot triangles are unchanged; the flag is the same
+/// at all corners of a triangle, so the renderer may read it from any of them.
+void expectNegligibleDroppedShare(const MeshData& input, const char* name, double minDropped) {
+    hatch::form::StrokeMappingOptions both;
+    both.singleSlotShare = 0;
+    const hatch::form::StrokeMappingOptions one; // the default bound
+    auto reference = hatch::form::buildStrokeMapping(input, both);
+    auto mapping = hatch::form::buildStrokeMapping(input, one);
+    ASSERT_TRUE(reference && mapping);
+    const MeshData &r = reference->mesh, &m = mapping->mesh;
+    ASSERT_EQ(r.indices.size(), m.indices.size());
+    size_t single = 0, dropped = 0, twoSlotReference = 0;
+    double worstShare = 0;
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        int zeros = 0, referenceZeros = 0;
+        for (int k = 0; k < 3; ++k) {
+            zeros += m.patchCoords[m.indices[t + k]].weights[1] == 0 ? 1 : 0;
+            referenceZeros += r.patchCoords[r.indices[t + k]].weights[1] == 0 ? 1 : 0;
+        }
+        ASSERT_TRUE(zeros == 0 || zeros == 3) << name << " triangle " << t / 3;
+        ASSERT_TRUE(referenceZeros == 0 || referenceZeros == 3) << name << " triangle " << t / 3;
+        twoSlotReference += referenceZeros == 0 ? 1 : 0;
+        if (zeros == 0 || referenceZeros == 3) { // unchanged
+            for (int k = 0; k < 3; ++k)
+                EXPECT_EQ(std::memcmp(&m.patchCoords[m.indices[t + k]],
+                                      &r.patchCoords[r.indices[t + k]],
+                                      sizeof(hatch::VertexPatchCoords)),
+                          0)
+                    << name << " triangle " << t / 3;
+            single += zeros == 3 ? 1 : 0;
+            continue;
+        }
+        ++single;
+        ++dropped;
+        // Which reference slot was kept: the one whose coordinates slot 0 now has.
+        int kept = -1;
+        for (int s = 0; s < 2 && kept < 0; ++s) {
+            bool all = true;
+            for (int k = 0; k < 3; ++k)
+                all = all && sameCoords(m.patchCoords[m.indices[t + k]], 0,
+                                        r.patchCoords[r.indices[t + k]], s);
+            kept = all ? s : -1;
+        }
+        ASSERT_GE(kept, 0) << name << " triangle " << t / 3 << " keeps neither slot";
+        for (int k = 0; k < 3; ++k) {
+            const hatch::VertexPatchCoords &now = m.patchCoords[m.indices[t + k]],
+                                           &before = r.patchCoords[r.indices[t + k]];
+            EXPECT_EQ(now.weights[0], before.weights[kept]);
+            EXPECT_GT(now.weights[0], 0.0f);
+            const double share = blendShare(before.weights[kept], before.weights[1 - kept]);
+            worstShare = std::max(worstShare, share);
+            EXPECT_LT(share, double(one.singleSlotShare)) << name << " triangle " << t / 3;
+        }
+    }
+    const size_t triangles = m.indices.size() / 3;
+    EXPECT_EQ(mapping->singleSlotTriangles, single);
+    std::printf("%s: %zu triangles, two-slot in the reference %zu; single-slot %zu (%.1f%%), "
+                "of which %zu dropped a slot, worst dropped share %.2e; vertices %zu -> %zu\n",
+                name, triangles, twoSlotReference, single,
+                100.0 * double(single) / double(triangles), dropped, worstShare, r.vertices.size(),
+                m.vertices.size());
+    // Measured: knot 21.9 %, torus 14.3 %, sphere 7.3 % of the reference's two-slot triangles.
+    EXPECT_GT(double(dropped), minDropped * double(twoSlotReference)) << name;
+}
+
+TEST(FormStrokeMapping, SingleSlotTrianglesDropOnlyANegligibleShare) {
+    expectNegligibleDroppedShare(hatch::makeTrefoilKnot(256, 24), "knot", 0.15);
+    expectNegligibleDroppedShare(hatch::makeTorus(96, 48), "torus", 0.10);
+    expectNegligibleDroppedShare(hatch::makeSphere(64, 32), "sphere", 0.05);
+}
+
 TEST(FormStrokeMapping, RejectsBadOptions) {
     hatch::form::StrokeMappingOptions options;
     options.patchSpacing = 0;
     EXPECT_FALSE(hatch::form::buildStrokeMapping(hatch::makePlane(4), options));
     options = {};
     options.maxNormalAngleDegrees = 90;
+    EXPECT_FALSE(hatch::form::buildStrokeMapping(hatch::makePlane(4), options));
+    options = {};
+    options.singleSlotShare = 0.5f;
+    EXPECT_FALSE(hatch::form::buildStrokeMapping(hatch::makePlane(4), options));
+    options.singleSlotShare = -0.01f;
     EXPECT_FALSE(hatch::form::buildStrokeMapping(hatch::makePlane(4), options));
     MeshData bad = hatch::makePlane(2);
     bad.patchCoords.resize(1);
@@ -224,6 +315,9 @@ TEST(FormStrokeMappingCache, RoundTripsAndRefusesDamagedOrStaleBytes) {
     EXPECT_NE(hatch::form::strokeMappingKey(moved, options), key);
     hatch::form::StrokeMappingOptions other;
     other.patchSpacing = 0.2f;
+    EXPECT_NE(hatch::form::strokeMappingKey(mesh, other), key);
+    other = {};
+    other.singleSlotShare = 0;
     EXPECT_NE(hatch::form::strokeMappingKey(mesh, other), key);
     EXPECT_FALSE(hatch::form::decodeStrokeMapping(bytes, key + 1, mesh));
 }

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace hatch::form {
 
@@ -62,6 +63,44 @@ const detail::PatchSample* find(const detail::VertexPatches* v, uint32_t patch) 
     return nullptr;
 }
 
+/// The share that the fragment shader's blend (weights to the 16th power, normalised) gives
+/// weight `other` against `kept`.
+double blendShare(double kept, double other) {
+    const double r = other / kept;
+    const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4, r16 = r8 * r8;
+    return r16 / (1.0 + r16);
+}
+
+/// Drops the second slot of a triangle whose one slot has a blend share below `maxShare` at
+/// all three corners, keeping the other slot alone (in slot 0). Both weights are linear over
+/// the triangle, so where other <= r kept holds at the corners (kept > 0) it holds everywhere
+/// on it, and the share, increasing in other / kept, stays below the bound at every fragment.
+TriangleSlots dropNegligibleSlot(TriangleSlots slots,
+                                 const std::array<const detail::VertexPatches*, 3>& corners,
+                                 float maxShare) {
+    if (slots.patch[1] == kNoPatch || !(maxShare > 0))
+        return slots;
+    for (int kept = 0; kept < 2; ++kept) {
+        bool negligible = true;
+        for (const detail::VertexPatches* c : corners) {
+            const detail::PatchSample* k = find(c, slots.patch[kept]);
+            const detail::PatchSample* o = find(c, slots.patch[1 - kept]);
+            const double keptWeight = k ? k->weight : 0.0, otherWeight = o ? o->weight : 0.0;
+            if (!(keptWeight > 0) || !(blendShare(keptWeight, otherWeight) < maxShare)) {
+                negligible = false;
+                break;
+            }
+        }
+        if (negligible)
+            return TriangleSlots{{slots.patch[kept], kNoPatch}};
+    }
+    return slots;
+}
+
+/// The second slot's weight at a vertex of a two-slot triangle where that patch has none: not
+/// 0, which marks single-slot triangles, and so small that its 16th power is 0 in the shader.
+constexpr float kAbsentSecondWeight = 1e-30f;
+
 struct SplitKey {
     uint32_t vertex, patch0, patch1;
     bool operator==(const SplitKey& o) const {
@@ -91,6 +130,8 @@ Result<StrokeMapping> buildStrokeMapping(const MeshData& mesh,
         return makeError("buildStrokeMapping: patchSpacing must lie in (0, 1]");
     if (!(options.maxNormalAngleDegrees > 0 && options.maxNormalAngleDegrees < 90))
         return makeError("buildStrokeMapping: maxNormalAngleDegrees must lie in (0, 90)");
+    if (!(options.singleSlotShare >= 0 && options.singleSlotShare < 0.5f))
+        return makeError("buildStrokeMapping: singleSlotShare must lie in [0, 0.5)");
     auto field = computeDirectionField(mesh, options.field);
     if (!field)
         return field.error();
@@ -124,12 +165,48 @@ Result<StrokeMapping> buildStrokeMapping(const MeshData& mesh,
         const uint32_t w = welded.weldOf[inputVertex];
         return w == detail::kNotWelded ? nullptr : &layout.vertices[w];
     };
+    // Corner k's coordinates in `patch`, which does not reach it (cached, see above).
+    auto extrapolate = [&](const std::array<uint32_t, 3>& corner,
+                           const std::array<const detail::VertexPatches*, 3>& patches, int k,
+                           uint32_t patch) -> const Eigen::Vector2d& {
+        const uint64_t pk = pairKey(welded.weldOf[corner[k]], patch);
+        auto cached = extrapolated.find(pk);
+        if (cached != extrapolated.end())
+            return cached->second;
+        Eigen::Vector2d uv = Eigen::Vector2d::Zero();
+        for (int o = 0; o < 3; ++o)
+            if (const detail::PatchSample* known = find(patches[o], patch)) {
+                const Vec3 n = welded.normals[welded.weldOf[corner[o]]];
+                const Vec3 edge = welded.positions[welded.weldOf[corner[k]]] -
+                                  welded.positions[welded.weldOf[corner[o]]];
+                uv = known->coords +
+                     Eigen::Vector2d(edge.dot(known->tangent), edge.dot(n.cross(known->tangent)));
+                break;
+            }
+        return extrapolated.emplace(pk, uv).first->second;
+    };
+    // The split vertices that two slots on every triangle would make: extrapolating where they
+    // are made, in the same order, keeps the two-slot triangles' coordinates what they are
+    // without dropping (the first triangle to need a value decides which corner it comes
+    // from).
+    std::unordered_set<SplitKey, SplitHash> twoSlotSplits;
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::array<uint32_t, 3> corner{mesh.indices[t], mesh.indices[t + 1],
                                              mesh.indices[t + 2]};
         const std::array<const detail::VertexPatches*, 3> patches{
             patchesOf(corner[0]), patchesOf(corner[1]), patchesOf(corner[2])};
-        const TriangleSlots slots = chooseSlots(patches);
+        const TriangleSlots chosen = chooseSlots(patches);
+        const TriangleSlots slots = dropNegligibleSlot(chosen, patches, options.singleSlotShare);
+        if (slots.patch[1] == kNoPatch)
+            ++out.singleSlotTriangles;
+        if (options.singleSlotShare > 0)
+            for (int k = 0; k < 3; ++k)
+                if (twoSlotSplits.insert(SplitKey{corner[k], chosen.patch[0], chosen.patch[1]})
+                        .second &&
+                    patches[k])
+                    for (uint32_t patch : chosen.patch)
+                        if (patch != kNoPatch && !find(patches[k], patch))
+                            extrapolate(corner, patches, k, patch);
         for (int k = 0; k < 3; ++k) {
             const SplitKey key{corner[k], slots.patch[0], slots.patch[1]};
             auto [it, inserted] = splits.emplace(key, uint32_t(result.vertices.size()));
@@ -150,28 +227,17 @@ Result<StrokeMapping> buildStrokeMapping(const MeshData& mesh,
                     uv = own->coords;
                     coords.weights[s] = own->weight;
                 } else if (patches[k]) {
-                    const uint64_t pk = pairKey(welded.weldOf[corner[k]], patch);
-                    auto cached = extrapolated.find(pk);
-                    if (cached == extrapolated.end()) {
-                        for (int o = 0; o < 3; ++o)
-                            if (const detail::PatchSample* known = find(patches[o], patch)) {
-                                const Vec3 n = welded.normals[welded.weldOf[corner[o]]];
-                                const Vec3 edge = welded.positions[welded.weldOf[corner[k]]] -
-                                                  welded.positions[welded.weldOf[corner[o]]];
-                                uv = known->coords +
-                                     Eigen::Vector2d(edge.dot(known->tangent),
-                                                     edge.dot(n.cross(known->tangent)));
-                                break;
-                            }
-                        cached = extrapolated.emplace(pk, uv).first;
-                    }
-                    uv = cached->second;
+                    uv = extrapolate(corner, patches, k, patch);
                 }
                 coords.coords[2 * s] = float(uv.x());
                 coords.coords[2 * s + 1] = float(uv.y());
             }
-            if (coords.weights[0] + coords.weights[1] <= 0)
-                coords.weights[0] = coords.weights[1] = 1e-3f; // neither patch reaches here
+            if (coords.weights[0] + coords.weights[1] <= 0) // neither patch reaches here
+                coords.weights[0] = coords.weights[1] = 1e-3f;
+            if (slots.patch[1] == kNoPatch) // single-slot triangles: exactly 0
+                coords.weights[1] = 0;
+            else
+                coords.weights[1] = std::max(coords.weights[1], kAbsentSecondWeight);
             result.vertices.push_back(mesh.vertices[corner[k]]);
             result.patchCoords.push_back(coords);
             out.sourceVertex.push_back(corner[k]);

@@ -3,14 +3,20 @@
 // plain Phong, plus outlines, triplanar and field mapping, the depth prepass and skinning, in one
 // run, on the device it runs on: GPU time from timestamps around draw(), and wall time per frame
 // (record + submit + wait + readback). The scene is loaded by hatch-render's own code, so this is
-// the scene `hatch-render --scene scenes/sample.json` draws. A benchmark, not a test.
+// the scene `hatch-render --scene scenes/sample.json` draws. A benchmark, not a test. It also
+// times the CPU work uploadMesh and the field mapping add: measureUvQuality and
+// buildStrokeMapping of each mesh.
 //
 //   hatch-bench-render [--device auto|lavapipe|gpu|NAME] [--frames N] [--size WxH]
-//                      [--scene FILE.json]
+//                      [--scene FILE.json] [--single-slot-share S]
+//
+// --single-slot-share: StrokeMappingOptions::singleSlotShare of the field modes' meshes
+// (default 1/512; 0 draws every triangle with both patch slots, two TAM lookups per fragment).
 #include "render_options.hpp"
 #include "render_session.hpp"
 #include "scene.hpp"
 #include "scene_objects.hpp"
+#include "single_slot_area.hpp"
 #include "skinned_copy.hpp"
 #include "tam_source.hpp"
 
@@ -40,6 +46,7 @@ struct Options {
     uint32_t frames = 20;
     uint32_t width = 1280, height = 720;
     std::string scene = HATCH_SAMPLE_SCENE;
+    float singleSlotShare = form::StrokeMappingOptions{}.singleSlotShare;
 };
 
 bool parse(int argc, char** argv, Options& o) {
@@ -51,12 +58,16 @@ bool parse(int argc, char** argv, Options& o) {
             o.frames = uint32_t(std::max(1, std::atoi(argv[++i])));
         } else if (a == "--scene" && i + 1 < argc) {
             o.scene = argv[++i];
+        } else if (a == "--single-slot-share" && i + 1 < argc &&
+                   std::sscanf(argv[++i], "%f", &o.singleSlotShare) == 1 &&
+                   o.singleSlotShare >= 0 && o.singleSlotShare < 0.5f) {
         } else if (a == "--size" && i + 1 < argc &&
                    std::sscanf(argv[++i], "%ux%u", &o.width, &o.height) == 2 && o.width > 0 &&
                    o.height > 0) {
         } else {
             std::fprintf(stderr, "usage: hatch-bench-render [--device auto|lavapipe|gpu|NAME] "
-                                 "[--frames N] [--size WxH] [--scene FILE.json]\n");
+                                 "[--frames N] [--size WxH] [--scene FILE.json] "
+                                 "[--single-slot-share S (in [0, 0.5))]\n");
             return false;
         }
     }
@@ -135,21 +146,40 @@ int main(int argc, char** argv) {
         skinnedItems[i].mesh = *id;
         skinnedItems[i].joints = chain;
     }
+    // uploadMesh's own CPU work: the UV quality measure that TextureMapping::Auto reads.
+    for (size_t i = 0; i < items.size(); ++i) {
+        const MeshData& mesh = sceneContent.draws[i].mesh;
+        const auto start = std::chrono::steady_clock::now();
+        const UvQuality quality = measureUvQuality(mesh);
+        std::printf(
+            "measureUvQuality of object %zu: %zu triangles in %.1f ms (fit for auto: %s)\n", i,
+            triangleCount(mesh),
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count(),
+            quality.fitForAuto ? "yes" : "no");
+    }
     // The field modes draw the same meshes with their lapped-patch stroke mappings (computed
     // here, timed: the preprocessing a model needs once).
+    form::StrokeMappingOptions mappingOptions;
+    mappingOptions.singleSlotShare = options.singleSlotShare;
     std::vector<DrawItem> fieldItems = items;
     for (size_t i = 0; i < items.size(); ++i) {
         const MeshData& mesh = sceneContent.draws[i].mesh;
         const auto start = std::chrono::steady_clock::now();
-        auto mapping = form::buildStrokeMapping(mesh);
+        auto mapping = form::buildStrokeMapping(mesh, mappingOptions);
         if (!mapping)
             return fail(mapping.error().message);
-        std::printf(
-            "field mapping of object %zu: %zu triangles, %u patches, %zu -> %zu vertices "
-            "in %.2f s\n",
-            i, triangleCount(mesh), mapping->patchCount, mesh.vertices.size(),
-            mapping->mesh.vertices.size(),
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const size_t triangles = triangleCount(mesh);
+        std::printf("field mapping of object %zu: %zu triangles, %u patches, %zu -> %zu vertices "
+                    "in %.2f s; %zu triangles (%.1f%%, %.1f%% of the area) single-slot at share "
+                    "%g\n",
+                    i, triangles, mapping->patchCount, mesh.vertices.size(),
+                    mapping->mesh.vertices.size(), seconds, mapping->singleSlotTriangles,
+                    100.0 * double(mapping->singleSlotTriangles) / double(triangles),
+                    100.0 * bench::singleSlotAreaFraction(mapping->mesh),
+                    double(options.singleSlotShare));
         auto id = renderer->uploadMesh(mapping->mesh);
         if (!id)
             return fail(id.error().message);

@@ -17,10 +17,14 @@ layout(location = 4) in vec3 inObject;
 layout(location = 5) in vec3 inObjectNormal;
 layout(location = 6) in vec4 inPatchCoords;
 layout(location = 7) in vec2 inPatchWeights;
+layout(location = SECOND_SLOT_LOCATION) flat in float inSecondSlot; // 0: one slot
 #ifdef TONE_WEIGHTS
 #include "tone_weights.glsl"
 layout(location = 8) in vec4 inLighterWeights[TONE_WEIGHT_VECS];
 layout(location = 8 + TONE_WEIGHT_VECS) in vec4 inDarkerWeights[TONE_WEIGHT_VECS];
+#if SECOND_SLOT_LOCATION < 8 + 2 * TONE_WEIGHT_VECS
+#error "SECOND_SLOT_LOCATION overlaps the tone weights"
+#endif
 #endif
 
 layout(location = 0) out vec4 outColor;
@@ -131,17 +135,22 @@ float hatchTriplanar(float u, float filterWeight) {
 // Field mapping (docs/form_mapping.md): the triangle's two lapped patches, each a TAM lookup
 // in coordinates aligned with the surface's cross field, blended by their splotch weights
 // raised to the 16th power, so that one patch shows almost everywhere and the changeover
-// between two is short (lapped textures paste one patch over the other).
+// between two is short (lapped textures paste one patch over the other). Triangles where the
+// second patch's share stays below 1/512 (hatch::form::StrokeMappingOptions::singleSlotShare)
+// draw with the first alone: one lookup. The flag is flat, so the whole primitive, helper
+// invocations included, takes the same branch and implicit derivatives stay defined.
 float hatchField(float u, float filterWeight) {
+    float tiling = draw.normalMatrix[0].w;
+    float first = hatchAt(inPatchCoords.xy * tiling, u, filterWeight);
+    if (inSecondSlot == 0.0)
+        return first;
     vec2 w = max(inPatchWeights, vec2(0.0));
     w *= w; // ^2
     w *= w; // ^4
     w *= w; // ^8
     w *= w; // ^16
     float second = w.y / max(w.x + w.y, 1e-20);
-    float tiling = draw.normalMatrix[0].w;
-    return mix(hatchAt(inPatchCoords.xy * tiling, u, filterWeight),
-               hatchAt(inPatchCoords.zw * tiling, u, filterWeight), second);
+    return mix(first, hatchAt(inPatchCoords.zw * tiling, u, filterWeight), second);
 }
 
 void main() {

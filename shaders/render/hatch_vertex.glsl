@@ -22,6 +22,9 @@ layout(location = 4) out vec3 outObject;       // triplanar: the bind-pose posit
 layout(location = 5) out vec3 outObjectNormal; // … and normal, so strokes stay on a skin
 layout(location = 6) out vec4 outPatchCoords;  // field mapping: the patch slots (zero without)
 layout(location = 7) out vec2 outPatchWeights;
+// Field mapping: the second slot's weight at the provoking vertex, 0 exactly on a single-slot
+// triangle (docs/form_mapping.md), so the fragment shader's branch is uniform per primitive.
+layout(location = SECOND_SLOT_LOCATION) flat out float outSecondSlot;
 #ifdef TONE_WEIGHTS
 #include "tone_weights.glsl"
 layout(location = 8) out vec4 outLighterWeights[TONE_WEIGHT_VECS];
@@ -42,9 +45,11 @@ void main() {
 #ifdef FIELD_MAPPING
     outPatchCoords = inPatchCoords;
     outPatchWeights = inPatchWeights;
+    outSecondSlot = inPatchWeights.y;
 #else
     outPatchCoords = vec4(0.0);
     outPatchWeights = vec2(1.0, 0.0);
+    outSecondSlot = 0.0;
 #endif
     outVertexLookup = vec4(0.0);
     if (SHADING_PATH == PATH_PER_VERTEX || SHADING_PATH == PATH_INTERPOLATED_LOOKUP) {

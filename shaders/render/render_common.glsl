@@ -31,6 +31,9 @@ layout(constant_id = 8) const bool SPECULAR = true;
 layout(constant_id = 9) const bool LIGHT_COLORS = false;
 // Field mapping: TAM coordinates from the mesh's lapped patches (the *_field vertex shaders).
 layout(constant_id = 10) const bool FIELD = false;
+// The hatching shaders' flat single-slot flag of field mapping: after the per-vertex tone
+// weights (locations 8 to 8 + 2 * TONE_WEIGHT_VECS - 1, tone_weights.glsl).
+#define SECOND_SLOT_LOCATION 16
 // A cutout: fragments whose surface-texture alpha is below the material's cutoff are dropped.
 layout(constant_id = 11) const bool ALPHA_CUTOUT = false;
 

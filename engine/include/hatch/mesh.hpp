@@ -48,7 +48,10 @@ static_assert(std::is_standard_layout_v<VertexSkin>, "VertexSkin must be standar
 /// computes them; docs/form_mapping.md). Coordinates are in object-space (bind-pose) length
 /// units; the renderer scales them like triplanar positions (Material::tiling and tilingUnit).
 /// The fragment shader blends the two patches' strokes by their sharpened, interpolated
-/// weights. 24 bytes, tightly packed (the GPU layout: coords at 0, weights at 16).
+/// weights; a triangle whose provoking (first) vertex has slot 1 weight exactly 0 draws
+/// slot 0 alone (one TAM lookup), so slot 1's weight should be 0 at all of its corners or at
+/// none (buildStrokeMapping keeps to that). 24 bytes, tightly packed (the GPU layout: coords at 0,
+/// weights at 16).
 struct VertexPatchCoords {
     /// Slot 0's (x, y), then slot 1's; x runs along the patch's stroke direction.
     float coords[4] = {0, 0, 0, 0};

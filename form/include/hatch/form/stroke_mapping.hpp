@@ -24,6 +24,13 @@ struct StrokeMappingOptions {
     float maxNormalAngleDegrees = 60.0f;
     /// Seeds the patches' random offsets.
     uint32_t seed = 1;
+    /// A triangle where one slot's blend share (w^16 / (w1^16 + w2^16), the fragment shader's
+    /// blend) stays below this at all three corners, and so everywhere on it, draws with the
+    /// other slot alone: its second slot's weights are stored as exactly 0 and the renderer
+    /// takes one TAM lookup there instead of two. The image changes by less than this share
+    /// of the hatching contrast (1/512: under half an 8-bit level). 0 keeps two slots on every
+    /// triangle that has two patches. In [0, 0.5).
+    float singleSlotShare = 1.0f / 512.0f;
 };
 
 struct StrokeMapping {
@@ -36,11 +43,17 @@ struct StrokeMapping {
     /// The cross field of the input mesh.
     DirectionField field;
     uint32_t patchCount = 0;
+    /// Triangles drawn with one slot (the second slot's weight exactly 0 at every corner):
+    /// those with a single patch and those where the second's share is below
+    /// StrokeMappingOptions::singleSlotShare.
+    size_t singleSlotTriangles = 0;
 };
 
 /// Computes the field and the lapped patches of `mesh` (positions and indices; the bind pose
-/// of a skinned mesh). Deterministic for a given mesh and options. Errors (InvalidArgument):
-/// a mesh that fails validateMesh, options out of range.
+/// of a skinned mesh). The second slot's weight is exactly 0 at a vertex of a single-slot
+/// triangle and positive at every vertex of a two-slot triangle, so any corner tells which a
+/// triangle is (the renderer reads it from the provoking vertex). Deterministic for a given mesh
+/// and options. Errors (InvalidArgument): a mesh that fails validateMesh, options out of range.
 hatch::Result<StrokeMapping> buildStrokeMapping(const hatch::MeshData& mesh,
                                                 const StrokeMappingOptions& options = {});
 
