@@ -68,11 +68,20 @@ TEST(MappingQualityCli, MeasuresABuiltinMeshUnderValidation) {
         EXPECT_GT(row["cells"].get<int>(), 4);
         EXPECT_GT(row["width"]["median"].get<double>(), 0.5);
         EXPECT_GE(row["width"]["ratio"].get<double>(), 1.0);
+        // The new measures: stroke length (longer than a stroke is wide), ends per length,
+        // and the angle to the raw curvature directions (a torus is anisotropic everywhere).
+        EXPECT_GT(row["stroke_length"]["median"].get<double>(), 5.0);
+        EXPECT_LE(row["stroke_length"]["p10"].get<double>(),
+                  row["stroke_length"]["median"].get<double>());
+        EXPECT_GE(row["ends_per_1000px"].get<double>(), 0.0);
+        EXPECT_GT(row["curvature_cells"].get<int>(), 0);
+        EXPECT_LE(row["angle_to_curvature"]["median"].get<double>(), 90.0);
         ASSERT_EQ(row["cell_records"].size(), row["cells"].get<size_t>());
         for (const nlohmann::json& cell : row["cell_records"]) {
             EXPECT_GE(cell["coverage"].get<double>(), 0.95);
             EXPECT_GT(cell["width"].get<double>(), 0.0);
             EXPECT_LE(cell["angle_to_field"].get<double>(), 90.0);
+            EXPECT_GT(cell["strokes_traced"].get<int>(), 0);
         }
     }
     EXPECT_EQ(entriesOf((dir / "images").string()),

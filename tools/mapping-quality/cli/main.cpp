@@ -68,7 +68,10 @@ int measure(const QualityOptions& options) {
         if (!scene)
             return fail(samples::badInput(scene.error().message));
         LoadedModel model{std::move(*scene), {}};
-        auto field = prepareField(model.scene.meshes, withField);
+        form::StrokeMappingOptions mappingOptions;
+        mappingOptions.patchSpacing = options.patchSpacing;
+        mappingOptions.fieldAlignedPatches = !options.expMapPatches;
+        auto field = prepareField(model.scene.meshes, withField, mappingOptions);
         if (!field)
             return fail(samples::runtimeError(model.scene.name + ": " + field.error().message));
         model.field = std::move(*field);
@@ -116,8 +119,8 @@ int measure(const QualityOptions& options) {
             request.width = options.width;
             request.height = options.height;
             request.camera = orbitCamera(options.view, options.width, options.height);
-            auto measured =
-                measureRendering(*renderer, model.scene.meshes, model.field.fields, request, cells);
+            auto measured = measureRendering(*renderer, model.scene.meshes, model.field.fields,
+                                             request, cells, model.field.curvature);
             if (!measured)
                 return fail(samples::runtimeError(model.scene.name + " (" + row.mapping +
                                                   "): " + measured.error().message));

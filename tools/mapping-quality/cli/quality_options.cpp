@@ -110,6 +110,10 @@ std::optional<Failure> apply(const samples::FlagValue& flag, QualityOptions& o) 
         if (auto failure = numberIn(flag, 0.01, 1000, number))
             return failure;
         o.objectTiling = float(number);
+    } else if (flag.name == "patch-spacing") {
+        if (auto failure = numberIn(flag, 0.01, 1, number))
+            return failure;
+        o.patchSpacing = float(number);
     } else if (flag.name == "distance") {
         if (auto failure = numberIn(flag, 1.8, 100, number))
             return failure;
@@ -138,17 +142,20 @@ std::optional<Failure> apply(const samples::FlagValue& flag, QualityOptions& o) 
         o.validation = true;
     } else if (flag.name == "per-cell") {
         o.perCell = true;
+    } else if (flag.name == "exp-map-patches") {
+        o.expMapPatches = true;
     }
     return std::nullopt;
 }
 
 std::optional<bool> takesValue(std::string_view name) {
     for (const char* flag :
-         {"model", "mapping", "size", "cell", "min-coverage", "tiling", "object-tiling", "distance",
-          "azimuth", "elevation", "json", "images", "device"})
+         {"model", "mapping", "size", "cell", "min-coverage", "tiling", "object-tiling",
+          "patch-spacing", "distance", "azimuth", "elevation", "json", "images", "device"})
         if (name == flag)
             return true;
-    if (name == "validation" || name == "per-cell" || name == "help" || name == "version")
+    if (name == "validation" || name == "per-cell" || name == "exp-map-patches" || name == "help" ||
+        name == "version")
         return false;
     return std::nullopt;
 }
@@ -204,6 +211,10 @@ std::string qualityUsage() {
          {flagColumn("tiling", "N"), "uv: TAM repetitions per UV unit (4)"},
          {flagColumn("object-tiling", "N"),
           "triplanar and field: TAM repetitions across the object's bounding size (8)"},
+         {flagColumn("patch-spacing", "F"),
+          "field: lapped patch spacing, fraction of the object's size (the library's default)"},
+         {flagColumn("exp-map-patches", ""),
+          "field: exponential-map patches in the centre's direction (no field-aligned flattening)"},
          {flagColumn("size", "WxH"), "image size (512x512)"},
          {flagColumn("distance", "D"), "camera distance from the origin (3)"},
          {flagColumn("azimuth", "DEG"), "camera azimuth from +Z towards +X (0)"},

@@ -1,6 +1,7 @@
 // The command line of hatch-mapping-quality.
 #pragma once
 
+#include "hatch/form/stroke_mapping.hpp"
 #include "hatch/mapping_quality/measure_scene.hpp"
 #include "hatch/samples/failure.hpp"
 
@@ -25,6 +26,8 @@ struct QualityOptions {
     double minCoverage = 0.95;
     float tiling = 4.0f;       ///< UV mapping: TAM repetitions per UV unit
     float objectTiling = 8.0f; ///< triplanar and field: repetitions across the object's size
+    float patchSpacing = hatch::form::StrokeMappingOptions{}.patchSpacing; ///< field mapping
+    bool expMapPatches = false; ///< field mapping: the exponential-map patches (no flattening)
     OrbitView view;
     std::string jsonPath; ///< empty: no JSON file
     std::string imageDir; ///< empty: no images

@@ -10,17 +10,19 @@ namespace hatch::mapping_quality {
 namespace {
 
 nlohmann::json spreadJson(const Spread& s) {
-    return {{"median", s.median}, {"p90", s.p90}, {"ratio", s.ratio}};
+    return {{"median", s.median}, {"p10", s.p10}, {"p90", s.p90}, {"ratio", s.ratio}};
 }
 
 } // namespace
 
 std::string textTable(const std::vector<QualityRow>& rows) {
     std::string text;
-    char line[256];
-    std::snprintf(line, sizeof line, "%-24s %8s %-9s %7s | %6s %6s %5s | %6s %6s %5s | %6s %6s\n",
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "%-24s %8s %-9s %7s | %6s %6s %5s | %6s %6s %5s | %6s %6s | %6s %6s %7s | %6s "
+                  "%6s\n",
                   "model", "tris", "mapping", "cells", "w.med", "w.p90", "ratio", "s.med", "s.p90",
-                  "ratio", "a.med", "a.p90");
+                  "ratio", "a.med", "a.p90", "l.med", "l.p10", "ends/1k", "k.med", "k.p90");
     text += line;
     for (const QualityRow& row : rows) {
         const std::string model = row.model.size() > 24 ? row.model.substr(0, 24) : row.model;
@@ -44,10 +46,17 @@ std::string textTable(const std::vector<QualityRow>& rows) {
         if (s.fieldCells > 0)
             std::snprintf(angles, sizeof angles, "%6.1f %6.1f", s.angleToField.median,
                           s.angleToField.p90);
-        std::snprintf(
-            line, sizeof line, "%-24s %8zu %-9s %7s | %6.2f %6.2f %5.2f | %6.2f %6.2f %5.2f | %s\n",
-            model.c_str(), row.triangles, row.mapping.c_str(), cells, s.width.median, s.width.p90,
-            s.width.ratio, s.spacing.median, s.spacing.p90, s.spacing.ratio, angles);
+        char curvature[32] = "     -      -";
+        if (s.curvatureCells > 0)
+            std::snprintf(curvature, sizeof curvature, "%6.1f %6.1f", s.angleToCurvature.median,
+                          s.angleToCurvature.p90);
+        std::snprintf(line, sizeof line,
+                      "%-24s %8zu %-9s %7s | %6.2f %6.2f %5.2f | %6.2f %6.2f %5.2f | %s | %6.1f "
+                      "%6.1f %7.2f | %s\n",
+                      model.c_str(), row.triangles, row.mapping.c_str(), cells, s.width.median,
+                      s.width.p90, s.width.ratio, s.spacing.median, s.spacing.p90, s.spacing.ratio,
+                      angles, s.strokeLength.median, s.strokeLength.p10, s.endsPer1000Px,
+                      curvature);
         text += line;
     }
     return text;
@@ -74,6 +83,11 @@ std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& de
             r["coherence"] = spreadJson(s.coherence);
             r["field_cells"] = s.fieldCells;
             r["angle_to_field"] = s.fieldCells ? spreadJson(s.angleToField) : nlohmann::json();
+            r["curvature_cells"] = s.curvatureCells;
+            r["angle_to_curvature"] =
+                s.curvatureCells ? spreadJson(s.angleToCurvature) : nlohmann::json();
+            r["stroke_length"] = spreadJson(s.strokeLength);
+            r["ends_per_1000px"] = s.endsPer1000Px;
             r["mean_darkness"] = s.meanDarkness;
             if (!row.cells.empty()) {
                 nlohmann::json records = nlohmann::json::array();
@@ -87,6 +101,12 @@ std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& de
                          {"coherence", c.coherence},
                          {"width", c.width},
                          {"spacing", c.spacing},
+                         {"stroke_length", cell.strokeLength.medianLength},
+                         {"strokes_traced", cell.strokeLength.strokes},
+                         {"ends_per_1000px", cell.strokeLength.endsPer1000Px},
+                         {"angle_to_curvature", cell.angleToCurvature
+                                                    ? nlohmann::json(*cell.angleToCurvature)
+                                                    : nlohmann::json()},
                          {"field_angle",
                           cell.fieldAngle ? nlohmann::json(*cell.fieldAngle) : nlohmann::json()},
                          {"angle_to_field", cell.angleToField ? nlohmann::json(*cell.angleToField)

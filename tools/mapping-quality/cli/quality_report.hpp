@@ -21,10 +21,12 @@ struct QualityRow {
 /// A fixed-width text table with a header line.
 std::string textTable(const std::vector<QualityRow>& rows);
 
-/// {"device": …, "tam": {…}, "rows": [{model, triangles, mapping, cells, width: {median, p90,
-/// ratio}, spacing: {…}, angle_to_field: {…} or null, coherence: {…}, mean_darkness, and with
-/// per-cell records "cell_records": [{x, y, coverage, stroke_angle, coherence, width, spacing,
-/// field_angle, angle_to_field}]} …]}.
+/// {"device": …, "tam": {…}, "rows": [{model, triangles, mapping, cells, width: {median, p10,
+/// p90, ratio}, spacing: {…}, angle_to_field: {…} or null, curvature_cells,
+/// angle_to_curvature: {…} or null, stroke_length: {…}, ends_per_1000px, coherence: {…},
+/// mean_darkness, and with per-cell records "cell_records": [{x, y, coverage, stroke_angle,
+/// coherence, width, spacing, stroke_length, strokes_traced, ends_per_1000px, field_angle,
+/// angle_to_field, angle_to_curvature}]} …]}.
 std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& device,
                       const std::string& tamDescription, uint32_t cellSize);
 

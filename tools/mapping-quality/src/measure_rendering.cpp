@@ -1,11 +1,14 @@
 // measureRendering.
 #include "hatch/mapping_quality/measure_rendering.hpp"
 
+#include <optional>
+
 namespace hatch::mapping_quality {
 
 Result<Measured> measureRendering(ToneRenderer& renderer, std::span<const SceneMesh> meshes,
                                   std::span<const std::vector<std::array<float, 3>>> fields,
-                                  const ToneRequest& request, const CellOptions& cells) {
+                                  const ToneRequest& request, const CellOptions& cells,
+                                  std::span<const std::vector<std::array<float, 3>>> curvature) {
     auto rgba = renderer.render(request);
     if (!rgba)
         return rgba.error();
@@ -20,9 +23,17 @@ Result<Measured> measureRendering(ToneRenderer& renderer, std::span<const SceneM
         placed.push_back(mesh);
     }
     const ScreenField field = rasteriseField(placed, request.camera, request.width, request.height);
+    std::optional<ScreenField> raw;
+    if (!curvature.empty()) {
+        for (size_t i = 0; i < placed.size(); ++i)
+            placed[i].directions = i < curvature.size()
+                                       ? std::span<const std::array<float, 3>>(curvature[i])
+                                       : std::span<const std::array<float, 3>>();
+        raw = rasteriseField(placed, request.camera, request.width, request.height);
+    }
     Measured measured;
-    measured.quality =
-        measureImage(darknessFromRgba(*rgba, request.width, request.height), field, cells);
+    measured.quality = measureImage(darknessFromRgba(*rgba, request.width, request.height), field,
+                                    cells, raw ? &*raw : nullptr);
     measured.rgba = std::move(*rgba);
     return measured;
 }

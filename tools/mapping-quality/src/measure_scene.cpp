@@ -66,11 +66,13 @@ Result<MeasureScene> builtin(const std::string& name) {
         mesh = makeTorus();
     else if (name == "knot")
         mesh = makeTrefoilKnot();
+    else if (name == "sample-knot")
+        mesh = makeTrefoilKnot(1024, 32); // scenes/sample.json's 65,536-triangle knot
     else if (name == "plane")
         mesh = makePlane(32);
     else
-        return Error{ErrorCode::InvalidArgument,
-                     "unknown built-in mesh '" + name + "' (sphere, torus, knot, plane)"};
+        return Error{ErrorCode::InvalidArgument, "unknown built-in mesh '" + name +
+                                                     "' (sphere, torus, knot, sample-knot, plane)"};
     scene.triangles = triangleCount(mesh);
     scene.hasUvs = mesh.hasUvs;
     scene.meshes.push_back(SceneMesh{std::move(mesh)});

@@ -21,7 +21,7 @@ double lineAngleBetween(double a, double b) {
 } // namespace
 
 CellQuality compareWithField(const CellStrokes& strokes, const ScreenField& field) {
-    CellQuality quality{strokes, std::nullopt, std::nullopt};
+    CellQuality quality{strokes, std::nullopt, std::nullopt, std::nullopt, {}};
     const double stroke = strokes.strokeAngle / kDegrees;
     double sumCos = 0, sumSin = 0;
     size_t pixels = 0;
@@ -51,18 +51,28 @@ Spread spreadOf(const std::vector<double>& values) {
     Spread s;
     s.median = quantile(values, 0.5);
     s.p90 = quantile(values, 0.9);
+    s.p10 = quantile(values, 0.1);
     s.ratio = s.median > 0 ? s.p90 / s.median : 0;
     return s;
 }
 
 QualitySummary summarise(std::span<const CellQuality> cells, double meanDarkness) {
-    std::vector<double> widths, spacings, coherences, angles;
+    std::vector<double> widths, spacings, coherences, angles, curvatureAngles, lengths;
+    double ends = 0;
+    size_t strokes = 0;
     for (const CellQuality& cell : cells) {
         widths.push_back(cell.strokes.width);
         spacings.push_back(cell.strokes.spacing);
         coherences.push_back(cell.strokes.coherence);
         if (cell.angleToField)
             angles.push_back(*cell.angleToField);
+        if (cell.angleToCurvature)
+            curvatureAngles.push_back(*cell.angleToCurvature);
+        if (cell.strokeLength.strokes > 0) {
+            lengths.push_back(cell.strokeLength.medianLength);
+            ends += cell.strokeLength.endsPer1000Px * double(cell.strokeLength.strokes);
+            strokes += cell.strokeLength.strokes;
+        }
     }
     QualitySummary summary;
     summary.cells = cells.size();
@@ -71,15 +81,24 @@ QualitySummary summarise(std::span<const CellQuality> cells, double meanDarkness
     summary.coherence = spreadOf(coherences);
     summary.fieldCells = angles.size();
     summary.angleToField = spreadOf(angles);
+    summary.curvatureCells = curvatureAngles.size();
+    summary.angleToCurvature = spreadOf(curvatureAngles);
+    summary.strokeLength = spreadOf(lengths);
+    summary.endsPer1000Px = strokes ? ends / double(strokes) : 0;
     summary.meanDarkness = meanDarkness;
     return summary;
 }
 
 ImageQuality measureImage(const DarknessImage& image, const ScreenField& field,
-                          const CellOptions& options) {
+                          const CellOptions& options, const ScreenField* curvature) {
     ImageQuality result;
-    for (const CellStrokes& strokes : measureCells(image, field.mask, options))
-        result.cells.push_back(compareWithField(strokes, field));
+    for (const CellStrokes& strokes : measureCells(image, field.mask, options)) {
+        CellQuality cell = compareWithField(strokes, field);
+        if (curvature)
+            cell.angleToCurvature = compareWithField(strokes, *curvature).angleToField;
+        cell.strokeLength = summariseTraces(traceCellStrokes(image, field.mask, strokes));
+        result.cells.push_back(cell);
+    }
     double sum = 0;
     size_t covered = 0;
     for (uint32_t y = 0; y < image.height && y < field.mask.height; ++y)

@@ -220,7 +220,7 @@ ScreenField rasteriseField(std::span<const FieldMesh> meshes, const Camera& came
             world[i].position =
                 xyz(transform(model, {v.position[0], v.position[1], v.position[2]}, 1));
             world[i].normal = transformNormal(model, {v.normal[0], v.normal[1], v.normal[2]});
-            if (withField) {
+            if (withField && !std::isnan(placed.directions[i][0])) {
                 const auto& d = placed.directions[i];
                 world[i].direction = normalized(xyz(transform(model, {d[0], d[1], d[2]}, 0)));
                 world[i].hasDirection = true;

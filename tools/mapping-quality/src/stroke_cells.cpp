@@ -98,6 +98,7 @@ CellStrokes measureCell(const DarknessImage& image, const CoverageMask& mask, Pi
     // Half way between paper and ink (the 5th and 95th percentiles, robust to stray pixels):
     // a run is then the stroke's width at half its contrast, whatever the tone.
     const double threshold = 0.5 * (quantile(values, 0.05) + quantile(values, 0.95));
+    result.inkThreshold = threshold;
 
     const Tensor t = structureTensor(image, mask, cell);
     const double across = 0.5 * std::atan2(2 * t.xy, t.xx - t.yy); // main eigenvector

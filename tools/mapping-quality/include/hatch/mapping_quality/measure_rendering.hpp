@@ -17,9 +17,12 @@ struct Measured {
 };
 
 /// Renders `renderer`'s scene (ToneRenderer::setScene with `meshes`) with `request` and
-/// measures it against `fields` (one direction list per mesh, or empty for no field).
-Result<Measured> measureRendering(ToneRenderer& renderer, std::span<const SceneMesh> meshes,
-                                  std::span<const std::vector<std::array<float, 3>>> fields,
-                                  const ToneRequest& request, const CellOptions& cells);
+/// measures it against `fields` (one direction list per mesh, or empty for no field) and
+/// `curvature` (the raw principal directions, the same way; may be empty).
+Result<Measured>
+measureRendering(ToneRenderer& renderer, std::span<const SceneMesh> meshes,
+                 std::span<const std::vector<std::array<float, 3>>> fields,
+                 const ToneRequest& request, const CellOptions& cells,
+                 std::span<const std::vector<std::array<float, 3>>> curvature = {});
 
 } // namespace hatch::mapping_quality

@@ -21,7 +21,8 @@ struct MeasureScene {
     bool hasUvs = false; ///< every part has UVs
 };
 
-/// "builtin:sphere", "builtin:torus", "builtin:knot", "builtin:plane" or a model file
+/// "builtin:sphere", "builtin:torus", "builtin:knot", "builtin:sample-knot" (the 65,536
+/// triangles of scenes/sample.json), "builtin:plane" or a model file
 /// (hatch::assets::loadModel). Skinned parts are posed in the rest pose on the CPU (linear
 /// blend skinning with the rest palette) and become rigid. Errors name the file.
 Result<MeasureScene> loadMeasureScene(const std::string& source);

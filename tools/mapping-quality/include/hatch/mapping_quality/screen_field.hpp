@@ -21,7 +21,8 @@
 namespace hatch::mapping_quality {
 
 /// One mesh placed in the scene, with its per-vertex field directions (unit, tangent; empty:
-/// the mesh only adds coverage and occlusion).
+/// the mesh only adds coverage and occlusion; a NaN direction: no field on that vertex's
+/// triangles).
 struct FieldMesh {
     const MeshData* mesh = nullptr;
     std::span<const std::array<float, 3>> directions;

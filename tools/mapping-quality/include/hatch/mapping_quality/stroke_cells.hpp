@@ -26,14 +26,15 @@ namespace hatch::mapping_quality {
 
 struct CellStrokes {
     PixelRect cell;
-    double coverage = 0;    ///< fraction of the cell's pixels on the object
-    double strokeAngle = 0; ///< degrees in [0, 180), image axes (x right, y down)
-    double coherence = 0;   ///< 0 … 1
-    double width = 0;       ///< pixels, median over the cell's complete ink runs
-    double spacing = 0;     ///< pixels, median distance between neighbouring runs
-    size_t runs = 0;        ///< complete ink runs measured
-    size_t gaps = 0;        ///< neighbouring-run distances measured
-    bool measured = false;  ///< enough runs for width and spacing (CellOptions::minRuns)
+    double coverage = 0;     ///< fraction of the cell's pixels on the object
+    double strokeAngle = 0;  ///< degrees in [0, 180), image axes (x right, y down)
+    double coherence = 0;    ///< 0 … 1
+    double width = 0;        ///< pixels, median over the cell's complete ink runs
+    double spacing = 0;      ///< pixels, median distance between neighbouring runs
+    double inkThreshold = 0; ///< darkness half way between the cell's paper and ink
+    size_t runs = 0;         ///< complete ink runs measured
+    size_t gaps = 0;         ///< neighbouring-run distances measured
+    bool measured = false;   ///< enough runs for width and spacing (CellOptions::minRuns)
 };
 
 struct CellOptions {
