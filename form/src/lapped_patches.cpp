@@ -1,5 +1,7 @@
 #include "lapped_patches.hpp"
 
+#include "patch_flattening.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -58,7 +60,7 @@ struct Visit {
 } // namespace
 
 PatchLayout layPatches(const WeldedMesh& mesh, const std::vector<Vec3>& field,
-                       const PatchParameters& params) {
+                       const std::vector<double>& confidence, const PatchParameters& params) {
     const size_t n = mesh.positions.size();
     PatchLayout layout;
     layout.vertices.assign(n, VertexPatches{});
@@ -72,6 +74,9 @@ PatchLayout layPatches(const WeldedMesh& mesh, const std::vector<Vec3>& field,
     const double radius = 2.0 * params.spacing;
     std::deque<uint32_t> frontier;
     size_t scan = 0;
+    std::vector<uint32_t> scratch(n, kNoPatch);
+    std::vector<uint32_t> members;
+    std::vector<float> weights;
 
     while (true) {
         // The next centre: an uncovered vertex on the covered region's front, or the first
@@ -102,6 +107,8 @@ PatchLayout layPatches(const WeldedMesh& mesh, const std::vector<Vec3>& field,
         distance[centre] = 0;
         stamp[centre] = patch;
         std::vector<uint32_t> done;
+        members.clear();
+        weights.clear();
         while (!queue.empty()) {
             const Visit visit = queue.top();
             queue.pop();
@@ -124,8 +131,8 @@ PatchLayout layPatches(const WeldedMesh& mesh, const std::vector<Vec3>& field,
             const double weight =
                 smooth(1.0 - visit.distance / radius) *
                 smooth((facing - params.cosMaxNormalAngle) / (1.0 - params.cosMaxNormalAngle));
-            if (weight > 0)
-                keepStrongest(layout.vertices[v], {patch, float(weight), coords[v], frameX[v]});
+            members.push_back(v);
+            weights.push_back(float(weight));
             if (visit.distance < params.spacing && weight >= 0.25)
                 covered[v] = 1;
             if (visit.distance >= params.spacing && visit.distance < 1.6 * params.spacing)
@@ -143,6 +150,18 @@ PatchLayout layPatches(const WeldedMesh& mesh, const std::vector<Vec3>& field,
                 distance[j] = d;
                 queue.push({d, j, v});
             }
+        }
+        FlattenedPatch flat;
+        if (params.fieldAligned)
+            flat = flattenAlongField(mesh, field, confidence, members, frameX, offset, scratch);
+        for (size_t k = 0; k < members.size(); ++k) {
+            if (weights[k] <= 0)
+                continue;
+            const uint32_t v = members[k];
+            const PatchSample sample =
+                flat.coords.empty() ? PatchSample{patch, weights[k], coords[v], frameX[v]}
+                                    : PatchSample{patch, weights[k], flat.coords[k], flat.axis[k]};
+            keepStrongest(layout.vertices[v], sample);
         }
         frontier.insert(frontier.end(), done.begin(), done.end());
     }

@@ -1,6 +1,7 @@
 // Lapped patches over a welded mesh: centres a patch spacing apart, each grown by Dijkstra
 // over the edges and parameterised by a discrete exponential map (the patch frame carried
-// from vertex to vertex, edge vectors expressed in it), aligned with the combed cross field.
+// from vertex to vertex, edge vectors expressed in it), aligned with the combed cross field;
+// then, by default, re-flattened along the field inside the patch (patch_flattening.hpp).
 #pragma once
 
 #include "welded_mesh.hpp"
@@ -36,11 +37,16 @@ struct PatchParameters {
     double spacing = 0.1; ///< between centres, length units
     double cosMaxNormalAngle = 0.5;
     uint32_t seed = 1;
+    /// Coordinates by flattenAlongField (gradients along the field) instead of the discrete
+    /// exponential map in the centre's direction.
+    bool fieldAligned = true;
 };
 
 /// Lays patches over `mesh` until every vertex is covered. `field` holds one unit tangent
 /// per welded vertex (any representative of its cross).
+/// `confidence` (0 … 1 per welded vertex) says how far field-aligned flattening follows the
+/// field there (flattenAlongField).
 PatchLayout layPatches(const WeldedMesh& mesh, const std::vector<Vec3>& field,
-                       const PatchParameters& params);
+                       const std::vector<double>& confidence, const PatchParameters& params);
 
 } // namespace hatch::form::detail

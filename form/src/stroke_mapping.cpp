@@ -16,6 +16,8 @@ using detail::Vec3;
 
 namespace {
 
+constexpr double kFieldConfidence = 2.0;
+
 /// The two patches a triangle draws with (slot order) and where each corner's values come
 /// from.
 struct TriangleSlots {
@@ -97,17 +99,23 @@ Result<StrokeMapping> buildStrokeMapping(const MeshData& mesh,
 
     const detail::WeldedMesh welded = detail::weldMesh(mesh);
     std::vector<Vec3> weldedField(welded.positions.size(), Vec3::Zero());
+    // How far field-aligned patches follow the field: fully where the surface is clearly
+    // anisotropic (|k1 - k2| × size at least kFieldConfidence), not at all where it is flat or
+    // spherical.
+    std::vector<double> confidence(welded.positions.size(), 0.0);
     for (size_t v = 0; v < mesh.vertices.size(); ++v)
         if (const uint32_t w = welded.weldOf[v]; w != detail::kNotWelded) {
             const auto& d = field->directions[v];
             weldedField[w] = Vec3(d[0], d[1], d[2]);
+            confidence[w] = std::min(1.0, double(field->anisotropy[v]) / kFieldConfidence);
         }
     detail::PatchParameters params;
     params.spacing = double(options.patchSpacing) * welded.boundingSize;
     params.cosMaxNormalAngle =
         std::cos(double(options.maxNormalAngleDegrees) * std::numbers::pi / 180.0);
     params.seed = options.seed;
-    const detail::PatchLayout layout = detail::layPatches(welded, weldedField, params);
+    params.fieldAligned = options.fieldAlignedPatches;
+    const detail::PatchLayout layout = detail::layPatches(welded, weldedField, confidence, params);
 
     StrokeMapping out;
     out.patchCount = layout.patchCount;

@@ -24,6 +24,12 @@ struct StrokeMappingOptions {
     float maxNormalAngleDegrees = 60.0f;
     /// Seeds the patches' random offsets.
     uint32_t seed = 1;
+    /// true (default): each patch's coordinates are flattened along the cross field (their
+    /// gradients follow the field's branch nearest the patch's frame, at unit scale, by one
+    /// small least-squares solve per patch), so strokes curve with the field inside a patch.
+    /// false: the discrete exponential map in the direction of the field at the patch centre
+    /// (straight strokes per patch; the mapping before field-aligned patches).
+    bool fieldAlignedPatches = true;
 };
 
 struct StrokeMapping {
