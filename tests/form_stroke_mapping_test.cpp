@@ -148,6 +148,45 @@ TEST(FormStrokeMapping, SphereHasUniformScaleAlongTheField) {
     expectInvariants(hatch::makeSphere(64, 32), "sphere");
 }
 
+/// Where both slots of a vertex have weight (the overlaps where one patch gives way to the
+/// next), the median distance between their coordinates, in units of the mesh's size.
+double medianSlotMismatch(const hatch::form::StrokeMapping& mapping, double size) {
+    std::vector<double> mismatch;
+    for (const hatch::VertexPatchCoords& c : mapping.mesh.patchCoords)
+        if (c.weights[0] > 0.05f && c.weights[1] > 0.05f)
+            mismatch.push_back(
+                std::hypot(double(c.coords[0] - c.coords[2]), double(c.coords[1] - c.coords[3])) /
+                size);
+    EXPECT_GT(mismatch.size(), 100u);
+    return median(mismatch);
+}
+
+TEST(FormStrokeMapping, PhaseMatchedPatchesContinueTheirNeighbours) {
+    // The knot's bounding size is about 3 units; patches are 0.1 of it apart. With phase
+    // matching, two patches that overlap agree there to within a fraction of the spacing (the
+    // field turns and the flattening bends between their centres); with random offsets they
+    // are as far apart as the offsets (up to 8 sizes).
+    const MeshData knot = hatch::makeTrefoilKnot(256, 24);
+    float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f};
+    for (const hatch::Vertex& v : knot.vertices)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], v.position[k]);
+            hi[k] = std::max(hi[k], v.position[k]);
+        }
+    const double size = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    hatch::form::StrokeMappingOptions matched, random;
+    random.phaseMatchedPatches = false;
+    const auto a = hatch::form::buildStrokeMapping(knot, matched);
+    const auto b = hatch::form::buildStrokeMapping(knot, random);
+    ASSERT_TRUE(a && b);
+    const double matchedMismatch = medianSlotMismatch(*a, size);
+    const double randomMismatch = medianSlotMismatch(*b, size);
+    std::printf("slot mismatch (median, in sizes): matched %.4f, random %.4f\n", matchedMismatch,
+                randomMismatch);
+    EXPECT_LT(matchedMismatch, 0.25 * matched.patchSpacing);
+    EXPECT_GT(randomMismatch, 1.0);
+}
+
 TEST(FormStrokeMapping, SkinIsCarriedThroughSplits) {
     MeshData mesh = hatch::makeSphere(24, 12);
     mesh.jointCount = 2;

@@ -100,7 +100,11 @@ PatchLayout layPatches(const WeldedMesh& mesh, const std::vector<Vec3>& field,
         Vec3 x = carried(field[centre], nc, anyPerpendicular(nc));
         if (layout.vertices[centre][0].patch != kNoPatch)
             x = combed(x, nc, layout.vertices[centre][0].tangent);
-        const Eigen::Vector2d offset(offsetDistribution(random), offsetDistribution(random));
+        Eigen::Vector2d offset(offsetDistribution(random), offsetDistribution(random));
+        // Phase matching: the new patch starts, at its centre, where the strongest patch there
+        // is, so that its strokes (aligned by the combing) continue that patch's.
+        if (params.matchPhase && layout.vertices[centre][0].patch != kNoPatch)
+            offset = layout.vertices[centre][0].coords;
 
         std::priority_queue<Visit, std::vector<Visit>, std::greater<Visit>> queue;
         queue.push({0.0, centre, centre});

@@ -1,7 +1,8 @@
 // Lapped patches over a welded mesh: centres a patch spacing apart, each grown by Dijkstra
 // over the edges and parameterised by a discrete exponential map (the patch frame carried
 // from vertex to vertex, edge vectors expressed in it), aligned with the combed cross field;
-// then, by default, re-flattened along the field inside the patch (patch_flattening.hpp).
+// then, by default, re-flattened along the field inside the patch (patch_flattening.hpp), and
+// started at the coordinates of the strongest patch already at its centre (phase matching).
 #pragma once
 
 #include "welded_mesh.hpp"
@@ -40,6 +41,9 @@ struct PatchParameters {
     /// Coordinates by flattenAlongField (gradients along the field) instead of the discrete
     /// exponential map in the centre's direction.
     bool fieldAligned = true;
+    /// A patch's coordinates at its centre are those of the strongest patch already there
+    /// (random for a component's first patch) instead of a random offset.
+    bool matchPhase = true;
 };
 
 /// Lays patches over `mesh` until every vertex is covered. `field` holds one unit tangent

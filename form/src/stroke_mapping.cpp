@@ -115,6 +115,7 @@ Result<StrokeMapping> buildStrokeMapping(const MeshData& mesh,
         std::cos(double(options.maxNormalAngleDegrees) * std::numbers::pi / 180.0);
     params.seed = options.seed;
     params.fieldAligned = options.fieldAlignedPatches;
+    params.matchPhase = options.phaseMatchedPatches;
     const detail::PatchLayout layout = detail::layPatches(welded, weldedField, confidence, params);
 
     StrokeMapping out;

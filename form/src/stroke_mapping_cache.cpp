@@ -9,7 +9,7 @@ namespace hatch::form {
 namespace {
 
 /// Bumped whenever the algorithm's output changes, so old caches are recomputed.
-constexpr uint32_t kAlgorithmVersion = 2; // 2: field-aligned patch flattening
+constexpr uint32_t kAlgorithmVersion = 2; // 2: field-aligned, phase-matched patches
 constexpr char kMagic[4] = {'H', 'F', 'S', 'M'};
 constexpr size_t kHeaderBytes = 4 + 4 + 8 + 4 + 4 + 4;
 
@@ -61,6 +61,7 @@ uint64_t strokeMappingKey(const MeshData& mesh, const StrokeMappingOptions& o) {
     f.add(o.maxNormalAngleDegrees);
     f.add(o.seed);
     f.add(o.fieldAlignedPatches);
+    f.add(o.phaseMatchedPatches);
     return f.h;
 }
 

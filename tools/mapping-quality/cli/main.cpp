@@ -71,6 +71,7 @@ int measure(const QualityOptions& options) {
         form::StrokeMappingOptions mappingOptions;
         mappingOptions.patchSpacing = options.patchSpacing;
         mappingOptions.fieldAlignedPatches = !options.expMapPatches;
+        mappingOptions.phaseMatchedPatches = !options.expMapPatches;
         auto field = prepareField(model.scene.meshes, withField, mappingOptions);
         if (!field)
             return fail(samples::runtimeError(model.scene.name + ": " + field.error().message));

@@ -214,7 +214,7 @@ std::string qualityUsage() {
          {flagColumn("patch-spacing", "F"),
           "field: lapped patch spacing, fraction of the object's size (the library's default)"},
          {flagColumn("exp-map-patches", ""),
-          "field: exponential-map patches in the centre's direction (no field-aligned flattening)"},
+          "field: the patches before field-aligned flattening and phase matching"},
          {flagColumn("size", "WxH"), "image size (512x512)"},
          {flagColumn("distance", "D"), "camera distance from the origin (3)"},
          {flagColumn("azimuth", "DEG"), "camera azimuth from +Z towards +X (0)"},

@@ -27,7 +27,9 @@ struct QualityOptions {
     float tiling = 4.0f;       ///< UV mapping: TAM repetitions per UV unit
     float objectTiling = 8.0f; ///< triplanar and field: repetitions across the object's size
     float patchSpacing = hatch::form::StrokeMappingOptions{}.patchSpacing; ///< field mapping
-    bool expMapPatches = false; ///< field mapping: the exponential-map patches (no flattening)
+    /// Field mapping: the patches before field-aligned flattening and phase matching (the
+    /// exponential map in the centre's direction, random offsets).
+    bool expMapPatches = false;
     OrbitView view;
     std::string jsonPath; ///< empty: no JSON file
     std::string imageDir; ///< empty: no images

@@ -1,6 +1,7 @@
 // The stroke parameterisation that TextureMapping::Field draws: lapped patches (Praun,
-// Finkelstein, Hoppe, "Lapped Textures", 2000) laid over the surface, each parameterised along
-// the combed cross field at its centre, blended by splotch weights (docs/form_mapping.md).
+// Finkelstein, Hoppe, "Lapped Textures", 2000) laid over the surface, each flattened along the
+// combed cross field and started at its neighbour's phase, blended by splotch weights
+// (docs/form_mapping.md).
 #pragma once
 
 #include "hatch/form/direction_field.hpp"
@@ -30,6 +31,11 @@ struct StrokeMappingOptions {
     /// false: the discrete exponential map in the direction of the field at the patch centre
     /// (straight strokes per patch; the mapping before field-aligned patches).
     bool fieldAlignedPatches = true;
+    /// true (default): a new patch's coordinates start, at its centre, at those of the
+    /// strongest patch already covering it, so that its strokes continue that patch's across
+    /// the join (the first patch of each connected part gets a random offset). false: every
+    /// patch gets a random offset (strokes start at a random phase at every join).
+    bool phaseMatchedPatches = true;
 };
 
 struct StrokeMapping {

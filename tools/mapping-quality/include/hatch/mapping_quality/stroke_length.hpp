@@ -3,13 +3,14 @@
 //
 // Seeds: the centres of the ink runs on three scan lines across the strokes, through the
 // cell's centre and a quarter of the cell either side of it (the cell's dominant direction,
-// CellStrokes::strokeAngle, and its half-contrast ink threshold). From each seed a tracer follows the stroke both ways over the whole image in
-// half-pixel steps: at each step it looks across the stroke (±1.25 px, quarter-pixel samples)
-// and moves to the centroid of the ink there, so that it follows a curved stroke; the direction
-// is the smoothed heading. The stroke ends where the darkest of those samples is paper (below
-// the threshold) or the heading turns by more than StrokeLengthOptions::maxTurnDegrees within
-// 4 px (two strokes that meet at an angle at a patch join are two strokes). It is cut, not
-// ended, where it leaves the object or reaches maxLength: such an end is not counted as an end.
+// CellStrokes::strokeAngle, and its half-contrast ink threshold). From each seed a tracer follows
+// the stroke both ways over the whole image in half-pixel steps: at each step it looks across the
+// stroke (±1.25 px, quarter-pixel samples) and moves to the centroid of the ink there, so that it
+// follows a curved stroke; the direction is the smoothed heading. The stroke ends where the darkest
+// of those samples is paper (below the threshold) or the heading turns by more than
+// StrokeLengthOptions::maxTurnDegrees within 4 px (two strokes that meet at an angle at a patch
+// join are two strokes). It is cut, not ended, where it leaves the object or reaches maxLength:
+// such an end is not counted as an end.
 //
 // Seeds on a scan line find a stroke with a probability proportional to its length, so the
 // median of the traced lengths is the length of the stroke through a random point of ink (what
