@@ -17,6 +17,10 @@ using detail::Vec3;
 namespace {
 
 constexpr double kFieldConfidence = 2.0;
+// At most half way from the carried frame to the field: following it fully bent the strokes of
+// thin parts (the camel's legs and neck) into a width spread of 1.75 (p90 / median), half way
+// keeps 1.40 there and the joins fewer on every measured model (docs/form_mapping.md).
+constexpr double kMaxFieldFollowing = 0.5;
 
 /// The two patches a triangle draws with (slot order) and where each corner's values come
 /// from.
@@ -99,15 +103,16 @@ Result<StrokeMapping> buildStrokeMapping(const MeshData& mesh,
 
     const detail::WeldedMesh welded = detail::weldMesh(mesh);
     std::vector<Vec3> weldedField(welded.positions.size(), Vec3::Zero());
-    // How far field-aligned patches follow the field: fully where the surface is clearly
-    // anisotropic (|k1 - k2| × size at least kFieldConfidence), not at all where it is flat or
-    // spherical.
+    // How far field-aligned patches follow the field: kMaxFieldFollowing where the surface is
+    // clearly anisotropic (|k1 - k2| × size at least kFieldConfidence), not at all where it is
+    // flat or spherical.
     std::vector<double> confidence(welded.positions.size(), 0.0);
     for (size_t v = 0; v < mesh.vertices.size(); ++v)
         if (const uint32_t w = welded.weldOf[v]; w != detail::kNotWelded) {
             const auto& d = field->directions[v];
             weldedField[w] = Vec3(d[0], d[1], d[2]);
-            confidence[w] = std::min(1.0, double(field->anisotropy[v]) / kFieldConfidence);
+            confidence[w] =
+                kMaxFieldFollowing * std::min(1.0, double(field->anisotropy[v]) / kFieldConfidence);
         }
     detail::PatchParameters params;
     params.spacing = double(options.patchSpacing) * welded.boundingSize;
