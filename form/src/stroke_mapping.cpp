@@ -18,8 +18,8 @@ namespace {
 
 constexpr double kFieldConfidence = 2.0;
 // At most half way from the carried frame to the field: following it fully bent the strokes of
-// thin parts (the camel's legs and neck) into a width spread of 1.75 (p90 / median), half way
-// keeps 1.40 there and the joins fewer on every measured model (docs/form_mapping.md).
+// thin parts (the camel's legs and neck) into a width spread of 1.75 (p90 / median, target
+// 1.5); half keeps 1.37 there (docs/form_mapping.md has the measurements).
 constexpr double kMaxFieldFollowing = 0.5;
 
 /// The two patches a triangle draws with (slot order) and where each corner's values come
