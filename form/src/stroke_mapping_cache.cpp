@@ -9,7 +9,7 @@ namespace hatch::form {
 namespace {
 
 /// Bumped whenever the algorithm's output changes, so old caches are recomputed.
-constexpr uint32_t kAlgorithmVersion = 2; // 2: field-aligned, phase-matched patches
+constexpr uint32_t kAlgorithmVersion = 3; // 3: field-aligned (half way), phase-matched patches
 constexpr char kMagic[4] = {'H', 'F', 'S', 'M'};
 constexpr size_t kHeaderBytes = 4 + 4 + 8 + 4 + 4 + 4;
 
