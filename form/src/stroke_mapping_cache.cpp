@@ -9,7 +9,7 @@ namespace hatch::form {
 namespace {
 
 /// Bumped whenever the algorithm's output changes, so old caches are recomputed.
-constexpr uint32_t kAlgorithmVersion = 2; // 2: single-slot triangles
+constexpr uint32_t kAlgorithmVersion = 4; // 2: single-slot triangles; 3: field-aligned (half way), phase-matched patches; 4: both
 constexpr char kMagic[4] = {'H', 'F', 'S', 'M'};
 constexpr size_t kHeaderBytes = 4 + 4 + 8 + 4 + 4 + 4;
 
@@ -61,6 +61,8 @@ uint64_t strokeMappingKey(const MeshData& mesh, const StrokeMappingOptions& o) {
     f.add(o.maxNormalAngleDegrees);
     f.add(o.seed);
     f.add(o.singleSlotShare);
+    f.add(o.fieldAlignedPatches);
+    f.add(o.phaseMatchedPatches);
     return f.h;
 }
 
