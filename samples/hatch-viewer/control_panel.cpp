@@ -93,17 +93,22 @@ uint32_t finestSizeOf(const ViewerScene& scene, TamId id) {
 } // namespace
 
 void drawControlPanel(ViewerControls& controls, const ViewerScene& scene) {
+    // The UI's GPU cost is the area it covers (on a CPU device each of its pixels is shaded on
+    // the CPU): a fixed-width panel in the upper right corner, as tall as its open sections
+    // (all closed at the start), never taller than the window below the menu bar.
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
-    const float width = std::min(320.0f, viewport->Size.x * 0.45f);
+    const float width = std::min(kPanelWidth, viewport->Size.x * 0.45f);
     const float top = menuBarHeight(); // below the menu bar (viewer_session.cpp)
-    ImGui::SetNextWindowPos(ImVec2(viewport->Size.x - width, top), ImGuiCond_Once);
-    ImGui::SetNextWindowSize(ImVec2(width, viewport->Size.y - top), ImGuiCond_Once);
-    if (!ImGui::Begin("hatch")) {
+    ImGui::SetNextWindowPos(ImVec2(viewport->Size.x, top), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0.0f),
+                                        ImVec2(width, std::max(viewport->Size.y - top, 1.0f)));
+    if (!ImGui::Begin("hatch", nullptr,
+                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove)) {
         ImGui::End();
         return;
     }
-    ImGui::TextUnformatted("F1 hides the UI; drag to orbit, scroll to zoom");
-    if (ImGui::CollapsingHeader("object", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::TextWrapped("F1 hides the UI; drag to orbit, scroll to zoom");
+    if (ImGui::CollapsingHeader("object")) {
         int& selected = controls.selectedObject;
         selected = std::clamp(selected, 0, int(controls.materials.size()) - 1);
         if (ImGui::BeginCombo("object", scene.objectNames[size_t(selected)].c_str())) {
@@ -130,7 +135,6 @@ void drawControlPanel(ViewerControls& controls, const ViewerScene& scene) {
 
 void drawFrameTimes(const FrameTimes& times, const std::string& device) {
     ImGui::SetNextWindowPos(ImVec2(4.0f, 4.0f + menuBarHeight()), ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(0.6f);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                                    ImGuiWindowFlags_AlwaysAutoResize |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoNav;

@@ -36,16 +36,28 @@ uint32_t backendImageCount(uint32_t swapchainImages) {
     return std::max(swapchainImages, kFramesInFlight);
 }
 
+/// Dear ImGui's dark style with opaque window, popup and menu backgrounds and no dimming of the
+/// scene behind a modal: the UI covers its own rectangles only and shows nothing of the scene
+/// through them (its pipeline still blends; an opaque colour makes the blend a copy).
+void makeOpaque(ImGuiStyle& style) {
+    ImGui::StyleColorsDark(&style);
+    for (ImGuiCol col : {ImGuiCol_WindowBg, ImGuiCol_PopupBg, ImGuiCol_MenuBarBg, ImGuiCol_TitleBg,
+                         ImGuiCol_TitleBgActive, ImGuiCol_TitleBgCollapsed})
+        style.Colors[col].w = 1.0f;
+    style.Colors[ImGuiCol_ModalWindowDimBg].w = 0.0f; // ImGui draws no full-window rectangle
+    style.Colors[ImGuiCol_NavWindowingDimBg].w = 0.0f;
+}
+
 } // namespace
 
 ImGuiLayer::ImGuiLayer(const Window& window, const Device& device, VkRenderPass pass,
-                       uint32_t swapchainImages, FrameRing& frames)
+                       VkSampleCountFlagBits samples, uint32_t swapchainImages, FrameRing& frames)
     : pool_(makePool(device.get())) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr; // no imgui.ini in the working folder
-    ImGui::StyleColorsDark();
+    makeOpaque(ImGui::GetStyle());
     try {
         if (!ImGui_ImplGlfw_InitForVulkan(window.get(), true))
             throwRuntime("Dear ImGui's GLFW backend failed to start");
@@ -60,7 +72,7 @@ ImGuiLayer::ImGuiLayer(const Window& window, const Device& device, VkRenderPass 
         info.Subpass = 0;
         info.MinImageCount = backendImageCount(swapchainImages);
         info.ImageCount = backendImageCount(swapchainImages);
-        info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+        info.MSAASamples = samples;
         info.CheckVkResultFn = checkImGuiVulkan;
         if (!ImGui_ImplVulkan_Init(&info, pass))
             throwRuntime("Dear ImGui's Vulkan backend failed to start");

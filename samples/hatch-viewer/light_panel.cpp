@@ -69,7 +69,7 @@ bool lightFields(ViewerControls& controls, size_t index) {
 } // namespace
 
 void drawLightsSection(ViewerControls& controls) {
-    if (!ImGui::CollapsingHeader("lights", ImGuiTreeNodeFlags_DefaultOpen))
+    if (!ImGui::CollapsingHeader("lights"))
         return;
     std::optional<size_t> remove;
     for (size_t i = 0; i < controls.lights.size(); ++i) {
