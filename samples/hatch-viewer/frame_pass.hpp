@@ -8,12 +8,24 @@
 // needed). The external dependency before the subpass: colour after COLOR_ATTACHMENT_OUTPUT (the
 // stage the swapchain-acquire semaphore is waited at), depth after the previous frame's
 // LATE_FRAGMENT_TESTS writes (one depth image serves every frame in flight).
+//
+// With MSAA (samples above 1) attachment 0 is a multisampled colour image (cleared, not
+// stored) and attachment 2 the swapchain image, which the subpass resolves into (the average
+// of each pixel's samples; not loaded, stored): hatch and the UI both draw multisampled, and
+// everything after the pass (present, screenshot, the TAM cell view's copy) sees the resolved
+// image in COLOR_ATTACHMENT_OPTIMAL as without MSAA. One multisampled colour image serves
+// every frame in flight, so the dependency waits for the previous frame's colour writes too.
 #pragma once
 
 #include "device_object.hpp"
 
 namespace hatch::viewer {
 
-DeviceObject<VkRenderPass> makeFramePass(VkDevice device, VkFormat color, VkFormat depth);
+/// `wanted` samples a pixel as a VkSampleCountFlagBits, if the device's framebuffers allow it
+/// for colour and depth; else a runtime error naming the counts it allows.
+VkSampleCountFlagBits frameSamples(VkPhysicalDevice physical, uint32_t wanted);
+
+DeviceObject<VkRenderPass> makeFramePass(VkDevice device, VkFormat color, VkFormat depth,
+                                         VkSampleCountFlagBits samples);
 
 } // namespace hatch::viewer

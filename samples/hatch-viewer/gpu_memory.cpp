@@ -28,7 +28,8 @@ DeviceObject<VkDeviceMemory> allocate(const Device& device, const VkMemoryRequir
 } // namespace
 
 GpuImage makeImage(const Device& device, VkExtent2D extent, VkFormat format,
-                   VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect,
+                   VkSampleCountFlagBits samples) {
     GpuImage result;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
@@ -36,7 +37,7 @@ GpuImage makeImage(const Device& device, VkExtent2D extent, VkFormat format,
     info.extent = {extent.width, extent.height, 1};
     info.mipLevels = 1;
     info.arrayLayers = 1;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.samples = samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;

@@ -1,5 +1,5 @@
-// Images and buffers with their own memory: the depth attachment and the screenshot's
-// host-visible readback buffer.
+// Images and buffers with their own memory: the depth (and multisampled colour) attachment and the
+// screenshot's host-visible readback buffer.
 #pragma once
 
 #include "device_object.hpp"
@@ -15,7 +15,8 @@ struct GpuImage {
 };
 
 GpuImage makeImage(const Device& device, VkExtent2D extent, VkFormat format,
-                   VkImageUsageFlags usage, VkImageAspectFlags aspect);
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect,
+                   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
 /// A host-visible, host-coherent buffer, mapped while it lives.
 struct GpuBuffer {

@@ -14,8 +14,9 @@ namespace hatch::viewer {
 class ImGuiLayer {
 public:
     /// Uploads the font atlas through `frames` (one submission, waited for).
+    /// `samples`: the pass's colour samples (MSAA), which ImGui's pipeline must match.
     ImGuiLayer(const Window& window, const Device& device, VkRenderPass pass,
-               uint32_t swapchainImages, FrameRing& frames);
+               VkSampleCountFlagBits samples, uint32_t swapchainImages, FrameRing& frames);
     ImGuiLayer(const ImGuiLayer&) = delete;
     ImGuiLayer& operator=(const ImGuiLayer&) = delete;
     /// The device must be idle (no frame in flight still uses the backend's buffers).

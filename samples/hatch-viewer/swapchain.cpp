@@ -36,8 +36,8 @@ VkSurfaceFormatKHR chooseSurfaceFormat(const Device& device, VkSurfaceKHR surfac
 }
 
 Swapchain::Swapchain(const Device& device, VkSurfaceKHR surface, VkSurfaceFormatKHR format,
-                     VkRenderPass pass, VkExtent2D wanted)
-    : device_(device), surface_(surface), format_(format), pass_(pass) {
+                     VkRenderPass pass, VkExtent2D wanted, VkSampleCountFlagBits samples)
+    : device_(device), surface_(surface), format_(format), pass_(pass), samples_(samples) {
     build(wanted, VK_NULL_HANDLE);
 }
 
@@ -66,6 +66,7 @@ void Swapchain::releaseImages() {
     renderFinished_.clear();
     images_.clear();
     depth_ = {};
+    multisampled_ = {};
 }
 
 void Swapchain::build(VkExtent2D wanted, VkSwapchainKHR old) {
@@ -114,8 +115,14 @@ void Swapchain::build(VkExtent2D wanted, VkSwapchainKHR old) {
     images_.resize(images);
     vkGetSwapchainImagesKHR(device, swapchain_, &images, images_.data());
 
+    const bool multisampled = samples_ != VK_SAMPLE_COUNT_1_BIT;
     depth_ = makeImage(device_, extent_, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                       VK_IMAGE_ASPECT_DEPTH_BIT);
+                       VK_IMAGE_ASPECT_DEPTH_BIT, samples_);
+    if (multisampled)
+        multisampled_ =
+            makeImage(device_, extent_, format_.format,
+                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                      VK_IMAGE_ASPECT_COLOR_BIT, samples_);
     for (VkImage image : images_) {
         VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         viewInfo.image = image;
@@ -126,11 +133,13 @@ void Swapchain::build(VkExtent2D wanted, VkSwapchainKHR old) {
         check(vkCreateImageView(device, &viewInfo, nullptr, &view), "vkCreateImageView");
         views_.emplace_back(device, view, vkDestroyImageView);
 
-        const VkImageView attachments[2] = {view, depth_.view.get()};
+        const VkImageView single[2] = {view, depth_.view.get()};
+        const VkImageView resolved[3] = {multisampled ? multisampled_.view.get() : VK_NULL_HANDLE,
+                                         depth_.view.get(), view};
         VkFramebufferCreateInfo fbInfo{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
         fbInfo.renderPass = pass_;
-        fbInfo.attachmentCount = 2;
-        fbInfo.pAttachments = attachments;
+        fbInfo.attachmentCount = multisampled ? 3 : 2;
+        fbInfo.pAttachments = multisampled ? resolved : single;
         fbInfo.width = extent_.width;
         fbInfo.height = extent_.height;
         fbInfo.layers = 1;

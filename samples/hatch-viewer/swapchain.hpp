@@ -1,8 +1,8 @@
 // Swapchain: the window's VkSwapchainKHR, a view and a framebuffer (with the shared depth
-// image) per swapchain image, and a "rendering finished" semaphore per image (the present of
-// image i waits on semaphore i, so a semaphore is never re-signalled while a present still
-// waits on it). recreate() replaces all of it at a new size, after a resize or an
-// out-of-date or suboptimal swapchain.
+// image, and with MSAA the shared multisampled colour image) per swapchain image, and a "rendering
+// finished" semaphore per image (the present of image i waits on semaphore i, so a semaphore is
+// never re-signalled while a present still waits on it). recreate() replaces all of it at a new
+// size, after a resize or an out-of-date or suboptimal swapchain.
 #pragma once
 
 #include "device_object.hpp"
@@ -21,8 +21,11 @@ inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 class Swapchain {
 public:
+    /// `samples` above 1: a multisampled colour image too, resolved into the swapchain image
+    /// (frame_pass.hpp's attachment order).
     Swapchain(const Device& device, VkSurfaceKHR surface, VkSurfaceFormatKHR format,
-              VkRenderPass pass, VkExtent2D wanted);
+              VkRenderPass pass, VkExtent2D wanted,
+              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     Swapchain(const Swapchain&) = delete;
     Swapchain& operator=(const Swapchain&) = delete;
     ~Swapchain();
@@ -54,6 +57,7 @@ private:
     VkSurfaceKHR surface_;
     VkSurfaceFormatKHR format_;
     VkRenderPass pass_;
+    VkSampleCountFlagBits samples_;
     VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
     VkExtent2D extent_{0, 0};
     bool copyTarget_ = false;
@@ -62,6 +66,7 @@ private:
     std::vector<DeviceObject<VkFramebuffer>> framebuffers_;
     std::vector<DeviceObject<VkSemaphore>> renderFinished_;
     GpuImage depth_;
+    GpuImage multisampled_; ///< the colour samples (samples_ above 1 only)
 };
 
 } // namespace hatch::viewer

@@ -31,7 +31,7 @@ struct OwnFlag {
     const char* help;
 };
 
-constexpr std::array<OwnFlag, 8> kOwnFlags = {{
+constexpr std::array<OwnFlag, 9> kOwnFlags = {{
     {"frames", "N",
      "render N frames without waiting for input, then exit (non-interactive runs and tests)"},
     {"screenshot", "FILE.png", "with --frames: write the last frame (as presented) to FILE.png"},
@@ -45,13 +45,15 @@ constexpr std::array<OwnFlag, 8> kOwnFlags = {{
      "(updateTam(cmd, ...)), or uploaded from its read-back; auto: upload on CPU devices"},
     {"script", "FILE",
      "run the timed actions of FILE (one 'FRAME ACTION ...' a line; docs/viewer.md)"},
+    {"msaa", "N",
+     "samples a pixel, 1, 2, 4 or 8 as the device allows (multisample antialiasing of the "
+     "hatching and the UI, resolved into the window; default: the scene's \"msaa\", else 1)"},
     {"preset", "NAME",
      "open a preset, a thesis figure's scene file (as --scene; the Presets menu lists them)"},
 }};
 
 /// hatch-render's flags that have no meaning in the viewer (yet).
-constexpr std::array<const char*, 6> kRefused = {"out",         "orbit", "zoom",
-                                                 "light-orbit", "fps",   "msaa"};
+constexpr std::array<const char*, 5> kRefused = {"out", "orbit", "zoom", "light-orbit", "fps"};
 
 const OwnFlag* ownFlag(std::string_view name) {
     for (const OwnFlag& flag : kOwnFlags)
@@ -124,6 +126,12 @@ parseViewerArgs(std::span<const std::string_view> args) {
             options.actions.push_back(std::move(*action));
         } else if (flag.name == "stats") {
             options.stats = true;
+        } else if (flag.name == "msaa") {
+            auto samples = render_cli::parseCount(flag.value, 1, 8);
+            if (!samples || (*samples & (*samples - 1)) != 0)
+                return badInput("--msaa " + samples::quoted(flag.value) +
+                                ": expected 1, 2, 4 or 8 samples a pixel");
+            options.msaa = *samples;
         } else if (flag.name == "rebake-swap") {
             if (flag.value != "auto" && flag.value != "device" && flag.value != "upload")
                 return badInput("--rebake-swap " + samples::quoted(flag.value) +
@@ -146,6 +154,8 @@ parseViewerArgs(std::span<const std::string_view> args) {
     if (auto* failure = std::get_if<samples::Failure>(&parsed))
         return *failure;
     options.scene = std::get<render_cli::ParsedCommandLine>(parsed).options;
+    if (options.msaa)
+        options.scene.samples = *options.msaa; // over a scene file's "msaa"
     if (options.scene.device == "auto")
         if (const char* device = std::getenv("HATCH_DEVICE"); device && *device)
             options.scene.device = device;
@@ -160,9 +170,10 @@ std::string viewerUsage() {
         "Shows meshes, models and scene files hatched with a Tonal Art Map in a window, with a\n"
         "control panel for each object's material, the lights and the TAMs (load, re-bake\n"
         "live, export). Drag with the left mouse button to orbit, with the middle or right one\n"
-        "to pan, scroll to zoom; F12 writes a screenshot; drop a scene or model file on the\n"
-        "window to open it. It reads the same flags and scene files as hatch-render (and saves\n"
-        "scenes in that format); --width and --height set the window size.\n";
+        "to pan, scroll to zoom; F12 writes a screenshot, Ctrl+Q closes the window; drop a\n"
+        "scene or model file on the window to open it. It reads the same flags and scene files\n"
+        "as hatch-render (and saves scenes in that format); --width and --height set the window\n"
+        "size.\n";
     std::vector<samples::UsageLine> own;
     for (const OwnFlag& flag : kOwnFlags)
         own.push_back({samples::flagColumn(flag.name, flag.hint), flag.help});

@@ -39,6 +39,8 @@ struct ViewerOptions {
     bool stats = false; ///< --stats: frame, UI and re-bake statistics at exit
     /// --rebake-swap: how a live re-bake's TAM goes into the renderer (live_rebake.hpp).
     std::string rebakeSwap = "auto";
+    /// --msaa N (1, 2, 4, 8): the samples a pixel of the viewer's pass, in scene.samples too.
+    std::optional<uint32_t> msaa;
 };
 
 std::variant<ViewerOptions, samples::Failure>
