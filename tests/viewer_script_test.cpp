@@ -688,3 +688,205 @@ TEST_F(ViewerScript, SavedSceneCarriesTheRebakeAndTheObjectColour) {
 }
 
 } // namespace
+
+namespace {
+
+/// Pixels next to an edge of `image`: a 4-neighbour differs by more than 16 in a channel, or a
+/// pixel within `reach` of one that does.
+std::vector<bool> edgeMask(const Rgb8& image, int reach) {
+    const int w = int(image.width), h = int(image.height);
+    std::vector<bool> edge(size_t(w) * size_t(h), false);
+    const auto differs = [&](int x0, int y0, int x1, int y1) {
+        const uint8_t *a = image.at(uint32_t(x0), uint32_t(y0)),
+                      *b = image.at(uint32_t(x1), uint32_t(y1));
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(a[c]) - int(b[c])) > 16)
+                return true;
+        return false;
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if ((x + 1 < w && differs(x, y, x + 1, y)) || (y + 1 < h && differs(x, y, x, y + 1)))
+                for (int dy = -reach; dy <= reach + 1; ++dy)
+                    for (int dx = -reach; dx <= reach + 1; ++dx)
+                        if (x + dx >= 0 && x + dx < w && y + dy >= 0 && y + dy < h)
+                            edge[size_t(y + dy) * size_t(w) + size_t(x + dx)] = true;
+    return edge;
+}
+
+// --msaa 4: the viewer's pass draws 4 samples a pixel and resolves them into the swapchain
+// image. The picture differs from --msaa 1 only along edges (strokes, silhouettes), and is
+// hatch-render's --msaa 4 picture of the same scene.
+TEST_F(ViewerScript, MsaaSmoothsEdgesOnlyAndMatchesHatchRender) {
+    requireXvfb();
+    RunResult run = runScript("", 1, {"--msaa", "1"}, path("one.png"));
+    expectClean(run);
+    run = runScript("", 1, {"--msaa", "4"}, path("four.png"));
+    expectClean(run);
+    const Rgb8 one = readRgb(path("one.png")), four = readRgb(path("four.png"));
+    ASSERT_EQ(four.width, kWidth);
+    const std::vector<bool> edges = edgeMask(one, 2);
+    size_t changed = 0, changedOffEdges = 0;
+    for (size_t i = 0; i < one.pixels.size(); i += 3) {
+        bool differs = false;
+        for (size_t c = 0; c < 3; ++c)
+            differs = differs || std::abs(int(one.pixels[i + c]) - int(four.pixels[i + c])) > 8;
+        if (!differs)
+            continue;
+        ++changed;
+        if (!edges[i / 3])
+            ++changedOffEdges;
+    }
+    const double pixels = double(one.pixels.size() / 3);
+    EXPECT_GT(double(changed) / pixels, 0.005) << "4 samples change the edges";
+    EXPECT_LT(double(changed) / pixels, 0.5);
+    // The few others lie on triangle edges inside the surface, where the samples of two
+    // triangles' interpolated tones are averaged (measured: 20 of 1413 changed pixels).
+    EXPECT_LT(double(changedOffEdges), 0.03 * double(changed))
+        << changedOffEdges << " of " << changed << " changed pixels lie off the edges";
+    render({"--msaa", "4"}, path("render4.png"));
+    EXPECT_LT(changedFraction(four, readRgb(path("render4.png")), 8), 0.001);
+    render({"--msaa", "1"}, path("render1.png"));
+    EXPECT_GT(changedFraction(four, readRgb(path("render1.png")), 8), 0.005)
+        << "the comparison tells 4 samples from 1";
+}
+
+// With the UI shown (ImGui's pipeline at the pass's 4 samples) and a resize, --msaa 4 stays
+// validation-clean; counts the device does not offer are refused with the ones it does.
+TEST_F(ViewerScript, MsaaWithTheUiAndRefusedCounts) {
+    requireXvfb();
+    const RunResult ui = hatch::test::runProgram(kXvfbRun, {"-a",
+                                                            "-s",
+                                                            "-screen 0 640x480x24",
+                                                            viewerBinary(),
+                                                            "--validation",
+                                                            "--device",
+                                                            "lavapipe",
+                                                            "--width",
+                                                            "320",
+                                                            "--height",
+                                                            "240",
+                                                            "--tone-count",
+                                                            "6",
+                                                            "--finest-size",
+                                                            "64",
+                                                            "--level-count",
+                                                            "3",
+                                                            "--candidates",
+                                                            "32",
+                                                            "--msaa",
+                                                            "4",
+                                                            "--frames",
+                                                            "3",
+                                                            "--screenshot",
+                                                            path("ui.png")});
+    expectClean(ui);
+    EXPECT_EQ(readRgb(path("ui.png")).width, kWidth);
+    const RunResult bad = runViewer({"--msaa", "3", "--frames", "1"});
+    hatch::test::expectBadInput(bad, "hatch-viewer", "--msaa '3': expected 1, 2, 4 or 8");
+    // lavapipe offers 1 and 4 samples: 8 is a runtime error naming them.
+    const RunResult eight = hatch::test::runProgram(kXvfbRun, {"-a",
+                                                               viewerBinary(),
+                                                               "--device",
+                                                               "lavapipe",
+                                                               "--width",
+                                                               "64",
+                                                               "--height",
+                                                               "64",
+                                                               "--tone-count",
+                                                               "6",
+                                                               "--finest-size",
+                                                               "64",
+                                                               "--level-count",
+                                                               "3",
+                                                               "--candidates",
+                                                               "32",
+                                                               "--msaa",
+                                                               "8",
+                                                               "--frames",
+                                                               "1"});
+    EXPECT_EQ(eight.exitCode, 1);
+    EXPECT_TRUE(contains(eight.err, "--msaa 8: the device's framebuffers allow 1, 4 samples"))
+        << eight.err;
+}
+
+// The animation's state and the rest of what the viewer shows are saved: the camera's pan, the
+// object's spin (its angle so far and its rate), the light and camera orbits (the angles in the
+// lights and the azimuth, the rates in "animation"), the zoom and Material::ambientScale. The
+// saved scene is hatch-render's picture of the frame shown; opened again, the viewer shows it
+// and keeps the rates.
+TEST_F(ViewerScript, SavedSceneKeepsPanSpinOrbitsZoomAndAmbientScale) {
+    requireXvfb();
+    // Frame 2 is drawn with the pose after two steps of 0.1 s; the save at frame 3 comes
+    // before frame 3 moves it on.
+    const RunResult run =
+        runScript("0 set camera pan 0.3,0.2\n"
+                  "0 object 0 ambient-scale 0.3\n"
+                  "0 set ambient 0.4\n"
+                  "0 spin object 0 100\n"
+                  "0 orbit light 150\n"
+                  "0 orbit camera 60\n"
+                  "0 zoom camera 1\n"
+                  "2 screenshot " +
+                      path("viewer.png") + "\n3 save scene " + path("saved.json") + "\n",
+                  4);
+    expectClean(run);
+    const std::vector<uint8_t> bytes = hatch::test::fileBytes(path("saved.json"));
+    const std::string saved(bytes.begin(), bytes.end());
+    for (const char* key :
+         {R"("pan": [0.3, 0.2])", R"("ambient-scale": 0.3)", R"("spin": 20)",
+          R"("spin-speed": 100)", R"("orbit-speed": 60)", R"("light-orbit-speed": 150)",
+          R"("zoom-speed": 1)", R"("azimuth": 12)"})
+        EXPECT_TRUE(contains(saved, key)) << key << " in\n" << saved;
+    render({"--scene", path("saved.json")}, path("render.png"));
+    const Rgb8 viewer = readRgb(path("viewer.png")), rendered = readRgb(path("render.png"));
+    EXPECT_GT(inkOf(viewer), 0.005);
+    EXPECT_EQ(changedFraction(viewer, rendered, 0), 0.0) << "no pixel differs";
+    render({}, path("unedited.png"));
+    EXPECT_GT(changedFraction(viewer, readRgb(path("unedited.png"))), 0.02)
+        << "the comparison can fail";
+    // Opened again: frame 0 is the saved pose, and the rates are there to be saved again.
+    const RunResult again = runScript("0 save scene " + path("again.json") + "\n", 1,
+                                      {"--scene", path("saved.json")}, path("reopened.png"));
+    expectClean(again);
+    EXPECT_EQ(changedFraction(readRgb(path("reopened.png")), rendered, 0), 0.0);
+    // The rates again (the lights' directions are normalised when read: not the same digits).
+    const std::vector<uint8_t> againBytes = hatch::test::fileBytes(path("again.json"));
+    const std::string resaved(againBytes.begin(), againBytes.end());
+    for (const char* key : {R"("spin": 20)", R"("spin-speed": 100)", R"("orbit-speed": 60)",
+                            R"("light-orbit-speed": 150)", R"("zoom-speed": 1)",
+                            R"("pan": [0.3, 0.2])", R"("ambient-scale": 0.3)"})
+        EXPECT_TRUE(contains(resaved, key)) << key << " in\n" << resaved;
+}
+
+// A TAM loaded from a KTX2 file and re-baked live is saved with the re-bake's spec, not its
+// file (which holds the TAM before the re-bake): hatch-render bakes the same TAM from it.
+TEST_F(ViewerScript, RebakedKtx2TamIsSavedAsItsSpec) {
+    requireXvfb();
+    RunResult run = runScript("0 export-tam 0 ktx2 " + path("small.ktx2") + "\n", 1);
+    expectClean(run);
+    ASSERT_TRUE(std::filesystem::exists(path("small.ktx2"))) << run.out;
+    // --tam FILE takes no spec flags: runScript's small spec is left out.
+    writeText(path("rebake.txt"), "0 rebake style=parallel base-angle=45\nend save scene " +
+                                      path("saved.json") + "\nend screenshot " +
+                                      path("viewer.png") + "\n");
+    run = hatch::test::runProgram(
+        kXvfbRun,
+        {"-a", "-s", "-screen 0 640x480x24", viewerBinary(), "--validation", "--device", "lavapipe",
+         "--hide-ui", "--tam", path("small.ktx2"), "--width", std::to_string(kWidth), "--height",
+         std::to_string(kHeight), "--frames", "2", "--script", path("rebake.txt")});
+    expectClean(run);
+    const std::vector<uint8_t> bytes = hatch::test::fileBytes(path("saved.json"));
+    const std::string saved(bytes.begin(), bytes.end());
+    EXPECT_TRUE(contains(saved, R"("style": "parallel")")) << saved;
+    EXPECT_FALSE(contains(saved, "small.ktx2")) << saved;
+    const RunResult rendered =
+        hatch::test::runProgram(hatch::test::hatchRenderBinary(),
+                                {"--scene", path("saved.json"), "--width", std::to_string(kWidth),
+                                 "--height", std::to_string(kHeight), "--device", "lavapipe",
+                                 "--validation", "--out", path("render.png")});
+    EXPECT_EQ(rendered.exitCode, 0) << rendered.err;
+    EXPECT_LT(changedFraction(readRgb(path("viewer.png")), readRgb(path("render.png")), 8), 0.001);
+}
+
+} // namespace

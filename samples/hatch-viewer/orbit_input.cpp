@@ -31,8 +31,8 @@ void applyInput(ViewerControls& controls) {
     for (const ImGuiMouseButton button : {ImGuiMouseButton_Middle, ImGuiMouseButton_Right})
         if (ImGui::IsMouseDragging(button, 0.0f)) {
             const float perPixel = camera.distance / std::max(io.DisplaySize.y, 1.0f);
-            controls.pan[0] += io.MouseDelta.x * perPixel;
-            controls.pan[1] -= io.MouseDelta.y * perPixel;
+            controls.camera.pan[0] += io.MouseDelta.x * perPixel;
+            controls.camera.pan[1] -= io.MouseDelta.y * perPixel;
         }
     if (io.MouseWheel != 0.0f)
         camera.distance =

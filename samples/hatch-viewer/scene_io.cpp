@@ -1,5 +1,6 @@
 #include "scene_io.hpp"
 
+#include "scene.hpp"
 #include "scene_json.hpp"
 #include "scene_write.hpp"
 
@@ -13,19 +14,46 @@ namespace hatch::viewer {
 
 namespace {
 
+/// A TAM re-baked live: its spec, not the file it was loaded from, says what is shown
+/// (live_rebake.cpp's swap sets this source).
+bool liveRebaked(const SceneTam& tam) {
+    return tam.source.rfind("re-baked live", 0) == 0;
+}
+
 /// `scene` with the controls' edits, as it is written.
 render_cli::RenderOptions edited(const render_cli::RenderOptions& scene,
-                                 const ViewerControls& controls, const ViewerScene& shown) {
+                                 const ViewerControls& controls, const ViewerScene& shown,
+                                 const ScenePoser* pose) {
     render_cli::RenderOptions out = scene;
     out.camera = controls.camera;
     out.lights = controls.lights;
+    const AnimationControls& animation = controls.animation;
+    out.animation.orbitDegreesPerSecond = animation.cameraOrbitDegreesPerSecond;
+    out.animation.lightOrbitDegreesPerSecond = animation.lightOrbitDegreesPerSecond;
+    out.animation.zoomPerSecond = animation.zoomPerSecond;
+    if (pose) {
+        // The orbits so far as the frame applies them (viewer_app.cpp: frame 1 of 2 of
+        // hatch-render's sweep by twice the angle), so the file's camera and lights draw the
+        // same: the azimuth plus the angle, the lights turned by frameView itself.
+        const float cameraOrbit = float(pose->cameraOrbitDegrees());
+        out.camera.azimuthDegrees += 2.0f * cameraOrbit * 0.5f;
+        render_cli::RenderOptions orbit = out;
+        orbit.animation = render_cli::Animation{};
+        orbit.animation.frames = 2;
+        orbit.animation.lightOrbitDegrees = 2.0f * float(pose->lightOrbitDegrees());
+        out.lights = render_cli::frameView(orbit, 1).lights;
+    }
     std::copy(std::begin(controls.ambientColor), std::end(controls.ambientColor),
               out.shading.ambientColor);
     out.shading.ambientStrength = controls.ambientStrength;
     if (out.objects.empty())
         out.objects.push_back(render_cli::SceneObject{});
     for (size_t i = 0; i < out.objects.size() && i < controls.transforms.size(); ++i)
-        out.objects[i].transform = controls.transforms[i];
+        out.objects[i].transform =
+            pose ? pose->posedTransform(i, controls.transforms[i]) : controls.transforms[i];
+    for (size_t i = 0; i < out.objects.size(); ++i)
+        out.objects[i].spinDegreesPerSecond =
+            i < animation.spinDegreesPerSecond.size() ? animation.spinDegreesPerSecond[i] : 0.0f;
     // The panel's object colour multiplies the scene's (viewer_actions' "object O color").
     for (size_t i = 0; i < out.objects.size() && i < controls.objectColors.size(); ++i) {
         std::array<float, 4> color = out.objectColor ? *out.objectColor : out.objects[i].color;
@@ -34,19 +62,24 @@ render_cli::RenderOptions edited(const render_cli::RenderOptions& scene,
         out.objects[i].color = color;
     }
     out.objectColor.reset();
-    // The TAMs as shown: a baked TAM re-baked live is written with its spec now; a TAM loaded
-    // at run time is added to "tams" (its file, or its spec). shown.tams[0] is the scene's own,
-    // then the scene file's "tams" in order, then those loaded at run time.
+    // The TAMs as shown: a TAM re-baked live is written with its spec now (also one the scene
+    // loaded from a file); a TAM loaded at run time is added to "tams" (its file, or its spec).
+    // shown.tams[0] is the scene's own, then the scene file's "tams" in order, then those loaded at
+    // run time.
     std::vector<std::string> names(shown.tams.size());
     for (size_t t = 0; t < shown.tams.size(); ++t) {
         const bake::TamSpec& spec = shown.tams[t].tam.spec;
         if (t == 0) {
+            if (liveRebaked(shown.tams[t]))
+                out.tamPath.clear(); // its file no longer holds what is shown
             if (out.tamPath.empty() && bake::specToText(spec) != bake::specToText(out.spec))
                 out.spec = spec;
             continue;
         }
         if (t <= scene.tams.size()) {
             render_cli::NamedTam& named = out.tams[t - 1];
+            if (liveRebaked(shown.tams[t]))
+                named.path.clear();
             if (named.path.empty() && bake::specToText(spec) != bake::specToText(named.spec))
                 named.spec = spec;
             names[t] = named.name;
@@ -90,6 +123,15 @@ Result<render_cli::RenderOptions> sceneFromFile(const render_cli::RenderOptions&
         return makeError(samples::quoted(path) + ": " + applied.error().message);
     scene.width = width; // the window keeps its size
     scene.height = height;
+    // What hatch-render's command line fills in for a scene file without them: the default
+    // light (a scene without "lights" is lit as in hatch-render, not left dark) and the knot.
+    if (scene.lights.empty())
+        scene.lights.push_back(render_cli::defaultLight());
+    if (scene.objects.empty()) {
+        render_cli::SceneObject knot;
+        knot.origin = "--mesh";
+        scene.objects.push_back(knot);
+    }
     return scene;
 }
 
@@ -109,15 +151,15 @@ render_cli::RenderOptions sceneOfModel(const render_cli::RenderOptions& current,
 }
 
 std::string sceneText(const render_cli::RenderOptions& scene, const ViewerControls& controls,
-                      const ViewerScene& shown, const std::string& folder) {
-    const render_cli::RenderOptions out = edited(scene, controls, shown);
+                      const ViewerScene& shown, const ScenePoser* pose, const std::string& folder) {
+    const render_cli::RenderOptions out = edited(scene, controls, shown, pose);
     return render_cli::sceneFileText(
         {out, controls.materials, controls.tiling, controls.background}, folder);
 }
 
 Result<void> saveScene(const render_cli::RenderOptions& scene, const ViewerControls& controls,
-                       const ViewerScene& shown, const std::string& path) {
-    const render_cli::RenderOptions out = edited(scene, controls, shown);
+                       const ViewerScene& shown, const ScenePoser* pose, const std::string& path) {
+    const render_cli::RenderOptions out = edited(scene, controls, shown, pose);
     if (auto written = render_cli::writeSceneFile(
             {out, controls.materials, controls.tiling, controls.background}, path);
         !written)

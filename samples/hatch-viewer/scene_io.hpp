@@ -3,6 +3,7 @@
 #pragma once
 
 #include "render_options.hpp"
+#include "scene_poser.hpp"
 #include "viewer_controls.hpp"
 #include "viewer_scene.hpp"
 
@@ -24,13 +25,17 @@ render_cli::RenderOptions sceneOfModel(const render_cli::RenderOptions& current,
                                        const std::string& path);
 
 /// The running scene as the text of a scene file: `scene` with what the controls changed (the
-/// camera, the lights, the ambient light, each object's material, tiling and TAM), at the
-/// window's size. Written relative to `folder`.
+/// camera with its pan, the lights, the ambient light, each object's transform, material,
+/// tiling and TAM, the spin, orbit and zoom rates), at the window's size. With `pose`, as
+/// drawn now: each object's transform turned by its spin so far, the lights and the camera by
+/// their orbits so far (so hatch-render draws the same picture); without, as it was before the
+/// animation moved it (what "modified" compares: a playing animation is no edit). Written
+/// relative to `folder`.
 std::string sceneText(const render_cli::RenderOptions& scene, const ViewerControls& controls,
-                      const ViewerScene& shown, const std::string& folder);
+                      const ViewerScene& shown, const ScenePoser* pose, const std::string& folder);
 
 /// sceneText() written atomically to `path`.
 Result<void> saveScene(const render_cli::RenderOptions& scene, const ViewerControls& controls,
-                       const ViewerScene& shown, const std::string& path);
+                       const ViewerScene& shown, const ScenePoser* pose, const std::string& path);
 
 } // namespace hatch::viewer

@@ -9,25 +9,6 @@ namespace hatch::viewer {
 
 namespace {
 
-/// out = T(origin) * Ry(degrees) * T(-origin) * model, column-major.
-void spunAbout(const std::array<float, 3>& origin, double degrees,
-               const std::array<float, 16>& model, float* out) {
-    const double radians = degrees * 3.14159265358979323846 / 180.0;
-    const double c = std::cos(radians), s = std::sin(radians);
-    // The rotation about Y through `origin` as a column-major affine matrix.
-    double spin[16] = {c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, 0, 0, 0, 1};
-    spin[12] = origin[0] - (c * origin[0] + s * origin[2]);
-    spin[13] = 0;
-    spin[14] = origin[2] - (-s * origin[0] + c * origin[2]);
-    for (int column = 0; column < 4; ++column)
-        for (int row = 0; row < 4; ++row) {
-            double sum = 0;
-            for (int k = 0; k < 4; ++k)
-                sum += spin[k * 4 + row] * double(model[size_t(column * 4 + k)]);
-            out[column * 4 + row] = float(sum);
-        }
-}
-
 using Mat4 = std::array<float, 16>; // column-major: element (row r, column c) at c * 4 + r
 
 Mat4 multiply(const Mat4& a, const Mat4& b) {
@@ -107,11 +88,18 @@ void ScenePoser::advance(AnimationControls& animation, double wallSeconds,
             items[i].joints = palettes_[i];
         }
         const render_cli::Transform transform =
-            draw.object < transforms.size() ? transforms[draw.object] : render_cli::Transform{};
+            posedTransform(draw.object, draw.object < transforms.size() ? transforms[draw.object]
+                                                                        : render_cli::Transform{});
         const Mat4 placed = multiply(render_cli::objectMatrix(transform), placements_[i]);
-        const double spun = draw.object < spinDegrees_.size() ? spinDegrees_[draw.object] : 0.0;
-        spunAbout(transform.translate, std::fmod(spun, 360.0), placed, items[i].model);
+        std::copy(placed.begin(), placed.end(), items[i].model);
     }
+}
+
+render_cli::Transform ScenePoser::posedTransform(size_t object,
+                                                 render_cli::Transform transform) const {
+    if (object < spinDegrees_.size() && spinDegrees_[object] != 0)
+        transform.spinDegrees += float(std::fmod(spinDegrees_[object], 360.0));
+    return transform;
 }
 
 } // namespace hatch::viewer

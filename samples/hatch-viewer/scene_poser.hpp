@@ -28,6 +28,10 @@ public:
                  std::span<const render_cli::Transform> transforms, std::vector<DrawItem>& items,
                  render_cli::OrbitCamera& camera);
 
+    /// `transform` of object `object` turned by the spin so far (Transform::spinDegrees): the
+    /// transform its items are drawn with, and saved with.
+    render_cli::Transform posedTransform(size_t object, render_cli::Transform transform) const;
+
     /// The longest clip a skinned part plays, in seconds; 0 without clips.
     double clipSeconds() const { return clipSeconds_; }
 

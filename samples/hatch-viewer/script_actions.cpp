@@ -162,8 +162,8 @@ Result<void> setCamera(const std::vector<std::string>& words, ViewerControls& co
         auto xy = render_cli::parseNumbers(words[3], 2, render_cli::kCoordinateRange);
         if (!xy)
             return wrong("set camera pan " + quoted(words[3]) + ": " + xy.error().message);
-        controls.pan[0] = (*xy)[0];
-        controls.pan[1] = (*xy)[1];
+        controls.camera.pan[0] = (*xy)[0];
+        controls.camera.pan[1] = (*xy)[1];
         return {};
     }
     if (key != "distance" && key != "azimuth" && key != "elevation" && key != "fov")

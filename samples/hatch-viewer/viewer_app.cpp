@@ -78,6 +78,15 @@ ViewerControls initialControls(const render_cli::RenderOptions& scenery, const V
         controls.transforms.push_back(i < scenery.objects.size() ? scenery.objects[i].transform
                                                                  : render_cli::Transform{});
     controls.showUi = showUi;
+    // hatch-viewer's animation rates of the scene file ("spin-speed", "orbit-speed", ...).
+    for (size_t i = 0; i < scenery.objects.size(); ++i)
+        if (const float spin = scenery.objects[i].spinDegreesPerSecond; spin != 0) {
+            controls.animation.spinDegreesPerSecond.resize(scenery.objects.size(), 0.0f);
+            controls.animation.spinDegreesPerSecond[i] = spin;
+        }
+    controls.animation.cameraOrbitDegreesPerSecond = scenery.animation.orbitDegreesPerSecond;
+    controls.animation.lightOrbitDegreesPerSecond = scenery.animation.lightOrbitDegreesPerSecond;
+    controls.animation.zoomPerSecond = scenery.animation.zoomPerSecond;
     return controls;
 }
 
@@ -106,7 +115,10 @@ private:
     /// Builds the scene of `next` and swaps it in; throws ViewerError (the old scene stays).
     void replaceScene(render_cli::RenderOptions next);
     /// The scene as a scene file's text, for the "modified" state.
-    std::string currentText() const { return sceneText(sceneOptions_, controls_, scene_, ""); }
+    /// Without the animation's pose: a playing animation does not make the scene "modified".
+    std::string currentText() const {
+        return sceneText(sceneOptions_, controls_, scene_, nullptr, "");
+    }
     void writeShot(const bake::Image8& image);
     void stopRecording();
     ViewerState state() { return {controls_, scene_, rebake_}; }
@@ -127,6 +139,8 @@ private:
     Surface surface_;
     Device device_;
     VkSurfaceFormatKHR format_;
+    /// The pass's samples a pixel, fixed at the start (--msaa, else the first scene's "msaa").
+    VkSampleCountFlagBits samples_;
     DeviceObject<VkRenderPass> pass_;
     Swapchain swapchain_;
     FrameRing frames_;
@@ -157,21 +171,11 @@ private:
     double uiMs_ = 0; ///< this frame's UI: building the widgets and recording them
 };
 
-/// Moves the camera sideways and up by `pan` (world units at the camera's orientation): the
-/// view's translation, and the position the shading uses.
-void panCamera(Camera& camera, const float (&pan)[2]) {
-    if (pan[0] == 0 && pan[1] == 0)
-        return;
-    camera.view[12] += pan[0];
-    camera.view[13] += pan[1];
-    for (int i = 0; i < 3; ++i) // -R^T (t + p) = position - R^T p; R's rows are view[i], view[4+i]…
-        camera.position[i] -= pan[0] * camera.view[i * 4] + pan[1] * camera.view[i * 4 + 1];
-}
-
 RendererDesc rendererDesc(const render_cli::SceneContent& content, VkFormat color,
-                          VkRenderPass pass) {
+                          VkRenderPass pass, VkSampleCountFlagBits samples) {
     RendererDesc desc = render_cli::rendererDescFor(content);
     desc.colorFormat = color;
+    desc.samples = samples; // the pass's: the colour resolves into the swapchain image
     desc.depthFormat = kDepthFormat;
     desc.renderPass = pass; // ImGui 1.86 needs a VkRenderPass: hatch draws in the same one
     desc.subpass = 0;
@@ -189,11 +193,14 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
       window_(glfw_, options.scene.width, options.scene.height, "hatch-viewer"),
       surface_(instance_.get(), window_), device_(glfw_, instance_.get(), options.scene.device),
       format_(chooseSurfaceFormat(device_, surface_.get())),
-      pass_(makeFramePass(device_.get(), format_.format, kDepthFormat)),
-      swapchain_(device_, surface_.get(), format_, pass_.get(), window_.framebufferExtent()),
+      samples_(frameSamples(device_.physical(), options.scene.samples)),
+      pass_(makeFramePass(device_.get(), format_.format, kDepthFormat, samples_)),
+      swapchain_(device_, surface_.get(), format_, pass_.get(), window_.framebufferExtent(),
+                 samples_),
       frames_(device_), timer_(device_, kFramesInFlight), uiTimer_(device_, kFramesInFlight),
-      ui_(window_, device_, pass_.get(), swapchain_.imageCount(), frames_),
-      scene_(loadScene(device_.hatchHandles(), rendererDesc(*content_, format_.format, pass_.get()),
+      ui_(window_, device_, pass_.get(), samples_, swapchain_.imageCount(), frames_),
+      scene_(loadScene(device_.hatchHandles(),
+                       rendererDesc(*content_, format_.format, pass_.get(), samples_),
                        sceneOptions_, std::move(tamInput_), *content_)),
       rebake_(device_.hatchHandles(), kFramesInFlight),
       cells_(device_, format_.format, swapchain_.copyTarget(), kFramesInFlight),
@@ -250,7 +257,6 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     view.animation.lightOrbitDegrees = 2.0f * float(poser_->lightOrbitDegrees());
     view.animation.orbitDegrees = 2.0f * float(poser_->cameraOrbitDegrees());
     render_cli::FrameView frameView = render_cli::frameView(view, 1, scene_.bounds);
-    panCamera(frameView.camera, controls_.pan);
     for (size_t i = 0; i < scene_.items.size(); ++i) {
         DrawItem& item = scene_.items[i];
         item.tiling = controls_.tiling[item.material];
@@ -452,7 +458,8 @@ void Viewer::carryOut(const ViewerRequest& request) {
         render_cli::RenderOptions shown = sceneOptions_; // at the window's size now
         shown.width = swapchain_.extent().width;
         shown.height = swapchain_.extent().height;
-        if (auto saved = saveScene(shown, controls_, scene_, request.path); !saved) {
+        shown.samples = uint32_t(samples_);
+        if (auto saved = saveScene(shown, controls_, scene_, poser_.get(), request.path); !saved) {
             session_.report(origin + saved.error().message);
         } else {
             session_.markSaved();
@@ -516,13 +523,14 @@ void Viewer::replaceScene(render_cli::RenderOptions next) {
     rebake_.requestCancel(); // a re-bake in flight replaces a TAM of the old scene: stopped
     if (auto applied = rebake_.applyRequests(); !applied)
         reportFailure(applied.error());
-    ViewerScene scene =
-        loadScene(device_.hatchHandles(), rendererDesc(*content, format_.format, pass_.get()), next,
-                  std::move(tam), *content);
+    ViewerScene scene = loadScene(device_.hatchHandles(),
+                                  rendererDesc(*content, format_.format, pass_.get(), samples_),
+                                  next, std::move(tam), *content);
     ViewerControls controls = initialControls(next, scene, controls_.showUi);
     controls.animation.fixedStep = controls_.animation.fixedStep;
     unwrap(scene.renderer.prepare(controls.materials, controls.lights), "hatch::Renderer::prepare");
     poser_.reset();
+    next.samples = uint32_t(samples_); // the pass keeps its samples (--msaa, or the first scene's)
     scene_ = std::move(scene);
     content_ = std::move(content);
     sceneOptions_ = std::move(next);

@@ -22,11 +22,10 @@ struct ViewerControls {
     float ambientColor[3] = {1, 1, 1};
     float ambientStrength = 0.0f;
     float background[3] = {1, 1, 1};
-    render_cli::OrbitCamera camera;
+    render_cli::OrbitCamera camera; ///< with its pan (sideways and up, in world units)
     int selectedObject = 0;
     bool showUi = true;
-    AnimationControls animation; ///< the timeline, spin, light orbit and zoom
-    float pan[2] = {0, 0};       ///< the camera's sideways and upward shift, in world units
+    AnimationControls animation;                   ///< the timeline, spin, light orbit and zoom
     std::vector<render_cli::Transform> transforms; ///< per object: moved and turned in the UI
     /// Open the TAM section and its cell view on the next UI frame (then cleared).
     bool openTamCells = false;

@@ -59,6 +59,14 @@ Result<void> setReverseZ(std::string_view, RenderOptions& options) {
     return {};
 }
 
+Result<void> setCameraPan(std::string_view value, RenderOptions& options) {
+    auto pan = parseNumbers(value, 2, kCoordinateRange);
+    if (!pan)
+        return pan.error();
+    options.camera.pan = {(*pan)[0], (*pan)[1]};
+    return {};
+}
+
 Result<void> setZoom(std::string_view value, RenderOptions& options) {
     auto distances = parseNumbers(value, 2, kDistance);
     if (!distances)
@@ -114,6 +122,10 @@ std::vector<RenderFlag> cameraFlags() {
          cameraNumber(&OrbitCamera::elevationDegrees, kElevation)},
         {"camera-fov", "DEG", "vertical field of view in degrees (10..120, default: 45.8)",
          cameraNumber(&OrbitCamera::fovDegrees, kFieldOfView)},
+        {"camera-pan", "X,Y",
+         "move the camera sideways and up by X and Y world units after it is placed, so it "
+         "looks past the origin (default: 0,0)",
+         setCameraPan},
         {"msaa", "N", "samples a pixel, 1 or 4 (multisample antialiasing; default: 1)", setMsaa},
         {"reverse-z", "", "reversed depth (1 near, 0 far; depth test GREATER), as engines use",
          setReverseZ},

@@ -27,6 +27,9 @@ struct Transform {
     std::array<float, 3> translate = {0, 0, 0};
     std::array<float, 3> rotateDegrees = {0, 0, 0};
     std::array<float, 3> scale = {1, 1, 1};
+    /// Degrees about the vertical axis through `translate`, after the rotation (hatch-viewer's
+    /// spin: "spin" in a scene file's transform).
+    float spinDegrees = 0;
 };
 
 /// Where an object's surface texture (Shading::surface shows it) comes from.
@@ -67,6 +70,9 @@ struct SceneObject {
     std::optional<assets::UpAxis> up;
     /// Model: a texture it cannot read fails the render instead of a warning.
     bool strictTextures = false;
+    /// hatch-viewer's spin of the object, degrees a second of its timeline ("spin-speed"; a
+    /// still of hatch-render shows the scene at the saved spin, Transform::spinDegrees).
+    float spinDegreesPerSecond = 0;
 };
 
 /// How model files are imported (the "Model import" flags): they apply to every model object.
@@ -92,6 +98,9 @@ struct OrbitCamera {
     float azimuthDegrees = 0.0f;    ///< 0 = on +Z, growing towards +X
     float elevationDegrees = 20.0f; ///< above the XZ plane
     float fovDegrees = 45.83662f;   ///< vertical field of view (0.8 radians)
+    /// The camera moved sideways and up by this much (world units along its own right and up
+    /// axes) after it is placed: it looks past the origin (hatch-viewer's middle-button pan).
+    std::array<float, 2> pan = {0, 0};
 };
 
 struct Animation {
@@ -101,6 +110,12 @@ struct Animation {
     float lightOrbitDegrees = 0.0f; ///< rotation of every light about +Y over all frames
     std::optional<std::array<float, 2>> zoom; ///< camera distance, first frame to last
     uint32_t framesPerSecond = 10;            ///< of the GIF; model clips advance 1 / fps s a frame
+    /// hatch-viewer's rates, per second of its timeline (a scene file's "orbit-speed",
+    /// "light-orbit-speed", "zoom-speed"; hatch-render reads them and does not animate with
+    /// them: its frames follow the sweeps above).
+    float orbitDegreesPerSecond = 0;      ///< the camera's azimuth
+    float lightOrbitDegreesPerSecond = 0; ///< every light about +Y
+    float zoomPerSecond = 0;              ///< the camera distance, units a second
 };
 
 /// The shading of hatch-render: one material for every object, and the frame's ambient light.

@@ -26,6 +26,15 @@ void rotateAboutY(float (&v)[3], float angle) {
 
 } // namespace
 
+void panCamera(Camera& camera, const std::array<float, 2>& pan) {
+    if (pan[0] == 0 && pan[1] == 0)
+        return;
+    camera.view[12] += pan[0];
+    camera.view[13] += pan[1];
+    for (int i = 0; i < 3; ++i) // -R^T (t + p) = position - R^T p; R's rows are view[i], view[4+i]…
+        camera.position[i] -= pan[0] * camera.view[i * 4] + pan[1] * camera.view[i * 4 + 1];
+}
+
 MeshData makeMesh(MeshKind kind, uint32_t segments, uint32_t tubeSegments) {
     switch (kind) {
     case MeshKind::Sphere:
@@ -84,6 +93,7 @@ FrameView frameView(const RenderOptions& options, uint32_t frame, const SceneBou
     std::copy(viewMatrix.begin(), viewMatrix.end(), view.camera.view);
     std::copy(projection.begin(), projection.end(), view.camera.projection);
     std::copy(eye.begin(), eye.end(), view.camera.position);
+    panCamera(view.camera, options.camera.pan);
     view.lights = options.lights;
     const float lightAngle = radians(animation.lightOrbitDegrees * turn);
     for (Light& light : view.lights) {

@@ -27,10 +27,14 @@ struct SceneBounds {
     float radius = 2.0f;
 };
 
+/// Moves `camera` sideways and up by `pan` (world units along its right and up axes): the
+/// view's translation, and the position the shading uses (OrbitCamera::pan).
+void panCamera(Camera& camera, const std::array<float, 2>& pan);
+
 /// The camera and lights of frame `frame` (0-based) of options.animation.frames: angles
 /// advance by DEG * frame / frames, the zoom distance goes linearly from its first value at
-/// frame 0 to its second at the last frame. The near and far planes hug `bounds` (depth
-/// reversed with options.reverseZ: 1 near, 0 far).
+/// frame 0 to its second at the last frame. The near and far planes hug `bounds` as seen from
+/// the camera before its pan (depth reversed with options.reverseZ: 1 near, 0 far).
 FrameView frameView(const RenderOptions& options, uint32_t frame, const SceneBounds& bounds = {});
 
 } // namespace hatch::render_cli

@@ -68,7 +68,8 @@ std::array<float, 16> objectMatrix(const Transform& t) {
     const Mat4 rotate =
         multiply(rotation(2, t.rotateDegrees[2]),
                  multiply(rotation(1, t.rotateDegrees[1]), rotation(0, t.rotateDegrees[0])));
-    return multiply(translation(t.translate), multiply(rotate, scaling(t.scale)));
+    const Mat4 turned = t.spinDegrees != 0 ? multiply(rotation(1, t.spinDegrees), rotate) : rotate;
+    return multiply(translation(t.translate), multiply(turned, scaling(t.scale)));
 }
 
 namespace {

@@ -59,8 +59,9 @@ struct SceneContent {
     std::vector<std::string> warnings;
 };
 
-/// An object's transform as a column-major matrix: translate * rotate (X, then Y, then Z) *
-/// scale. A model's draws add the centring of its box after it (SceneDraw::model).
+/// An object's transform as a column-major matrix: translate * spin (about Y) * rotate (X,
+/// then Y, then Z) * scale. A model's draws add the centring of its box after it
+/// (SceneDraw::model).
 std::array<float, 16> objectMatrix(const Transform& transform);
 
 /// The objects of `options` (at least one). A model or texture file that cannot be loaded,

@@ -41,6 +41,7 @@ constexpr FlagKey kCameraFlags[] = {
     {"azimuth", JsonType::Number, "camera-azimuth"},
     {"elevation", JsonType::Number, "camera-elevation"},
     {"fov", JsonType::Number, "camera-fov"},
+    {"pan", JsonType::Numbers2, "camera-pan"},
 };
 constexpr FlagKey kAnimationFlags[] = {
     {"frames", JsonType::Integer, "frames"},
@@ -52,6 +53,7 @@ constexpr FlagKey kAnimationFlags[] = {
 constexpr FlagKey kShadingFlags[] = {
     {"ambient", JsonType::Number, "ambient"},
     {"ambient-color", JsonType::Numbers3, "ambient-color"},
+    {"ambient-scale", JsonType::Number, "ambient-scale"},
     {"diffuse", JsonType::Number, "diffuse"},
     {"specular", JsonType::Number, "specular"},
     {"spec-index", JsonType::Number, "spec-index"},
@@ -98,8 +100,7 @@ public:
             if (auto applied = applyFlags(scene["camera"], "camera", kCameraFlags); !applied)
                 return applied;
         if (scene.contains("animation"))
-            if (auto applied = applyFlags(scene["animation"], "animation", kAnimationFlags);
-                !applied)
+            if (auto applied = applyAnimation(scene["animation"]); !applied)
                 return applied;
         if (scene.contains("shading"))
             if (auto applied = applyShading(scene["shading"]); !applied)
@@ -117,6 +118,39 @@ public:
     }
 
 private:
+    /// The animation's flags, and hatch-viewer's rates (Animation::orbitDegreesPerSecond, …),
+    /// which have no flag.
+    Result<void> applyAnimation(const Json& section) {
+        struct Rate {
+            std::string_view key;
+            float Animation::*field;
+        };
+        static constexpr Rate kRates[] = {
+            {"orbit-speed", &Animation::orbitDegreesPerSecond},
+            {"light-orbit-speed", &Animation::lightOrbitDegreesPerSecond},
+            {"zoom-speed", &Animation::zoomPerSecond},
+        };
+        std::vector<std::string> keys;
+        for (const FlagKey& flag : kAnimationFlags)
+            keys.emplace_back(flag.key);
+        for (const Rate& rate : kRates)
+            keys.emplace_back(rate.key);
+        if (auto checked = checkObject(section, "animation", keys); !checked)
+            return checked;
+        if (auto applied = applyFlags(section, "animation", kAnimationFlags, false); !applied)
+            return applied;
+        for (const Rate& rate : kRates) {
+            if (!section.contains(rate.key))
+                continue;
+            auto value =
+                numberAt(section[rate.key], childPath("animation", rate.key), kCoordinateRange);
+            if (!value)
+                return value.error();
+            options_.animation.*rate.field = *value;
+        }
+        return {};
+    }
+
     /// Applies each key of `flags` that `section` has through its flag; with `closed`, any
     /// other key is an error.
     Result<void> applyFlags(const Json& section, const std::string& path,

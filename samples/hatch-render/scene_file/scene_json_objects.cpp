@@ -15,7 +15,7 @@ constexpr uint32_t kMaxTubeSegments = 256;
 const NumberRange kPositive{0.0f, kMaxCoordinate, true};
 
 Result<Transform> readTransform(const Json& value, const std::string& path) {
-    if (auto checked = checkObject(value, path, {"translate", "rotate", "scale"}); !checked)
+    if (auto checked = checkObject(value, path, {"translate", "rotate", "scale", "spin"}); !checked)
         return checked.error();
     Transform transform;
     if (value.contains("translate")) {
@@ -45,6 +45,12 @@ Result<Transform> readTransform(const Json& value, const std::string& path) {
                 return uniform.error();
             transform.scale = {*uniform, *uniform, *uniform};
         }
+    }
+    if (value.contains("spin")) {
+        auto spin = numberAt(value["spin"], childPath(path, "spin"), kCoordinateRange);
+        if (!spin)
+            return spin.error();
+        transform.spinDegrees = *spin;
     }
     return transform;
 }
@@ -196,11 +202,11 @@ Result<void> readClip(const Json& value, const std::string& path, SceneObject& o
 }
 
 Result<SceneObject> readObject(const Json& value, const std::string& path, const fs::path& folder) {
-    if (auto checked =
-            checkObject(value, path,
-                        {"name", "mesh", "model", "segments", "tube-segments", "normalize",
-                         "transform", "color", "texture", "texture-file", "shading", "tam",
-                         "tiling", "animation", "animation-time", "up", "strict-textures"});
+    if (auto checked = checkObject(value, path,
+                                   {"name", "mesh", "model", "segments", "tube-segments",
+                                    "normalize", "transform", "color", "texture", "texture-file",
+                                    "shading", "tam", "tiling", "animation", "animation-time", "up",
+                                    "strict-textures", "spin-speed"});
         !checked)
         return checked.error();
     SceneObject object;
@@ -234,6 +240,12 @@ Result<SceneObject> readObject(const Json& value, const std::string& path, const
         if (!tiling)
             return tiling.error();
         object.tiling = *tiling;
+    }
+    if (value.contains("spin-speed")) {
+        auto speed = numberAt(value["spin-speed"], childPath(path, "spin-speed"), kCoordinateRange);
+        if (!speed)
+            return speed.error();
+        object.spinDegreesPerSecond = *speed;
     }
     return object;
 }

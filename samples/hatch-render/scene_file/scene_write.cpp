@@ -80,6 +80,7 @@ Json materialKeys(const Material& material) {
         const bool field = material.*shadingSwitch.field;
         shading[shadingSwitch.name] = shadingSwitch.inverted ? !field : field;
     }
+    shading["ambient-scale"] = number(material.ambientScale);
     shading["diffuse"] = number(material.diffuseStrength);
     shading["specular"] = number(material.specularStrength);
     shading["spec-index"] = number(material.specularIndex);
@@ -143,6 +144,10 @@ Json objectOf(const SceneObject& object, const RenderOptions& options, const Mat
     json["transform"] = {{"translate", numbers(object.transform.translate)},
                          {"rotate", numbers(object.transform.rotateDegrees)},
                          {"scale", numbers(object.transform.scale)}};
+    if (object.transform.spinDegrees != 0)
+        json["transform"]["spin"] = number(object.transform.spinDegrees);
+    if (object.spinDegreesPerSecond != 0)
+        json["spin-speed"] = number(object.spinDegreesPerSecond);
     json["color"] = numbers(options.objectColor ? *options.objectColor : object.color);
     if (object.texture == ObjectTexture::Off)
         json["texture"] = "off";
@@ -237,6 +242,12 @@ Json animationOf(const Animation& animation) {
         json["zoom"] = numbers(*animation.zoom);
     if (animation.framesPerSecond != Animation{}.framesPerSecond)
         json["fps"] = animation.framesPerSecond;
+    if (animation.orbitDegreesPerSecond != 0)
+        json["orbit-speed"] = number(animation.orbitDegreesPerSecond);
+    if (animation.lightOrbitDegreesPerSecond != 0)
+        json["light-orbit-speed"] = number(animation.lightOrbitDegreesPerSecond);
+    if (animation.zoomPerSecond != 0)
+        json["zoom-speed"] = number(animation.zoomPerSecond);
     return json;
 }
 
@@ -296,6 +307,8 @@ std::string sceneFileText(const SceneSnapshot& scene, const std::string& folder)
     Json json = Json::object();
     json["width"] = options.width;
     json["height"] = options.height;
+    if (options.samples == 4) // the one count above 1 that "msaa" takes
+        json["msaa"] = options.samples;
 
     const std::vector<SceneObject> knot(options.objects.empty() ? 1 : 0, SceneObject{});
     const std::vector<SceneObject>& objects = options.objects.empty() ? knot : options.objects;
@@ -320,6 +333,8 @@ std::string sceneFileText(const SceneSnapshot& scene, const std::string& folder)
                       {"azimuth", number(camera.azimuthDegrees)},
                       {"elevation", number(camera.elevationDegrees)},
                       {"fov", number(camera.fovDegrees)}};
+    if (camera.pan[0] != 0 || camera.pan[1] != 0)
+        json["camera"]["pan"] = numbers(camera.pan);
     const float* paper =
         scene.background ? scene.background : options.shading.material.hatchBackground;
     json["shading"] = {

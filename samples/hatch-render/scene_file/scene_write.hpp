@@ -28,8 +28,7 @@ struct SceneSnapshot {
 
 /// The scene as the text of a scene file. Paths (models, textures, TAM files) are written
 /// relative to `folder` where they lie under it, else absolute. Numbers are written with the
-/// fewest digits that read back as the same float. Material::ambientScale has no key in the
-/// format and is not written.
+/// fewest digits that read back as the same float.
 std::string sceneFileText(const SceneSnapshot& scene, const std::string& folder);
 
 /// Writes sceneFileText() to `path` atomically (a temporary file renamed over the target), so
