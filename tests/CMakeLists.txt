@@ -109,7 +109,7 @@ add_test(NAME Docs.CodeBlocksCompile
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc_snippets)
 
 # hatch-viewer end to end under xvfb-run (skipped where xvfb-run or the viewer is missing).
-foreach(viewer_suite viewer_test viewer_controls_test)
+foreach(viewer_suite viewer_test viewer_controls_test viewer_input_test)
   if(TARGET ${viewer_suite})
     if(NOT TARGET PkgConfig::OIIO)
       pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 namespace hatch::viewer {
 
@@ -94,9 +95,14 @@ bool ViewerSession::mayReplace(const ViewerRequest& request) {
 }
 
 bool ViewerSession::mayClose(GLFWwindow* window) {
+    // The question was answered "go on": close once its save (if any) has been carried out.
+    if (quitConfirmed_ && requests_.empty())
+        return true;
+    if (std::exchange(quitKey_, false))
+        glfwSetWindowShouldClose(window, GLFW_TRUE); // as the window's close button
     if (!glfwWindowShouldClose(window))
         return false;
-    if (!interactive_ || quitConfirmed_ || !modified())
+    if (!interactive_ || !modified())
         return true;
     glfwSetWindowShouldClose(window, GLFW_FALSE);
     askQuit_ = true;
@@ -107,6 +113,8 @@ void ViewerSession::drawAlways() {
     const ImGuiIO& io = ImGui::GetIO();
     if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_F12, false))
         push({RequestKind::Screenshot, "", "F12"});
+    if (!io.WantCaptureKeyboard && io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false))
+        quitKey_ = true;
     if (!waiting_ && !askQuit_)
         return;
     if (!ImGui::IsPopupOpen(kUnsavedModal))

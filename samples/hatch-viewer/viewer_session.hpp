@@ -57,7 +57,8 @@ public:
     /// (interactive).
     bool mayClose(GLFWwindow* window);
 
-    /// F12 (a screenshot) and the questions; called every frame, UI shown or not.
+    /// F12 (a screenshot), Ctrl+Q (close the window, asking as its close button does) and the
+    /// questions; called every frame, UI shown or not.
     void drawAlways();
     /// The menu bar (File: path field, open, save, run a script; Presets) and the error line.
     void drawMenus();
@@ -77,6 +78,7 @@ private:
     std::string current_, saved_;
     std::optional<ViewerRequest> waiting_; ///< an open over unsaved changes, being asked about
     bool askQuit_ = false, quitConfirmed_ = false;
+    bool quitKey_ = false; ///< Ctrl+Q: closes the window at the next mayClose()
     char path_[1024] = {};
     char savePath_[1024] = "scene.json";
     uint32_t screenshotNumber_ = 0;

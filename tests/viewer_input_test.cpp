@@ -1,0 +1,528 @@
+// hatch-viewer driven by real X input: an Xvfb server of the test's own, the viewer running
+// interactively on it (no --frames), and xdotool's XTEST key presses and clicks. F12 writes a
+// screenshot; Ctrl+Q closes the window; the unsaved-changes question, asked when a scene is
+// opened over edits or the window closes, honours its answer. The screen itself is read back
+// from Xvfb's framebuffer file (-fbdir, an XWD image), so the test finds the question's buttons
+// where the viewer drew them and checks what the window shows. Every step has a deadline; the
+// viewer must exit by itself (Ctrl+Q) with status 0 and nothing on stderr (validation on).
+#include "process_runner.hpp"
+#include "test_paths.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+using hatch::test::contains;
+using hatch::test::RunResult;
+using hatch::test::writeText;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kXvfb = "/usr/bin/Xvfb";
+constexpr const char* kXdotool = "/usr/bin/xdotool";
+constexpr int kScreenWidth = 800, kScreenHeight = 600;
+constexpr int kWidth = 640, kHeight = 480; // the window: the question fits in it
+const std::vector<std::string> kSmallSpec = {"--tone-count",  "6", "--finest-size", "64",
+                                             "--level-count", "3", "--candidates",  "32"};
+
+std::string viewerBinary() {
+#ifdef HATCH_VIEWER_EXE
+    return HATCH_VIEWER_EXE;
+#else
+    return {};
+#endif
+}
+
+struct Rgb8 {
+    int width = 0, height = 0;
+    std::vector<uint8_t> pixels; ///< RGB, rows top to bottom
+    const uint8_t* at(int x, int y) const {
+        return &pixels[(size_t(y) * size_t(width) + size_t(x)) * 3];
+    }
+};
+
+/// A PNG, or nothing while it cannot be read whole (still being written).
+std::optional<Rgb8> tryReadPng(const std::string& file) {
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec))
+        return std::nullopt;
+    auto in = OIIO::ImageInput::open(file);
+    if (!in)
+        return std::nullopt;
+    Rgb8 image;
+    image.width = in->spec().width;
+    image.height = in->spec().height;
+    image.pixels.resize(size_t(image.width) * size_t(image.height) * 3);
+    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.pixels.data()))
+        return std::nullopt;
+    return image;
+}
+
+/// The rectangle (x, y, w, h) of `image` as a picture of its own.
+Rgb8 crop(const Rgb8& image, int x0, int y0, int w, int h) {
+    Rgb8 out;
+    out.width = w;
+    out.height = h;
+    for (int y = y0; y < y0 + h; ++y)
+        for (int x = x0; x < x0 + w; ++x)
+            out.pixels.insert(out.pixels.end(), image.at(x, y), image.at(x, y) + 3);
+    return out;
+}
+
+/// The fraction of pixels with a channel that differs by more than `threshold`.
+double changedFraction(const Rgb8& a, const Rgb8& b, int threshold) {
+    if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) {
+        ADD_FAILURE() << "images of different sizes or empty";
+        return 1;
+    }
+    size_t changed = 0;
+    for (size_t i = 0; i < a.pixels.size(); i += 3)
+        for (size_t c = 0; c < 3; ++c)
+            if (std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])) > threshold) {
+                ++changed;
+                break;
+            }
+    return double(changed) / double(a.pixels.size() / 3);
+}
+
+double inkOf(const Rgb8& image) {
+    size_t ink = 0;
+    for (size_t i = 0; i < image.pixels.size(); i += 3)
+        if (std::max({image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]}) < 100)
+            ++ink;
+    return double(ink) / double(std::max<size_t>(image.pixels.size() / 3, 1));
+}
+
+uint32_t bigEndian(const std::vector<uint8_t>& bytes, size_t at) {
+    return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 |
+           uint32_t(bytes[at + 2]) << 8 | uint32_t(bytes[at + 3]);
+}
+
+/// Xvfb's screen as it is now: its -fbdir file, an XWD image (big-endian header of 25 words,
+/// the window name, the colour map, then 32-bit pixels with masks for red, green and blue).
+Rgb8 readScreen(const std::string& xwdFile) {
+    std::ifstream in(xwdFile, std::ios::binary);
+    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                     std::istreambuf_iterator<char>());
+    Rgb8 screen;
+    if (bytes.size() < 100) {
+        ADD_FAILURE() << "no screen in " << xwdFile;
+        return screen;
+    }
+    const uint32_t headerSize = bigEndian(bytes, 0), width = bigEndian(bytes, 16),
+                   height = bigEndian(bytes, 20), byteOrder = bigEndian(bytes, 28),
+                   bitsPerPixel = bigEndian(bytes, 44), bytesPerLine = bigEndian(bytes, 48),
+                   redMask = bigEndian(bytes, 56), greenMask = bigEndian(bytes, 60),
+                   blueMask = bigEndian(bytes, 64), colors = bigEndian(bytes, 76);
+    const size_t start = size_t(headerSize) + size_t(colors) * 12;
+    if (bitsPerPixel != 32 || bytes.size() < start + size_t(bytesPerLine) * height) {
+        ADD_FAILURE() << "unexpected XWD screen: " << bitsPerPixel << " bits a pixel";
+        return screen;
+    }
+    const auto channel = [](uint32_t pixel, uint32_t mask) {
+        int shift = 0;
+        while (mask != 0 && (mask & 1u) == 0) {
+            mask >>= 1;
+            ++shift;
+        }
+        return uint8_t((pixel >> shift) & 0xffu);
+    };
+    screen.width = int(width);
+    screen.height = int(height);
+    screen.pixels.reserve(size_t(width) * height * 3);
+    for (uint32_t y = 0; y < height; ++y)
+        for (uint32_t x = 0; x < width; ++x) {
+            const size_t p = start + size_t(y) * bytesPerLine + size_t(x) * 4;
+            const uint32_t pixel = byteOrder == 0 // LSBFirst
+                                       ? uint32_t(bytes[p]) | uint32_t(bytes[p + 1]) << 8 |
+                                             uint32_t(bytes[p + 2]) << 16 |
+                                             uint32_t(bytes[p + 3]) << 24
+                                       : bigEndian(bytes, p);
+            screen.pixels.push_back(channel(pixel, redMask));
+            screen.pixels.push_back(channel(pixel, greenMask));
+            screen.pixels.push_back(channel(pixel, blueMask));
+        }
+    return screen;
+}
+
+/// Centres of Dear ImGui's buttons (dark style, not hovered) on a popup: the runs of the
+/// button colour along the row three pixels below the buttons' top edge (above their text),
+/// left to right, in window coordinates.
+struct Point {
+    int x = 0, y = 0;
+};
+std::vector<Point> findButtons(const Rgb8& window) {
+    // ImGuiCol_Button (0.26, 0.59, 0.98, 0.40) over the opaque popup background (0.08).
+    const auto isButton = [&](int x, int y) {
+        const uint8_t* p = window.at(x, y);
+        return std::abs(p[0] - 39) <= 4 && std::abs(p[1] - 72) <= 4 && std::abs(p[2] - 112) <= 4;
+    };
+    for (int y = 0; y + 3 < window.height; ++y) {
+        int count = 0;
+        for (int x = 0; x < window.width; ++x)
+            count += isButton(x, y) ? 1 : 0;
+        if (count < 60)
+            continue;
+        std::vector<Point> centres;
+        const int row = y + 2;
+        for (int x = 0; x < window.width;) {
+            if (!isButton(x, row)) {
+                ++x;
+                continue;
+            }
+            const int from = x;
+            while (x < window.width && isButton(x, row))
+                ++x;
+            if (x - from >= 20)
+                centres.push_back({(from + x) / 2, y + 9});
+        }
+        return centres;
+    }
+    return {};
+}
+
+/// A child process of the test: started with posix_spawn, its stdout and stderr in files.
+class Child {
+public:
+    Child() = default;
+    Child(const Child&) = delete;
+    Child& operator=(const Child&) = delete;
+    ~Child() { stop(); }
+
+    void start(const std::vector<std::string>& argv, const std::string& folder,
+               const std::string& out, const std::string& err) {
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644);
+        posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644);
+        if (!folder.empty())
+            posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+        std::vector<char*> args;
+        for (const std::string& arg : argv)
+            args.push_back(const_cast<char*>(arg.c_str()));
+        args.push_back(nullptr);
+        const int failed =
+            posix_spawn(&pid_, argv[0].c_str(), &actions, nullptr, args.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        if (failed != 0) {
+            pid_ = -1;
+            ADD_FAILURE() << "cannot start " << argv[0];
+        }
+    }
+    /// The exit status once it has ended within `seconds`; else nothing (it still runs).
+    std::optional<int> wait(double seconds) {
+        const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>(seconds));
+        while (pid_ > 0) {
+            int status = 0;
+            const pid_t done = waitpid(pid_, &status, WNOHANG);
+            if (done == pid_) {
+                pid_ = -1;
+                return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+            }
+            if (Clock::now() > end)
+                return std::nullopt;
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        return std::nullopt;
+    }
+    void stop() {
+        if (pid_ <= 0)
+            return;
+        kill(pid_, SIGKILL);
+        waitpid(pid_, nullptr, 0);
+        pid_ = -1;
+    }
+    bool running() const { return pid_ > 0; }
+
+private:
+    pid_t pid_ = -1;
+};
+
+std::string fileText(const std::string& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class ViewerInput : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (viewerBinary().empty())
+            GTEST_SKIP() << "hatch-viewer is not built (needs libimgui-dev and libglfw3-dev)";
+        if (!std::filesystem::exists(kXvfb) || !std::filesystem::exists(kXdotool))
+            GTEST_SKIP() << "Xvfb or xdotool is not installed (apt-get install xvfb xdotool)";
+        scratch_ = hatch::test::scratchDir(
+            std::string("viewer_input_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        const std::string runtime = scratch_ + "/xdg";
+        std::filesystem::create_directories(runtime);
+        ::chmod(runtime.c_str(), 0700);
+        ::setenv("XDG_RUNTIME_DIR", runtime.c_str(), 1);
+        ::setenv("HATCH_CACHE_DIR", (hatch::test::binaryDir() + "/viewer-test-cache").c_str(), 1);
+        startServer();
+    }
+    void TearDown() override {
+        viewer_.stop();
+        server_.stop();
+    }
+
+    /// Xvfb on the first free display from 70 + the process id's last two digits.
+    void startServer() {
+        const std::string fb = scratch_ + "/fb";
+        std::filesystem::create_directories(fb);
+        for (int n = 70 + int(getpid() % 100), tries = 0; tries < 40; ++n, ++tries) {
+            if (std::filesystem::exists("/tmp/.X11-unix/X" + std::to_string(n)) ||
+                std::filesystem::exists("/tmp/.X" + std::to_string(n) + "-lock"))
+                continue;
+            display_ = ":" + std::to_string(n);
+            server_.start(
+                {kXvfb, display_, "-screen", "0",
+                 std::to_string(kScreenWidth) + "x" + std::to_string(kScreenHeight) + "x24",
+                 "-fbdir", fb, "-nolisten", "tcp"},
+                "", scratch_ + "/xvfb.out", scratch_ + "/xvfb.err");
+            ::setenv("DISPLAY", display_.c_str(), 1);
+            const Clock::time_point end = Clock::now() + std::chrono::seconds(20);
+            while (Clock::now() < end && server_.running()) {
+                if (xdotool({"getmouselocation"}).exitCode == 0) {
+                    screenFile_ = fb + "/Xvfb_screen0";
+                    return;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            }
+            server_.stop(); // another server took the display, or it did not start: next one
+        }
+        FAIL() << "no Xvfb server started: " << fileText(scratch_ + "/xvfb.err");
+    }
+
+    RunResult xdotool(const std::vector<std::string>& args, double seconds = 30) {
+        hatch::test::RunOptions options;
+        options.timeoutSeconds = seconds;
+        return hatch::test::runProgram(kXdotool, args, options);
+    }
+    void expectXdotool(const std::vector<std::string>& args) {
+        const RunResult run = xdotool(args);
+        EXPECT_EQ(run.exitCode, 0) << "xdotool " << args.front() << ": " << run.err;
+    }
+
+    std::vector<std::string> viewerArgs(const std::vector<std::string>& extra) const {
+        std::vector<std::string> args = {
+            viewerBinary(), "--validation",         "--device", "lavapipe",
+            "--width",      std::to_string(kWidth), "--height", std::to_string(kHeight)};
+        args.insert(args.end(), kSmallSpec.begin(), kSmallSpec.end());
+        args.insert(args.end(), extra.begin(), extra.end());
+        return args;
+    }
+
+    /// Starts the viewer interactively in the scratch folder, waits for its window, gives it
+    /// the keyboard focus and returns its position on the screen.
+    Point startViewer(const std::vector<std::string>& extra) {
+        viewer_.start(viewerArgs(extra), scratch_, path("viewer.out"), path("viewer.err"));
+        const RunResult search =
+            xdotool({"search", "--sync", "--onlyvisible", "--name", "^hatch-viewer$"}, 120);
+        EXPECT_EQ(search.exitCode, 0) << "no window: " << fileText(path("viewer.err"));
+        window_ = hatch::test::lines(search.out).empty() ? "" : hatch::test::lines(search.out)[0];
+        expectXdotool({"windowfocus", "--sync", window_});
+        const RunResult geometry = xdotool({"getwindowgeometry", "--shell", window_});
+        Point at;
+        for (const std::string& line : hatch::test::lines(geometry.out)) {
+            if (line.rfind("X=", 0) == 0)
+                at.x = std::atoi(line.c_str() + 2);
+            if (line.rfind("Y=", 0) == 0)
+                at.y = std::atoi(line.c_str() + 2);
+        }
+        return at;
+    }
+
+    /// The viewer's window as the screen shows it now.
+    Rgb8 windowOnScreen(Point at) const {
+        const Rgb8 screen = readScreen(screenFile_);
+        if (screen.width < at.x + kWidth || screen.height < at.y + kHeight) {
+            ADD_FAILURE() << "the window is not on the screen";
+            return {};
+        }
+        return crop(screen, at.x, at.y, kWidth, kHeight);
+    }
+
+    /// Waits until `check` holds for the window on the screen (each 100 ms, up to `seconds`).
+    template <class Check> bool waitForScreen(Point at, Check check, double seconds = 60) {
+        const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>(seconds));
+        while (Clock::now() < end) {
+            if (check(windowOnScreen(at)))
+                return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        return false;
+    }
+
+    /// The PNG once it can be read whole, within a minute.
+    std::optional<Rgb8> waitForPng(const std::string& file) {
+        const Clock::time_point end = Clock::now() + std::chrono::seconds(60);
+        while (Clock::now() < end) {
+            if (auto image = tryReadPng(file))
+                return image;
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        return std::nullopt;
+    }
+
+    /// Presses `keys` (xdotool's names, "F12", "ctrl+q"), holds them for 300 ms and lets go:
+    /// Dear ImGui 1.86 sees a key only if it is down when a frame starts, so a press and
+    /// release between two frames (xdotool key) can be missed.
+    void pressKeys(const std::string& keys) {
+        expectXdotool({"keydown", keys});
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        expectXdotool({"keyup", keys});
+    }
+
+    /// The pointer off the window, in the screen's corner: Xvfb draws it into its framebuffer,
+    /// and over a button it would change the button's colour (hovered).
+    void pointerAway() {
+        expectXdotool(
+            {"mousemove", std::to_string(kScreenWidth - 4), std::to_string(kScreenHeight - 4)});
+    }
+
+    /// Moves the pointer to `at` in the window, lets a frame see it there, clicks (holding the
+    /// button 300 ms, as pressKeys does), and moves it away.
+    void clickAt(Point at) {
+        expectXdotool(
+            {"mousemove", "--window", window_, std::to_string(at.x), std::to_string(at.y)});
+        std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        expectXdotool({"mousedown", "1"});
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        expectXdotool({"mouseup", "1"});
+        std::this_thread::sleep_for(std::chrono::milliseconds(500)); // a frame sees it let go
+        pointerAway();
+    }
+
+    /// Ctrl+Q, then the viewer's exit within a minute: status 0, no message (validation on).
+    void quitAndExpectCleanExit() {
+        pressKeys("ctrl+q");
+        expectCleanExit();
+    }
+    void expectCleanExit() {
+        const std::optional<int> status = viewer_.wait(60);
+        ASSERT_TRUE(status) << "the viewer did not exit";
+        EXPECT_EQ(*status, 0) << fileText(path("viewer.err"));
+        EXPECT_EQ(fileText(path("viewer.err")), "");
+    }
+
+    /// The viewer's own picture of the same scene and script: --frames 3 --screenshot.
+    Rgb8 reference(const std::vector<std::string>& extra) {
+        std::vector<std::string> args = viewerArgs(extra);
+        args.insert(args.end(), {"--frames", "3", "--screenshot", path("reference.png")});
+        const RunResult run = hatch::test::runProgram(
+            args.front(), std::vector<std::string>(args.begin() + 1, args.end()));
+        EXPECT_EQ(run.exitCode, 0) << run.err;
+        return tryReadPng(path("reference.png")).value_or(Rgb8{});
+    }
+
+    std::string path(const std::string& name) const { return scratch_ + "/" + name; }
+
+    std::string scratch_, display_, screenFile_, window_;
+    Child server_, viewer_;
+};
+
+// F12 writes the next numbered screenshot in the working folder: the frame as presented, the
+// picture the screen shows and the one a --frames run writes of the same scene.
+TEST_F(ViewerInput, F12WritesTheScreenshotShownOnTheScreen) {
+    const Point at = startViewer({"--hide-ui"});
+    pointerAway(); // not in the picture on the screen
+    // The first frames are drawn once the screen shows strokes.
+    ASSERT_TRUE(waitForScreen(at, [](const Rgb8& w) { return inkOf(w) > 0.005; }))
+        << fileText(path("viewer.err"));
+    pressKeys("F12");
+    const std::optional<Rgb8> shot = waitForPng(path("hatch-viewer_0001.png"));
+    ASSERT_TRUE(shot) << "F12 wrote no screenshot: " << fileText(path("viewer.err"));
+    ASSERT_EQ(shot->width, kWidth);
+    ASSERT_EQ(shot->height, kHeight);
+    EXPECT_GT(inkOf(*shot), 0.005);
+    EXPECT_EQ(changedFraction(*shot, windowOnScreen(at), 0), 0.0) << "the screen shows the shot";
+    pressKeys("F12"); // the next free number
+    EXPECT_TRUE(waitForPng(path("hatch-viewer_0002.png")));
+    quitAndExpectCleanExit();
+    EXPECT_EQ(changedFraction(*shot, reference({"--hide-ui"}), 0), 0.0);
+}
+
+// Opening a scene over unsaved edits asks; "Cancel" keeps the edited scene, and closing the
+// window then asks again, where "Discard changes" lets it close.
+TEST_F(ViewerInput, UnsavedChangesQuestionCancelKeepsTheScene) {
+    writeText(path("sphere.json"), R"({"objects": [{"mesh": "sphere"}]})");
+    writeText(path("edit.txt"),
+              "0 set camera distance 5\n5 load scene " + path("sphere.json") + "\n");
+    const Point at = startViewer({"--hide-ui", "--script", path("edit.txt")});
+    std::vector<Point> buttons;
+    ASSERT_TRUE(waitForScreen(at, [&](const Rgb8& w) {
+        buttons = findButtons(w);
+        return buttons.size() == 3;
+    })) << "no question with three buttons on the screen";
+    const Rgb8 asked = windowOnScreen(at);
+    clickAt(buttons[2]); // Cancel
+    ASSERT_TRUE(waitForScreen(at, [](const Rgb8& w) { return findButtons(w).empty(); }))
+        << "the question stays";
+    pressKeys("F12");
+    const std::optional<Rgb8> kept = waitForPng(path("hatch-viewer_0001.png"));
+    ASSERT_TRUE(kept);
+    // Closing over the edits asks again.
+    pressKeys("ctrl+q");
+    ASSERT_TRUE(waitForScreen(at, [&](const Rgb8& w) {
+        buttons = findButtons(w);
+        return buttons.size() == 3;
+    })) << "no question before closing";
+    EXPECT_TRUE(viewer_.running()) << "the window closed without asking";
+    clickAt(buttons[1]); // Discard changes
+    expectCleanExit();
+    EXPECT_FALSE(contains(fileText(path("viewer.out")), "opened")) << "the sphere was not opened";
+    // The kept picture is the edited knot (the script's camera), not the sphere.
+    EXPECT_EQ(changedFraction(*kept, reference({"--hide-ui", "--camera-distance", "5"}), 0), 0.0);
+    EXPECT_GT(changedFraction(asked, *kept, 8), 0.01) << "the question was on the screen";
+}
+
+// "Discard changes" on the same question opens the scene; with nothing unsaved, Ctrl+Q then
+// closes the window at once.
+TEST_F(ViewerInput, UnsavedChangesQuestionDiscardOpensTheScene) {
+    writeText(path("sphere.json"), R"({"objects": [{"mesh": "sphere"}]})");
+    writeText(path("edit.txt"),
+              "0 set camera distance 5\n5 load scene " + path("sphere.json") + "\n");
+    const Point at = startViewer({"--hide-ui", "--script", path("edit.txt")});
+    std::vector<Point> buttons;
+    ASSERT_TRUE(waitForScreen(at, [&](const Rgb8& w) {
+        buttons = findButtons(w);
+        return buttons.size() == 3;
+    })) << "no question with three buttons on the screen";
+    clickAt(buttons[1]); // Discard changes
+    ASSERT_TRUE(waitForScreen(at, [](const Rgb8& w) { return findButtons(w).empty(); }));
+    pressKeys("F12");
+    const std::optional<Rgb8> opened = waitForPng(path("hatch-viewer_0001.png"));
+    ASSERT_TRUE(opened);
+    quitAndExpectCleanExit();
+    EXPECT_TRUE(contains(fileText(path("viewer.out")), "opened " + path("sphere.json")))
+        << fileText(path("viewer.out"));
+    EXPECT_EQ(changedFraction(*opened, reference({"--hide-ui", "--scene", path("sphere.json")}), 0),
+              0.0);
+}
+
+} // namespace
