@@ -209,10 +209,13 @@ public:
     Child& operator=(const Child&) = delete;
     ~Child() { stop(); }
 
+    /// `passFd` >= 0: the child gets it as its fd 3 (Xvfb's -displayfd).
     void start(const std::vector<std::string>& argv, const std::string& folder,
-               const std::string& out, const std::string& err) {
+               const std::string& out, const std::string& err, int passFd = -1) {
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
+        if (passFd >= 0)
+            posix_spawn_file_actions_adddup2(&actions, passFd, 3);
         posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
         posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
                                          0644);
@@ -289,32 +292,29 @@ protected:
         server_.stop();
     }
 
-    /// Xvfb on the first free display from 70 + the process id's last two digits.
+    /// Xvfb on a display it chooses itself (-displayfd: no race with other tests' servers),
+    /// its screen in a file (-fbdir).
     void startServer() {
         const std::string fb = scratch_ + "/fb";
         std::filesystem::create_directories(fb);
-        for (int n = 70 + int(getpid() % 100), tries = 0; tries < 40; ++n, ++tries) {
-            if (std::filesystem::exists("/tmp/.X11-unix/X" + std::to_string(n)) ||
-                std::filesystem::exists("/tmp/.X" + std::to_string(n) + "-lock"))
-                continue;
-            display_ = ":" + std::to_string(n);
-            server_.start(
-                {kXvfb, display_, "-screen", "0",
-                 std::to_string(kScreenWidth) + "x" + std::to_string(kScreenHeight) + "x24",
-                 "-fbdir", fb, "-nolisten", "tcp"},
-                "", scratch_ + "/xvfb.out", scratch_ + "/xvfb.err");
-            ::setenv("DISPLAY", display_.c_str(), 1);
-            const Clock::time_point end = Clock::now() + std::chrono::seconds(20);
-            while (Clock::now() < end && server_.running()) {
-                if (xdotool({"getmouselocation"}).exitCode == 0) {
-                    screenFile_ = fb + "/Xvfb_screen0";
-                    return;
-                }
-                std::this_thread::sleep_for(std::chrono::milliseconds(100));
-            }
-            server_.stop(); // another server took the display, or it did not start: next one
-        }
-        FAIL() << "no Xvfb server started: " << fileText(scratch_ + "/xvfb.err");
+        int fds[2];
+        ASSERT_EQ(pipe(fds), 0);
+        server_.start({kXvfb, "-displayfd", "3", "-screen", "0",
+                       std::to_string(kScreenWidth) + "x" + std::to_string(kScreenHeight) + "x24",
+                       "-fbdir", fb, "-nolisten", "tcp"},
+                      "", scratch_ + "/xvfb.out", scratch_ + "/xvfb.err", fds[1]);
+        close(fds[1]);
+        std::string number;
+        char c = 0;
+        while (read(fds[0], &c, 1) == 1 && c != '\n') // at EOF (Xvfb failed) it stays short
+            number += c;
+        close(fds[0]);
+        ASSERT_FALSE(number.empty())
+            << "no Xvfb server started: " << fileText(scratch_ + "/xvfb.err");
+        display_ = ":" + number;
+        ::setenv("DISPLAY", display_.c_str(), 1);
+        screenFile_ = fb + "/Xvfb_screen0";
+        ASSERT_EQ(xdotool({"getmouselocation"}).exitCode, 0) << "Xvfb on " << display_;
     }
 
     RunResult xdotool(const std::vector<std::string>& args, double seconds = 30) {
@@ -389,12 +389,13 @@ protected:
         return std::nullopt;
     }
 
-    /// Presses `keys` (xdotool's names, "F12", "ctrl+q"), holds them for 300 ms and lets go:
+    /// Presses `keys` (xdotool's names, "F12", "ctrl+q"), holds them for 1.5 s and lets go:
     /// Dear ImGui 1.86 sees a key only if it is down when a frame starts, so a press and
-    /// release between two frames (xdotool key) can be missed.
+    /// release between two frames (xdotool key) is missed. Frames take up to a few hundred
+    /// milliseconds here when two of these tests run at once on lavapipe (300 ms was missed).
     void pressKeys(const std::string& keys) {
         expectXdotool({"keydown", keys});
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1500));
         expectXdotool({"keyup", keys});
     }
 
@@ -523,6 +524,25 @@ TEST_F(ViewerInput, UnsavedChangesQuestionDiscardOpensTheScene) {
         << fileText(path("viewer.out"));
     EXPECT_EQ(changedFraction(*opened, reference({"--hide-ui", "--scene", path("sphere.json")}), 0),
               0.0);
+}
+
+// --msaa 4 through a resize: the swapchain, its multisampled colour and depth images and the
+// framebuffers are remade at the new size (xdotool windowsize), F12 then writes a picture of
+// that size with strokes, the screen shows it, and the run stays validation-clean.
+TEST_F(ViewerInput, MsaaSurvivesAResize) {
+    const Point at = startViewer({"--hide-ui", "--msaa", "4"});
+    pointerAway();
+    ASSERT_TRUE(waitForScreen(at, [](const Rgb8& w) { return inkOf(w) > 0.005; }))
+        << fileText(path("viewer.err"));
+    expectXdotool({"windowsize", "--sync", window_, "400", "300"});
+    std::this_thread::sleep_for(std::chrono::seconds(1)); // a frame at the new size
+    pressKeys("F12");
+    const std::optional<Rgb8> shot = waitForPng(path("hatch-viewer_0001.png"));
+    ASSERT_TRUE(shot) << "F12 wrote no screenshot: " << fileText(path("viewer.err"));
+    EXPECT_EQ(shot->width, 400);
+    EXPECT_EQ(shot->height, 300);
+    EXPECT_GT(inkOf(*shot), 0.005);
+    quitAndExpectCleanExit();
 }
 
 } // namespace
