@@ -323,6 +323,61 @@ TEST_F(BakeJobTest, HostCommandBufferModeWithTheHostsOwnSubmit) {
     EXPECT_TRUE(serialize(*tam) == serialize(*cpu)) << "the host-mode bake differs from bakeCpu";
 }
 
+TEST_F(BakeJobTest, StepsSplitIntoSubStepsGiveTheBytesOfBake) {
+    // 64 candidates in the lightest tone, 24 in the darkest: with ranges of 16, a step has
+    // 4 scoring sub-steps, and the dark tones' last ranges are empty.
+    TamSpec spec = jobSpec(HatchStyle::Cross45);
+    spec.candidatesDark = 24;
+    GpuBakeOptions options;
+    options.subStepCandidates = 16;
+    auto job = baker().begin(spec, profileOf(spec), options);
+    ASSERT_TRUE(job.ok()) << job.error().message;
+    EXPECT_EQ(job->subStepsPerStep(), 2u + 4u);
+    HostFrames host(sync().handles());
+    // Sub-step budgets that end pieces at every point of a slot, and whole-step budgets in
+    // between (the first finishes the slot begun in sub-steps).
+    const BakeBudget budgets[] = {{0, 1}, {0, 2}, {0, 3}, {2, 0}, {0, 5}, {0, 7}, {1, 0}};
+    uint32_t frames = 0;
+    while (!job->done()) {
+        VkCommandBuffer cmd = host.begin();
+        auto p = job->record(cmd, budgets[frames % std::size(budgets)]);
+        ASSERT_TRUE(p.ok()) << p.error().message;
+        host.submitAndWait();
+        ASSERT_LT(++frames, 5000u) << "the job does not finish";
+    }
+    const BakeTimings t = job->timings();
+    EXPECT_GE(t.slots, t.steps);
+    EXPECT_GE(t.subSteps, t.steps * job->subStepsPerStep());
+    auto tam = job->takeResult();
+    ASSERT_TRUE(tam.ok()) << tam.error().message;
+    const std::string split = serialize(*tam);
+    EXPECT_TRUE(split == blockingBake(spec)) << "the bake in sub-steps differs from bake()";
+    const std::optional<Tam> cpu = test::bakeOnCpu(spec);
+    ASSERT_TRUE(cpu.has_value());
+    EXPECT_TRUE(split == serialize(*cpu)) << "the bake in sub-steps differs from bakeCpu";
+}
+
+TEST_F(BakeJobTest, SubStepsInOwnSubmissionModeGiveTheBytesOfBake) {
+    TamSpec spec = jobSpec(HatchStyle::Parallel);
+    GpuBakeOptions options;
+    options.subStepCandidates = 24; // 64 candidates: ranges of 24, 24 and 16
+    options.profile = true;         // the timer sized for sub-steps
+    auto job = baker().begin(spec, profileOf(spec), options);
+    ASSERT_TRUE(job.ok()) << job.error().message;
+    EXPECT_EQ(job->subStepsPerStep(), 2u + 3u);
+    uint32_t frames = 0;
+    while (!job->done()) {
+        auto p = job->advance(frames % 2 == 0 ? BakeBudget{0, 4} : BakeBudget{3, 0});
+        ASSERT_TRUE(p.ok()) << p.error().message;
+        ASSERT_TRUE(job->wait().ok());
+        ASSERT_LT(++frames, 5000u) << "the job does not finish";
+    }
+    EXPECT_GT(job->timings().scoreSeconds, 0.0);
+    auto tam = job->finish();
+    ASSERT_TRUE(tam.ok()) << tam.error().message;
+    EXPECT_TRUE(serialize(*tam) == blockingBake(spec)) << "the bake in sub-steps differs";
+}
+
 TEST_F(BakeJobTest, EveryStyleBakesInAtMostTenSubmissions) {
     for (HatchStyle style : {HatchStyle::Parallel, HatchStyle::Cross90, HatchStyle::Stipple}) {
         SCOPED_TRACE(static_cast<int>(style));

@@ -21,7 +21,7 @@ static_assert(offsetof(CellParams, seedLo) == 192 && offsetof(CellParams, layerA
               "CellParams must match its std430 layout");
 static_assert(offsetof(CellState, step) == 64 && sizeof(CellState) == 112,
               "CellState must match its std430 layout");
-static_assert(sizeof(BakeControl) == 896, "BakeControl must match its std430 layout");
+static_assert(sizeof(BakeControl) == 1152, "BakeControl must match its std430 layout");
 
 /// Byte offset of the dynamic part (from `started` on), which every bake starts at zero.
 inline constexpr size_t kControlDynamicOffset = offsetof(BakeControl, started);

@@ -68,18 +68,47 @@ Result<uint32_t> BakeJob::Impl::freePiece() {
     return makeError("busy");
 }
 
-Result<void> BakeJob::Impl::recordPiece(VkCommandBuffer cmd, uint32_t index, uint32_t slots) {
+void BakeJob::Impl::recordWork(VkCommandBuffer cmd, const BakeBudget& budget, GpuTimer* timer) {
+    const uint32_t perSlot = plan.subSteps;
+    if (budget.subSteps > 0) {
+        recordSubSteps(ctx(), shared->pipelines, buffers, plan, cmd, nextSubStep, budget.subSteps,
+                       timer);
+        // Slots begun: the sub-steps 0 (control.comp) among those recorded.
+        const uint32_t from = nextSubStep, to = from + budget.subSteps;
+        timings.slots += (to + perSlot - 1) / perSlot - (from + perSlot - 1) / perSlot;
+        timings.subSteps += budget.subSteps;
+        nextSubStep = to % perSlot;
+        return;
+    }
+    uint32_t slots = budget.steps;
+    if (nextSubStep != 0) { // a slot begun in sub-steps ends in sub-steps: it counts as one
+        const uint32_t rest = perSlot - nextSubStep;
+        recordSubSteps(ctx(), shared->pipelines, buffers, plan, cmd, nextSubStep, rest, timer);
+        timings.subSteps += rest; // the slot was counted when it began
+        nextSubStep = 0;
+        slots -= 1;
+    }
+    recordSlots(ctx(), shared->pipelines, buffers, plan, cmd, slots, timer);
+    timings.slots += slots;
+    timings.subSteps += slots * perSlot;
+}
+
+Result<void> BakeJob::Impl::recordPiece(VkCommandBuffer cmd, uint32_t index,
+                                        const BakeBudget& budget) {
     const vk::Dispatch& fn = *ctx().fn;
     Piece& piece = ring[index];
     piece.publish = finishedSeen;
-    piece.slots = piece.publish ? 0 : slots;
+    piece.subSteps = budget.subSteps > 0;
+    piece.slots = piece.publish ? 0 : piece.subSteps ? budget.subSteps : budget.steps;
     if (piece.publish) {
         if (auto r = prepareReadback(); !r)
             return r;
     }
     piece.timer.reset();
     if (options.profile && mode == Mode::Own && !piece.publish) {
-        auto timer = GpuTimer::create(ctx(), piece.slots * 6 + 2);
+        // A whole slot marks at most 6 passes, a sub-step fewer; a slot finished in sub-steps
+        // first (recordWork) takes at most plan.subSteps more.
+        auto timer = GpuTimer::create(ctx(), (piece.slots + plan.subSteps) * 6 + 2);
         if (!timer)
             return timer.error();
         piece.timer = std::move(*timer);
@@ -96,9 +125,7 @@ Result<void> BakeJob::Impl::recordPiece(VkCommandBuffer cmd, uint32_t index, uin
         recordPublish(cmd);
         publishRecorded = true;
     } else {
-        recordSlots(ctx(), shared->pipelines, buffers, dispatches, cmd, piece.slots,
-                    piece.timer ? &*piece.timer : nullptr);
-        timings.slots += piece.slots;
+        recordWork(cmd, budget, piece.timer ? &*piece.timer : nullptr);
     }
     buffers.recordStatusCopy(ctx(), cmd, status, VkDeviceSize(index) * sizeof(BakeStatus));
     vk::hostReadBarrier(fn, cmd);
@@ -217,7 +244,8 @@ Result<BakeProgress> BakeJob::advance(const BakeBudget& budget) {
         return m.error();
     if (auto p = j.poll(); !p)
         return p.error();
-    if (j.publishRecorded || j.inFlight.size() >= kOwnInFlight || budget.steps == 0)
+    if (j.publishRecorded || j.inFlight.size() >= kOwnInFlight ||
+        (budget.steps == 0 && budget.subSteps == 0))
         return j.progress();
     auto index = j.freePiece();
     if (!index)
@@ -230,7 +258,7 @@ Result<BakeProgress> BakeJob::advance(const BakeBudget& budget) {
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     if (VkResult r = fn.vkBeginCommandBuffer(piece.cmd, &begin); r != VK_SUCCESS)
         return vk::vkError("vkBeginCommandBuffer", r);
-    if (auto r = j.recordPiece(piece.cmd, *index, budget.steps); !r)
+    if (auto r = j.recordPiece(piece.cmd, *index, budget); !r)
         return r.error();
     if (VkResult r = fn.vkEndCommandBuffer(piece.cmd); r != VK_SUCCESS)
         return vk::vkError("vkEndCommandBuffer", r);
@@ -257,7 +285,7 @@ Result<BakeProgress> BakeJob::record(VkCommandBuffer cmd, const BakeBudget& budg
         return m.error();
     if (auto p = j.poll(); !p)
         return p.error();
-    if (j.publishRecorded || budget.steps == 0)
+    if (j.publishRecorded || (budget.steps == 0 && budget.subSteps == 0))
         return j.progress();
     auto index = j.freePiece();
     if (!index)
@@ -265,7 +293,7 @@ Result<BakeProgress> BakeJob::record(VkCommandBuffer cmd, const BakeBudget& budg
     const VkDevice device = j.ctx().device.device;
     if (VkResult r = j.ctx().job->vkResetEvent(device, j.ring[*index].event.get()); r != VK_SUCCESS)
         return vk::vkError("vkResetEvent", r);
-    if (auto r = j.recordPiece(cmd, *index, budget.steps); !r)
+    if (auto r = j.recordPiece(cmd, *index, budget); !r)
         return r.error();
     return j.progress();
 }
@@ -340,6 +368,10 @@ Result<TamImage> BakeJob::takeImage() {
     TamImage out = std::move(*impl_->finishedImage);
     impl_->finishedImage.reset();
     return out;
+}
+
+uint32_t BakeJob::subStepsPerStep() const {
+    return impl_ ? impl_->plan.subSteps : 0;
 }
 
 BakeTimings BakeJob::timings() const {

@@ -31,7 +31,8 @@ struct BakeJob::Impl {
         vk::Unique<VkFence> fence;            // own mode
         detail::JobEvent event;               // host mode
         std::optional<detail::GpuTimer> timer;
-        uint32_t slots = 0;
+        uint32_t slots = 0;    // whole slots, or sub-steps when subSteps
+        bool subSteps = false; // recorded as sub-steps of split slots
         bool publish = false;
         bool busy = false;
     };
@@ -40,7 +41,7 @@ struct BakeJob::Impl {
     TamSpec spec;
     GpuBakeOptions options;
     detail::GpuBakeBuffers buffers;
-    std::vector<detail::SlotDispatch> dispatches;
+    detail::SlotPlan plan;
     detail::BakeSchedule schedule;
     std::optional<vk::Image> image; // keepImage
     vk::Buffer status;              // kJobRing BakeStatus slots, host-visible
@@ -55,6 +56,7 @@ struct BakeJob::Impl {
     bool finishedSeen = false;     // a status showed every cell done
     bool publishRecorded = false;  // the read-back was recorded
     bool published = false;        // ... and seen complete
+    uint32_t nextSubStep = 0;      // the next sub-step of the current slot (0: a new slot)
     uint32_t publishedStrokes = 0; // strokes copied by the read-back
     detail::BakeStatus last{};     // the newest status seen
     BakeTimings timings;
@@ -63,16 +65,20 @@ struct BakeJob::Impl {
     std::chrono::steady_clock::time_point start;
 
     Impl(std::shared_ptr<const GpuBaker::Shared> s, const TamSpec& sp, const GpuBakeOptions& o,
-         detail::GpuBakeBuffers b, std::vector<detail::SlotDispatch> d)
-        : shared(std::move(s)), spec(sp), options(o), buffers(std::move(b)),
-          dispatches(std::move(d)), schedule(sp) {}
+         detail::GpuBakeBuffers b, detail::SlotPlan pl)
+        : shared(std::move(s)), spec(sp), options(o), buffers(std::move(b)), plan(std::move(pl)),
+          schedule(sp) {}
 
     const detail::GpuContext& ctx() const { return shared->ctx; }
 
     Result<void> useMode(Mode wanted);
     Result<uint32_t> freePiece();
-    /// Records the next piece (slots, or the read-back once the GPU finished) into `cmd`.
-    Result<void> recordPiece(VkCommandBuffer cmd, uint32_t ring, uint32_t slots);
+    /// Records the next piece (the budget's slots or sub-steps, or the read-back once the GPU
+    /// finished) into `cmd`.
+    Result<void> recordPiece(VkCommandBuffer cmd, uint32_t ring, const BakeBudget& budget);
+    /// Records the piece's step work: first the rest of a slot begun in sub-steps, then whole
+    /// slots, or sub-steps alone.
+    void recordWork(VkCommandBuffer cmd, const BakeBudget& budget, detail::GpuTimer* timer);
     /// Allocates the read-back buffer for the strokes the GPU reported.
     Result<void> prepareReadback();
     void recordPublish(VkCommandBuffer cmd);

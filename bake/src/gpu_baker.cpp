@@ -40,13 +40,13 @@ Result<BakeJob> GpuBaker::begin(const TamSpec& spec, const StrokeProfile& profil
         return makeError("stroke profile is empty or malformed");
     const GpuContext& ctx = shared_->ctx;
     const auto start = std::chrono::steady_clock::now();
-    auto dispatches = slotDispatches(ctx, shared_->pipelines, spec);
+    auto plan = slotPlan(ctx, shared_->pipelines, spec, options.subStepCandidates);
     auto buffers = GpuBakeBuffers::create(ctx, shared_->pipelines, spec, makeTables(profile),
-                                          dispatchTemplates(dispatches));
+                                          dispatchTemplates(plan.dispatches));
     if (!buffers)
         return buffers.error();
     auto impl = std::make_unique<BakeJob::Impl>(shared_, spec, options, std::move(*buffers),
-                                                std::move(dispatches));
+                                                std::move(plan));
     impl->start = start;
     impl->queue = options.queue != VK_NULL_HANDLE ? options.queue : ctx.queue;
     impl->queueFamily = options.queue != VK_NULL_HANDLE ? options.queueFamily : ctx.queueFamily;

@@ -11,6 +11,7 @@ namespace hatch::viewer {
 
 namespace {
 
+/// Auto slicing records at most this many whole steps' worth of sub-steps a frame.
 constexpr uint32_t kMaxAutoSteps = 64;
 /// The bake's share of a frame that auto slicing aims for, relative to a frame without it
 /// (below 1: the per-step estimates lag by the frames in flight, and steps vary).
@@ -102,7 +103,8 @@ Result<void> LiveRebake::applyRequests() {
     tamIndex_ = request.tamIndex;
     started_ = std::chrono::steady_clock::now();
     startFrame_ = UINT64_MAX; // set by the first frame that records a slice
-    msPerStepOfLevel_.assign(spec_.levelCount, 0.0);
+    msPerSubStepOfLevel_.assign(spec_.levelCount, 0.0);
+    report_.subStepsPerStep = job_->subStepsPerStep();
     return {};
 }
 
@@ -120,38 +122,37 @@ uint32_t LiveRebake::currentLevel() const {
     return report_.progress.cellsDone % levels; // a tone column's cells: coarsest to finest
 }
 
-double LiveRebake::stepCost(uint32_t level) const {
-    if (level < msPerStepOfLevel_.size() && msPerStepOfLevel_[level] > 0)
-        return msPerStepOfLevel_[level];
+double LiveRebake::subStepCost(uint32_t level) const {
+    const std::vector<double>& ms = msPerSubStepOfLevel_;
+    if (level < ms.size() && ms[level] > 0)
+        return ms[level];
     for (uint32_t below = level; below-- > 0;) // the nearest level below, scaled up
-        if (msPerStepOfLevel_[below] > 0)
-            return msPerStepOfLevel_[below] * std::pow(kLevelCostRatio, double(level - below));
-    for (uint32_t above = level + 1; above < msPerStepOfLevel_.size(); ++above)
-        if (msPerStepOfLevel_[above] > 0)
-            return msPerStepOfLevel_[above] / std::pow(kLevelCostRatio, double(above - level));
+        if (ms[below] > 0)
+            return ms[below] * std::pow(kLevelCostRatio, double(level - below));
+    for (uint32_t above = level + 1; above < ms.size(); ++above)
+        if (ms[above] > 0)
+            return ms[above] / std::pow(kLevelCostRatio, double(above - level));
     return 0;
 }
 
-uint32_t LiveRebake::sliceSteps() const {
-    if (fixedSteps_ > 0)
-        return fixedSteps_;
-    // The GPU runs this frame's steps after those of the frames still in flight, which the job
-    // has not seen yet: they may have moved on to a finer level. So the slice is sized for the
-    // dearest level from the one seen up to the finest (a column's cells go coarse to fine).
+uint32_t LiveRebake::sliceSubSteps() const {
+    // The GPU runs this frame's sub-steps after those of the frames still in flight, which the
+    // job has not seen yet: they may have moved on to a finer level. So the slice is sized for
+    // the dearest level from the one seen up to the finest (a column's cells go coarse to fine).
     double cost = 0;
-    for (uint32_t level = currentLevel(); level < msPerStepOfLevel_.size(); ++level)
-        cost = std::max(cost, stepCost(level));
+    for (uint32_t level = currentLevel(); level < msPerSubStepOfLevel_.size(); ++level)
+        cost = std::max(cost, subStepCost(level));
     const double median = baselineMedian();
     if (median <= 0 || cost <= 0)
         return 1;
-    const double steps = std::floor(kTargetShare * median / cost);
-    return uint32_t(std::clamp(steps, 1.0, double(kMaxAutoSteps)));
+    const double most = double(kMaxAutoSteps) * std::max(job_->subStepsPerStep(), 1u);
+    return uint32_t(std::clamp(std::floor(kTargetShare * median / cost), 1.0, most));
 }
 
 void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
-    const size_t ring = frameIndex % stepsOfFrame_.size();
-    const uint32_t steps = stepsOfFrame_[ring];
-    if (steps == 0) {
+    const size_t ring = frameIndex % subStepsOfFrame_.size();
+    const uint32_t subSteps = subStepsOfFrame_[ring];
+    if (subSteps == 0) {
         if (!job_) { // a frame without a bake: the baseline
             baselineMs_[baselineCount_ % baselineMs_.size()] = gpuMs;
             ++baselineCount_;
@@ -160,11 +161,11 @@ void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
     }
     const double median = baselineMedian();
     const uint32_t level = levelOfFrame_[ring];
-    if (median <= 0 || level >= msPerStepOfLevel_.size())
+    if (median <= 0 || level >= msPerSubStepOfLevel_.size())
         return;
-    const double perStep = std::max(0.01, (gpuMs - median) / steps);
-    double& estimate = msPerStepOfLevel_[level];
-    estimate = estimate <= 0 ? perStep : 0.5 * estimate + 0.5 * perStep;
+    const double perSubStep = std::max(0.01, (gpuMs - median) / subSteps);
+    double& estimate = msPerSubStepOfLevel_[level];
+    estimate = estimate <= 0 ? perSubStep : 0.5 * estimate + 0.5 * perSubStep;
 }
 
 void LiveRebake::releaseFinished(uint64_t frameIndex) {
@@ -224,24 +225,26 @@ Result<bool> LiveRebake::swapBetweenFrames(ViewerScene& scene, uint64_t frameInd
 
 Result<bool> LiveRebake::record(VkCommandBuffer cmd, ViewerScene& scene, uint64_t frameIndex) {
     releaseFinished(frameIndex);
-    const size_t ring = frameIndex % stepsOfFrame_.size();
-    stepsOfFrame_[ring] = 0;
+    const size_t ring = frameIndex % subStepsOfFrame_.size();
+    subStepsOfFrame_[ring] = 0;
     report_.running = job_.has_value();
     if (!job_)
         return false;
     if (startFrame_ == UINT64_MAX)
         startFrame_ = frameIndex;
     levelOfFrame_[ring] = currentLevel();
-    const uint32_t before = job_->timings().slots;
-    const uint32_t budget = sliceSteps();
-    auto progress = job_->record(cmd, bake::BakeBudget{budget});
+    const uint32_t before = job_->timings().subSteps;
+    const bake::BakeBudget budget =
+        fixedSteps_ > 0 ? bake::BakeBudget{fixedSteps_, 0} : bake::BakeBudget{0, sliceSubSteps()};
+    auto progress = job_->record(cmd, budget);
     if (!progress) {
         report_.error = progress.error().message;
         return progress.error();
     }
-    stepsOfFrame_[ring] = job_->timings().slots - before;
+    subStepsOfFrame_[ring] = job_->timings().subSteps - before;
     report_.progress = *progress;
-    report_.stepsPerFrame = budget;
+    report_.stepsPerFrame = budget.steps;
+    report_.subStepsPerFrame = budget.subSteps;
     if (!job_->done() || uploadSwap())
         return false; // an upload swap happens between frames (swapBetweenFrames)
     if (auto swapped = finishSwap(scene, frameIndex, cmd); !swapped)

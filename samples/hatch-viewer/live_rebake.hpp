@@ -6,13 +6,16 @@
 // exports and the cell view) replaces the scene's.
 //
 // The slice is sized from the frame times: with `stepsPerFrame` 0 (auto) the job gets as many
-// step slots a frame as keep the bake's share of a frame's GPU time near 40 % of the frame time
-// of frames without a bake (the target is a longest frame at most 2× the median one). A
-// step's cost grows with the size of the TAM level it bakes (the cells of a tone column go from
-// the coarsest level to the finest), so it is estimated per level (a level not seen yet is
-// assumed 4× the cost of the one below: 4× the texels), and since the frames in flight may
+// sub-steps a frame (BakeBudget::subSteps: a step slot split into its pyramid halves and
+// candidate ranges, BakeJob::subStepsPerStep() of them, 10 for the default spec) as keep the
+// bake's share of a frame's GPU time near 40 % of the frame time of frames without a bake (the
+// issue's target is a longest frame at most 2× the median one); at least one. A whole step at
+// the finest level costs more than a frame on lavapipe, one sub-step of it a fraction. A
+// sub-step's cost grows with the size of the TAM level it bakes (the cells of a tone column go
+// from the coarsest level to the finest), so it is estimated per level (a level not seen yet
+// is assumed 4× the cost of the one below: 4× the texels), and since the frames in flight may
 // already have moved the bake to a finer level, a slice is sized for the dearest level from the
-// current one to the finest.
+// current one to the finest. A fixed `stepsPerFrame` records that many whole step slots.
 //
 // The swap: SwapPath::Device packs the job's TAM image on the GPU in the frame's command buffer
 // (updateTam(cmd, …)). SwapPath::Upload instead uploads the TAM the job read back
@@ -54,14 +57,16 @@ enum class SwapPath { Auto, Device, Upload };
 struct RebakeReport {
     bool running = false;
     bake::BakeProgress progress;
-    uint32_t stepsPerFrame = 0; ///< the slice of the last frame (auto or fixed)
-    uint32_t completed = 0;     ///< re-bakes swapped in so far
-    double lastSeconds = 0;     ///< the last completed re-bake, start to swap, wall clock
-    uint64_t lastFrames = 0;    ///< frames it ran over
-    uint32_t lastSteps = 0;     ///< bake steps it ran
-    std::string lastSpecText;   ///< bake::specToText of the last swapped-in spec
-    std::string error;          ///< the last failure (empty: none)
-    bool uploadSwap = false;    ///< the last swap went through SwapPath::Upload
+    uint32_t stepsPerFrame = 0;    ///< the last frame's slice in whole steps (fixed slicing)
+    uint32_t subStepsPerFrame = 0; ///< the last frame's slice in sub-steps (auto slicing)
+    uint32_t subStepsPerStep = 0;  ///< sub-steps of one step slot of the job
+    uint32_t completed = 0;        ///< re-bakes swapped in so far
+    double lastSeconds = 0;        ///< the last completed re-bake, start to swap, wall clock
+    uint64_t lastFrames = 0;       ///< frames it ran over
+    uint32_t lastSteps = 0;        ///< bake steps it ran
+    std::string lastSpecText;      ///< bake::specToText of the last swapped-in spec
+    std::string error;             ///< the last failure (empty: none)
+    bool uploadSwap = false;       ///< the last swap went through SwapPath::Upload
 };
 
 class LiveRebake {
@@ -103,10 +108,11 @@ public:
     const RebakeReport& report() const { return report_; }
 
 private:
-    uint32_t sliceSteps() const;
+    /// Auto slicing: the sub-steps to record this frame.
+    uint32_t sliceSubSteps() const;
     double baselineMedian() const;
-    /// The estimated GPU time of one step at TAM level `level` (0 when nothing is known).
-    double stepCost(uint32_t level) const;
+    /// The estimated GPU time of one sub-step at TAM level `level` (0 when nothing is known).
+    double subStepCost(uint32_t level) const;
     uint32_t currentLevel() const;
     bool uploadSwap() const;
     Result<void> finishSwap(ViewerScene& scene, uint64_t frameIndex, VkCommandBuffer cmd);
@@ -138,12 +144,13 @@ private:
     };
     std::vector<Retired> retired_;
 
-    // Slice sizing: the steps recorded in recent frames, the level they baked, the GPU times.
-    std::array<uint32_t, 8> stepsOfFrame_{};
+    // Slice sizing: the sub-steps recorded in recent frames, the level they baked, the GPU
+    // times.
+    std::array<uint32_t, 8> subStepsOfFrame_{};
     std::array<uint32_t, 8> levelOfFrame_{};
     std::array<double, 16> baselineMs_{};
     uint32_t baselineCount_ = 0;
-    std::vector<double> msPerStepOfLevel_; ///< per TAM level of the job's spec; 0: unknown
+    std::vector<double> msPerSubStepOfLevel_; ///< per TAM level of the job's spec; 0: unknown
     uint32_t fixedSteps_ = 0;
     SwapPath swapPath_ = SwapPath::Auto;
     bool cpuDevice_ = false;

@@ -100,9 +100,14 @@ void rebakeControls(ViewerState& state, TamPanelState& ui) {
     if (ImGui::Combo("swap", &ui.swapPath, kSwap, 3))
         state.rebake.setSwapPath(SwapPath(ui.swapPath));
     if (state.rebake.running()) {
-        char text[64];
-        std::snprintf(text, sizeof text, "%u / %u cells, %u a frame", r.progress.cellsDone,
-                      r.progress.cellsTotal, r.stepsPerFrame);
+        char text[80];
+        if (r.subStepsPerFrame > 0)
+            std::snprintf(text, sizeof text, "%u / %u cells, %u/%u step a frame",
+                          r.progress.cellsDone, r.progress.cellsTotal, r.subStepsPerFrame,
+                          r.subStepsPerStep);
+        else
+            std::snprintf(text, sizeof text, "%u / %u cells, %u a frame", r.progress.cellsDone,
+                          r.progress.cellsTotal, r.stepsPerFrame);
         ImGui::ProgressBar(float(r.progress.fraction), ImVec2(-1, 0), text);
     } else if (r.completed > 0) {
         ImGui::Text("last re-bake: %.2f s over %llu frames", r.lastSeconds,

@@ -8,7 +8,7 @@
 #ifndef HATCH_BAKE_CONTROL_H
 #define HATCH_BAKE_CONTROL_H
 
-#define HATCH_MAX_DISPATCHES 24    // indirect dispatches per step slot (snapshot + step passes)
+#define HATCH_MAX_DISPATCHES 32    // indirect dispatches per step slot (snapshot + step passes)
 #define HATCH_MAX_MIPS 12          // full mip chain of a 1024 px TAM
 #define HATCH_DISPATCH_SNAPSHOT 0u // slot 0: the column snapshot; 1.. are the step passes
 
@@ -16,6 +16,9 @@
 #define HATCH_GROUPS_Y_RECEIVING 1u  // y = receiving levels (levelCount - level)
 #define HATCH_GROUPS_Z_RECEIVING 2u  // z = receiving levels
 #define HATCH_GROUPS_X_CANDIDATES 4u // x = ceil(candidateCount / template x)
+// x = ceil(n / template x) for the n candidates of [template y, template y + template z)
+// below candidateCount; y = z = 1. One part of a scoring split over several dispatches.
+#define HATCH_GROUPS_X_CANDIDATE_RANGE 8u
 
 struct BakeControl {
     // ---- static, written by the CPU before the first slot ----

@@ -70,6 +70,10 @@ void main() {
         uvec4 a = uvec4(t.xyz, 0u);
         if ((t.w & HATCH_GROUPS_X_CANDIDATES) != 0u)
             a.x = (candidates + t.x - 1u) / t.x;
+        if ((t.w & HATCH_GROUPS_X_CANDIDATE_RANGE) != 0u) {
+            uint n = candidates > t.y ? min(candidates - t.y, t.z) : 0u;
+            a = uvec4((n + t.x - 1u) / t.x, n > 0u ? 1u : 0u, n > 0u ? 1u : 0u, 0u);
+        }
         if ((t.w & HATCH_GROUPS_Y_RECEIVING) != 0u)
             a.y = receiving;
         if ((t.w & HATCH_GROUPS_Z_RECEIVING) != 0u)

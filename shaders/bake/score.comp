@@ -1,5 +1,5 @@
 #version 460
-// Scores every candidate of the step in one dispatch. One subgroup per candidate: its lanes
+// Scores the candidates of the step (all, or one range of them: see main). One subgroup per candidate: its lanes
 // walk adjacent columns of the candidate's footprint at each receiving level (coherent
 // control flow and memory access), summing the weight map under the ink and the tone the
 // stroke would add; lanes combine with subgroupAdd. Integer sums, so the order is free and
@@ -56,11 +56,14 @@ void overlapColumn(Footprint f, int c, uint img, uint sizeLog, uint measure, ino
     }
 }
 
+// The dispatch scores candidates [pc.stage, pc.stage + pc.items): all of them in one dispatch
+// (0, ~0u), or one part of a step split into sub-steps (HATCH_GROUPS_X_CANDIDATE_RANGE).
 void main() {
-    uint cand = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID;
+    uint index = gl_WorkGroupID.x * gl_NumSubgroups + gl_SubgroupID;
+    uint cand = pc.stage + index;
     CellState st = hatchLoadState();
     CellParams p = hatchLoadParams();
-    if (st.done != 0u || cand >= p.candidateCount)
+    if (st.done != 0u || index >= pc.items || cand >= p.candidateCount)
         return;
     uint lane = gl_SubgroupInvocationID;
     uint lanes = gl_SubgroupSize;

@@ -27,6 +27,18 @@
 //    fences. When the job has seen the last slot finish, one more record() call records the
 //    read-back (and the image copy with keepImage); once that has run, done() is true.
 //
+// Sub-steps: one step at a 256 px level scores ~1000 candidates over the level and may cost
+// more than a host's frame (about 0.1–0.3 s on lavapipe). A slot may therefore also be
+// recorded split into subStepsPerStep() sub-steps (BakeBudget::subSteps): control, snapshot
+// and the pyramid's REDUCE stages; its EXPAND stages; then scoring in candidate ranges of at
+// most 128 (one indirect dispatch each, sized on the GPU from the cell's candidate count),
+// the last with select and draw. Consecutive sub-steps may go into different pieces (frames);
+// the step's state stays in the job's GPU buffers between them. Split and whole slots run the
+// same passes on the same data in the same order (only scoring is cut into ranges, each
+// candidate scored once), so the TAM is bit-identical whichever way, and in any mix, the
+// slots are recorded. A `steps` budget while a slot is part-way first records the rest of
+// that slot's sub-steps (counting as one of the steps).
+//
 // Cost: one slot is about 18 small commands; slots recorded past the end run no shader work.
 // The default spec (16 tones, 256…16 px, 1000 candidates) takes 511 steps.
 // GpuBakeOptions::profile times passes in own-submission mode only.
@@ -59,14 +71,17 @@ struct BakeTimings {
     double drawSeconds = 0;    ///< drawing it into the receiving levels
     double controlSeconds = 0; ///< the GPU's own scheduling: control pass and column snapshots
     uint32_t steps = 0;        ///< step slots that ran a step (strokes and rejected steps)
-    uint32_t slots = 0;        ///< step slots recorded (those past the end do nothing)
+    uint32_t slots = 0;        ///< step slots begun (those past the end do nothing)
+    uint32_t subSteps = 0;     ///< sub-steps recorded (a whole slot counts subStepsPerStep())
     uint32_t submissions = 0;  ///< queue submissions by the job (0 in host-command-buffer mode)
     uint32_t pieces = 0;       ///< pieces of work recorded (submissions or host recordings)
 };
 
-/// How much work one advance() or record() call may record.
+/// How much work one advance() or record() call may record: `steps` whole step slots, or,
+/// when `subSteps` is not 0, that many sub-steps instead (see "Sub-steps" above).
 struct BakeBudget {
-    uint32_t steps = 16; ///< step slots to record (a slot runs at most one bake step)
+    uint32_t steps = 16;   ///< step slots to record (a slot runs at most one bake step)
+    uint32_t subSteps = 0; ///< when not 0: sub-steps to record instead of `steps` slots
 };
 
 class BakeJob {
@@ -122,6 +137,10 @@ public:
     const TamImage* image() const;
     /// Moves the TAM image out of the job (done() and keepImage), for the renderer to own.
     Result<TamImage> takeImage();
+
+    /// Sub-steps a step slot splits into (BakeBudget::subSteps): 2 + the scoring ranges
+    /// (10 for the default spec's 1000 candidates). 0 for an empty job.
+    uint32_t subStepsPerStep() const;
 
     /// Steps, submissions, recorded slots so far (and pass times with profile).
     BakeTimings timings() const;

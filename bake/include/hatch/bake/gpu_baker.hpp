@@ -28,6 +28,10 @@ struct GpuBakeOptions {
     /// support compute. VK_NULL_HANDLE: DeviceHandles::queue.
     VkQueue queue = VK_NULL_HANDLE;
     uint32_t queueFamily = 0; ///< family of `queue` (used only when `queue` is set)
+    /// Candidates one scoring sub-step of a split step slot covers at most (BakeBudget::
+    /// subSteps, bake_job.hpp), rounded up to a workgroup's candidates; the ranges are capped
+    /// by the slot's dispatch room. Only changes how finely a step divides, never the TAM.
+    uint32_t subStepCandidates = 128;
 };
 
 class GpuBaker {
