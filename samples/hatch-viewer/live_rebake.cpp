@@ -15,9 +15,12 @@ namespace {
 constexpr uint32_t kMaxAutoSteps = 64;
 /// The bake's share of a frame that auto slicing aims for, relative to a frame without it
 /// (below 1: the per-step estimates lag by the frames in flight, and steps vary).
-constexpr double kTargetShare = 0.4;
-/// A TAM level has 4× the texels of the one below it.
-constexpr double kLevelCostRatio = 4.0;
+constexpr double kTargetShare = 0.3;
+/// Weight of the older frames in the per-level sums of extra GPU time and sub-steps.
+constexpr double kDecay = 0.75;
+/// A frame whose GPU time exceeds the median without a bake by more than this share of it
+/// halves the next slice at once (the estimates catch up only over a few frames).
+constexpr double kOvershootShare = 2.0 * kTargetShare;
 
 double seconds(std::chrono::steady_clock::duration d) {
     return std::chrono::duration<double>(d).count();
@@ -103,7 +106,10 @@ Result<void> LiveRebake::applyRequests() {
     tamIndex_ = request.tamIndex;
     started_ = std::chrono::steady_clock::now();
     startFrame_ = UINT64_MAX; // set by the first frame that records a slice
-    msPerSubStepOfLevel_.assign(spec_.levelCount, 0.0);
+    extraMsOfLevel_.assign(spec_.levelCount, 0.0);
+    subStepsOfLevel_.assign(spec_.levelCount, 0.0);
+    lastSlice_ = 0;
+    overshoot_ = false;
     report_.subStepsPerStep = job_->subStepsPerStep();
     return {};
 }
@@ -123,30 +129,46 @@ uint32_t LiveRebake::currentLevel() const {
 }
 
 double LiveRebake::subStepCost(uint32_t level) const {
-    const std::vector<double>& ms = msPerSubStepOfLevel_;
-    if (level < ms.size() && ms[level] > 0)
-        return ms[level];
-    for (uint32_t below = level; below-- > 0;) // the nearest level below, scaled up
-        if (ms[below] > 0)
-            return ms[below] * std::pow(kLevelCostRatio, double(level - below));
-    for (uint32_t above = level + 1; above < ms.size(); ++above)
-        if (ms[above] > 0)
-            return ms[above] / std::pow(kLevelCostRatio, double(above - level));
+    auto known = [&](uint32_t l) { return l < subStepsOfLevel_.size() && subStepsOfLevel_[l] > 0; };
+    // Sums over frames, not an average of per-frame ratios: a frame of one sub-step is mostly
+    // the noise of the frame time, which the sums average out. At least 0.01 ms.
+    auto cost = [&](uint32_t l) {
+        return std::max(0.01, extraMsOfLevel_[l] / subStepsOfLevel_[l]);
+    };
+    if (known(level))
+        return cost(level);
+    // A level not seen yet: as the nearest seen one (a cell's strokes are scored and drawn in
+    // every finer level too, so a step at a coarse level costs about as much as at the finest).
+    for (uint32_t d = 1; d < subStepsOfLevel_.size(); ++d) {
+        if (level >= d && known(level - d))
+            return cost(level - d);
+        if (known(level + d))
+            return cost(level + d);
+    }
     return 0;
 }
 
-uint32_t LiveRebake::sliceSubSteps() const {
+uint32_t LiveRebake::sliceSubSteps() {
     // The GPU runs this frame's sub-steps after those of the frames still in flight, which the
     // job has not seen yet: they may have moved on to a finer level. So the slice is sized for
     // the dearest level from the one seen up to the finest (a column's cells go coarse to fine).
     double cost = 0;
-    for (uint32_t level = currentLevel(); level < msPerSubStepOfLevel_.size(); ++level)
+    for (uint32_t level = currentLevel(); level < subStepsOfLevel_.size(); ++level)
         cost = std::max(cost, subStepCost(level));
     const double median = baselineMedian();
-    if (median <= 0 || cost <= 0)
-        return 1;
-    const double most = double(kMaxAutoSteps) * std::max(job_->subStepsPerStep(), 1u);
-    return uint32_t(std::clamp(std::floor(kTargetShare * median / cost), 1.0, most));
+    uint32_t slice = 1;
+    if (median > 0 && cost > 0) {
+        const double most = double(kMaxAutoSteps) * std::max(job_->subStepsPerStep(), 1u);
+        slice = uint32_t(std::clamp(std::floor(kTargetShare * median / cost), 1.0, most));
+    }
+    // The estimates lag by the frames in flight and a low one would jump the slice: it grows
+    // by at most a quarter from one frame to the next, and a frame that overshot halves it.
+    slice = std::min(slice, lastSlice_ + lastSlice_ / 4 + 1);
+    if (overshoot_)
+        slice = std::min(slice, std::max(lastSlice_ / 2, 1u));
+    overshoot_ = false;
+    lastSlice_ = slice;
+    return slice;
 }
 
 void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
@@ -161,11 +183,12 @@ void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
     }
     const double median = baselineMedian();
     const uint32_t level = levelOfFrame_[ring];
-    if (median <= 0 || level >= msPerSubStepOfLevel_.size())
+    if (median <= 0 || level >= subStepsOfLevel_.size())
         return;
-    const double perSubStep = std::max(0.01, (gpuMs - median) / subSteps);
-    double& estimate = msPerSubStepOfLevel_[level];
-    estimate = estimate <= 0 ? perSubStep : 0.5 * estimate + 0.5 * perSubStep;
+    extraMsOfLevel_[level] = kDecay * extraMsOfLevel_[level] + (gpuMs - median);
+    subStepsOfLevel_[level] = kDecay * subStepsOfLevel_[level] + double(subSteps);
+    if (gpuMs > (1.0 + kOvershootShare) * median)
+        overshoot_ = true;
 }
 
 void LiveRebake::releaseFinished(uint64_t frameIndex) {

@@ -8,14 +8,18 @@
 // The slice is sized from the frame times: with `stepsPerFrame` 0 (auto) the job gets as many
 // sub-steps a frame (BakeBudget::subSteps: a step slot split into its pyramid halves and
 // candidate ranges, BakeJob::subStepsPerStep() of them, 10 for the default spec) as keep the
-// bake's share of a frame's GPU time near 40 % of the frame time of frames without a bake (the
+// bake's share of a frame's GPU time near 30 % of the frame time of frames without a bake (the
 // issue's target is a longest frame at most 2× the median one); at least one. A whole step at
-// the finest level costs more than a frame on lavapipe, one sub-step of it a fraction. A
-// sub-step's cost grows with the size of the TAM level it bakes (the cells of a tone column go
-// from the coarsest level to the finest), so it is estimated per level (a level not seen yet
-// is assumed 4× the cost of the one below: 4× the texels), and since the frames in flight may
-// already have moved the bake to a finer level, a slice is sized for the dearest level from the
-// current one to the finest. A fixed `stepsPerFrame` records that many whole step slots.
+// the finest level costs more than a frame on lavapipe, one sub-step of it a fraction. The
+// cost of a sub-step is estimated per TAM level (the cells of a tone column go from the
+// coarsest level to the finest) from decayed sums of the frames' GPU time over the median
+// and of their sub-steps, so that the noise of single frames averages out; a level not seen
+// yet is taken to cost as much as the nearest seen one (a coarse cell's strokes are scored
+// and drawn in every finer level too). Since the frames in flight may already have moved the
+// bake on, a slice is sized for the dearest level from the current one to the finest. The
+// slice grows by at most a quarter from one frame to the next, and halves after a frame that
+// took more than twice the target share over the median. A fixed `stepsPerFrame` records
+// that many whole step slots.
 //
 // The swap: SwapPath::Device packs the job's TAM image on the GPU in the frame's command buffer
 // (updateTam(cmd, …)). SwapPath::Upload instead uploads the TAM the job read back
@@ -109,7 +113,7 @@ public:
 
 private:
     /// Auto slicing: the sub-steps to record this frame.
-    uint32_t sliceSubSteps() const;
+    uint32_t sliceSubSteps();
     double baselineMedian() const;
     /// The estimated GPU time of one sub-step at TAM level `level` (0 when nothing is known).
     double subStepCost(uint32_t level) const;
@@ -150,7 +154,11 @@ private:
     std::array<uint32_t, 8> levelOfFrame_{};
     std::array<double, 16> baselineMs_{};
     uint32_t baselineCount_ = 0;
-    std::vector<double> msPerSubStepOfLevel_; ///< per TAM level of the job's spec; 0: unknown
+    /// Per TAM level of the job's spec, decayed sums over the frames that baked there: GPU time
+    /// over the median without a bake, and sub-steps (0: the level was not seen yet).
+    std::vector<double> extraMsOfLevel_, subStepsOfLevel_;
+    uint32_t lastSlice_ = 0;
+    bool overshoot_ = false; ///< a frame seen since the last slice took far over its budget
     uint32_t fixedSteps_ = 0;
     SwapPath swapPath_ = SwapPath::Auto;
     bool cpuDevice_ = false;
