@@ -46,6 +46,7 @@ namespace hatch::vk {
     X(vkCmdResetQueryPool)                                                                         \
     X(vkCmdWriteTimestamp2)                                                                        \
     X(vkCreateBuffer)                                                                              \
+    X(vkCreateBufferView)                                                                          \
     X(vkCreateCommandPool)                                                                         \
     X(vkCreateComputePipelines)                                                                    \
     X(vkCreateDescriptorPool)                                                                      \
@@ -58,6 +59,7 @@ namespace hatch::vk {
     X(vkCreateSampler)                                                                             \
     X(vkCreateShaderModule)                                                                        \
     X(vkDestroyBuffer)                                                                             \
+    X(vkDestroyBufferView)                                                                         \
     X(vkDestroyCommandPool)                                                                        \
     X(vkDestroyDescriptorPool)                                                                     \
     X(vkDestroyDescriptorSetLayout)                                                                \
