@@ -18,8 +18,8 @@ constexpr uint32_t kMaxAutoSteps = 64;
 constexpr double kTargetShare = 0.3;
 /// Weight of the older frames in the per-level sums of extra GPU time and sub-steps.
 constexpr double kDecay = 0.75;
-/// A frame whose GPU time exceeds the median without a bake by more than this share of it
-/// halves the next slice at once (the estimates catch up only over a few frames).
+/// A slice that takes more than this share of the median frame without a bake halves the
+/// next slice at once (the estimates catch up only over a few frames).
 constexpr double kOvershootShare = 2.0 * kTargetShare;
 
 double seconds(std::chrono::steady_clock::duration d) {
@@ -171,7 +171,7 @@ uint32_t LiveRebake::sliceSubSteps() {
     return slice;
 }
 
-void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
+void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs, std::optional<double> sliceMs) {
     const size_t ring = frameIndex % subStepsOfFrame_.size();
     const uint32_t subSteps = subStepsOfFrame_[ring];
     if (subSteps == 0) {
@@ -185,9 +185,10 @@ void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
     const uint32_t level = levelOfFrame_[ring];
     if (median <= 0 || level >= subStepsOfLevel_.size())
         return;
-    extraMsOfLevel_[level] = kDecay * extraMsOfLevel_[level] + (gpuMs - median);
+    const double extra = sliceMs ? *sliceMs : gpuMs - median;
+    extraMsOfLevel_[level] = kDecay * extraMsOfLevel_[level] + extra;
     subStepsOfLevel_[level] = kDecay * subStepsOfLevel_[level] + double(subSteps);
-    if (gpuMs > (1.0 + kOvershootShare) * median)
+    if (extra > kOvershootShare * median)
         overshoot_ = true;
 }
 

@@ -12,14 +12,15 @@
 // issue's target is a longest frame at most 2× the median one); at least one. A whole step at
 // the finest level costs more than a frame on lavapipe, one sub-step of it a fraction. The
 // cost of a sub-step is estimated per TAM level (the cells of a tone column go from the
-// coarsest level to the finest) from decayed sums of the frames' GPU time over the median
-// and of their sub-steps, so that the noise of single frames averages out; a level not seen
-// yet is taken to cost as much as the nearest seen one (a coarse cell's strokes are scored
-// and drawn in every finer level too). Since the frames in flight may already have moved the
-// bake on, a slice is sized for the dearest level from the current one to the finest. The
-// slice grows by at most a quarter from one frame to the next, and halves after a frame that
-// took more than twice the target share over the median. A fixed `stepsPerFrame` records
-// that many whole step slots.
+// coarsest level to the finest) from decayed sums of the slices' own GPU time (timestamps
+// around the slice; the frame's GPU time over the median where there are none) and of their
+// sub-steps, so that a busier render is not taken for bake work and the noise of single
+// frames averages out; a level not seen yet is taken to cost as much as the nearest seen one
+// (a coarse cell's strokes are scored and drawn in every finer level too). Since the frames in
+// flight may already have moved the bake on, a slice is sized for the dearest level from the
+// current one to the finest. The slice grows by at most a quarter from one frame to the next,
+// and halves after a slice that took more than twice the target share of the median frame. A
+// fixed `stepsPerFrame` records that many whole step slots.
 //
 // The swap: SwapPath::Device packs the job's TAM image on the GPU in the frame's command buffer
 // (updateTam(cmd, …)). SwapPath::Upload instead uploads the TAM the job read back
@@ -102,8 +103,9 @@ public:
     Result<bool> swapBetweenFrames(ViewerScene& scene, uint64_t frameIndex);
     void setSwapPath(SwapPath path) { swapPath_ = path; }
 
-    /// The GPU time of an earlier frame (GpuTimer), to size the slices.
-    void observeGpuTime(uint64_t frameIndex, double gpuMs);
+    /// The GPU time of an earlier frame (GpuTimer), and of its slice of the bake when known
+    /// (timestamps around record()), to size the slices.
+    void observeGpuTime(uint64_t frameIndex, double gpuMs, std::optional<double> sliceMs);
 
     bool running() const { return job_.has_value(); }
     /// 0: auto; else this many step slots each frame.

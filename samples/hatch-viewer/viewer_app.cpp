@@ -131,7 +131,8 @@ private:
     Swapchain swapchain_;
     FrameRing frames_;
     GpuTimer timer_;
-    GpuTimer uiTimer_; ///< the UI's own GPU time, inside the pass
+    GpuTimer uiTimer_;     ///< the UI's own GPU time, inside the pass
+    GpuTimer rebakeTimer_; ///< the re-bake slice's GPU time, before the pass
     ImGuiLayer ui_;
     ViewerScene scene_;
     LiveRebake rebake_; // its job and images are destroyed after the idle wait below
@@ -192,6 +193,7 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
       pass_(makeFramePass(device_.get(), format_.format, kDepthFormat)),
       swapchain_(device_, surface_.get(), format_, pass_.get(), window_.framebufferExtent()),
       frames_(device_), timer_(device_, kFramesInFlight), uiTimer_(device_, kFramesInFlight),
+      rebakeTimer_(device_, kFramesInFlight),
       ui_(window_, device_, pass_.get(), swapchain_.imageCount(), frames_),
       scene_(loadScene(device_.hatchHandles(), rendererDesc(*content_, format_.format, pass_.get()),
                        sceneOptions_, std::move(tamInput_), *content_)),
@@ -230,10 +232,13 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     begin.clearDepth = sceneOptions_.reverseZ ? 0.0f : 1.0f;
     // A slice of a live re-bake (compute, outside the pass), and the swap once it is done.
     const bool rebaking = rebake_.running();
+    rebakeTimer_.reset(slot.cmd, slotIndex);
+    rebakeTimer_.beginAfter(slot.cmd, slotIndex);
     if (auto swapped = rebake_.record(slot.cmd, scene_, frameIndex_); !swapped) {
         reportFailure(swapped.error());
         rebake_.requestCancel();
     }
+    rebakeTimer_.end(slot.cmd, slotIndex);
     rebakedLastFrame_ = rebaking;
     uiTimer_.reset(slot.cmd, slotIndex);
     beginFramePass(slot.cmd, begin);
@@ -314,7 +319,8 @@ bool Viewer::drawFrame(bool last) {
         totals_.gpuMs += *gpu;
         ++totals_.gpuFrames;
         if (frameIndex_ >= kFramesInFlight) {
-            rebake_.observeGpuTime(frameIndex_ - kFramesInFlight, *gpu);
+            rebake_.observeGpuTime(frameIndex_ - kFramesInFlight, *gpu,
+                                   rebakeTimer_.read(slotIndex));
             stats_.addGpuTime(frameIndex_ - kFramesInFlight, *gpu);
         }
     }
