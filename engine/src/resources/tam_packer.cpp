@@ -210,14 +210,9 @@ TamPacker::record(VkCommandBuffer cmd, const TamImageSource& source,
     }
     computeToComputeBarrier(fn, cmd);
     offset = 0;
-    // Every dispatch binds the box chain as the storage buffer the box modes write, so
-    // synchronization validation counts it as written: a barrier before each texel-buffer read.
     for (uint32_t m = 0; m < source.mipLevels; ++m) {
         const uint32_t size = source.size >> m, items = size * size * layers;
-        if (m > 0)
-            computeToComputeBarrier(fn, cmd);
         dispatch(sets[0], {PairsSource, size, layers, m, offset, offset}, items);
-        computeToComputeBarrier(fn, cmd);
         dispatch(sets[1], {PairsBox, size, layers, m, offset, offset}, items);
         offset += items;
     }
