@@ -10,15 +10,9 @@
 layout(local_size_x = 64) in;
 
 layout(set = 0, binding = 0) uniform sampler2DArray source; // R8, read with texelFetch
-layout(std430, set = 0, binding = 1) writeonly buffer Box {
+layout(std430, set = 0, binding = 1) buffer Box {
     uint box[]; // one R8 value a word, mip-major
 };
-// The box chain as it was before this dispatch, read through a uniform texel buffer (an
-// R32_UINT view of binding 1): on CPU devices (lavapipe) a texel fetch is a vector gather,
-// while a storage-buffer load runs a branchy loop over the lanes. Barriers order the writes
-// of one dispatch before the reads of the next.
-layout(set = 0, binding = 3) uniform usamplerBuffer boxTex;
-#define BOX(i) texelFetch(boxTex, int(i)).r
 layout(std430, set = 0, binding = 2) writeonly buffer Pairs {
     uint pairs[]; // packed RGBA8, mip-major
 };
@@ -44,7 +38,7 @@ uint extended(int j, uint x, uint y) {
     uint layer = uint(min(j, int(pack.layers) - 1));
     if (pack.mode == MODE_PAIRS_SOURCE)
         return uint(round(texelFetch(source, ivec3(x, y, layer), int(pack.mip)).r * 255.0));
-    return BOX(pack.from + (layer * pack.size + y) * pack.size + x);
+    return box[pack.from + (layer * pack.size + y) * pack.size + x];
 }
 
 uint wide(int j, uint x, uint y) {
@@ -65,7 +59,7 @@ void main() {
     if (pack.mode == MODE_BOX_REDUCE) { // pack.size is the destination's
         uint big = pack.size * 2u;
         uint base = pack.from + layer * big * big + 2u * y * big + 2u * x;
-        uint sum = BOX(base) + BOX(base + 1u) + BOX(base + big) + BOX(base + big + 1u);
+        uint sum = box[base] + box[base + 1u] + box[base + big] + box[base + big + 1u];
         box[pack.to + index] = (sum + 2u) / 4u;
         return;
     }

@@ -194,7 +194,7 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
     if (!whiteTam)
         return whiteTam.error();
     impl->whiteTam.emplace(std::move(*whiteTam));
-    auto packer = TamPacker::create(impl->memory, props.limits.maxTexelBufferElements);
+    auto packer = TamPacker::create(impl->memory);
     if (!packer)
         return packer.error();
     impl->packer = std::move(*packer);

@@ -28,7 +28,7 @@ void computeToComputeBarrier(const vk::Dispatch& fn, VkCommandBuffer cmd) {
     barrier.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
     barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
     barrier.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
-    barrier.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
+    barrier.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
     VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dependency.memoryBarrierCount = 1;
     dependency.pMemoryBarriers = &barrier;
@@ -50,17 +50,14 @@ void sourceBarrier(const vk::Dispatch& fn, VkCommandBuffer cmd, const TamImageSo
 
 } // namespace
 
-Result<TamPacker> TamPacker::create(const vk::MemoryContext& memory,
-                                    uint32_t maxTexelBufferElements) {
+Result<TamPacker> TamPacker::create(const vk::MemoryContext& memory) {
     TamPacker p;
     p.memory_ = memory;
-    p.maxTexelBufferElements_ = maxTexelBufferElements;
     const vk::DeviceRef& d = memory.device;
-    const std::array<VkDescriptorSetLayoutBinding, 4> bindings{{
+    const std::array<VkDescriptorSetLayoutBinding, 3> bindings{{
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-        {3, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
     }};
     auto setLayout = vk::createSetLayout(d, bindings);
     if (!setLayout)
@@ -108,19 +105,11 @@ TamPacker::record(VkCommandBuffer cmd, const TamImageSource& source,
     desc.mipLevels = source.mipLevels;
     desc.layers = source.layers;
     const VkDeviceSize words = vk::packedSize(desc, 1); // texels of every mip and layer
-    if (words > maxTexelBufferElements_)
-        return makeError("TAM image of " + std::to_string(source.size) + " px × " +
-                         std::to_string(source.layers) +
-                         " layers is too large for the device's texel buffers (" +
-                         std::to_string(maxTexelBufferElements_) +
-                         " elements) to pack on the device; upload it instead");
     auto scratch = std::make_unique<TamPackScratch>();
     constexpr VkBufferUsageFlags storage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     for (vk::Buffer* buffer : {&scratch->box, &scratch->pairs, &scratch->boxPairs}) {
-        const VkBufferUsageFlags usage =
-            buffer == &scratch->box ? storage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT : storage;
-        auto created = vk::Buffer::create(memory_, words * 4, usage, vk::MemoryUse::Device);
+        auto created = vk::Buffer::create(memory_, words * 4, storage, vk::MemoryUse::Device);
         if (!created)
             return created.error();
         *buffer = std::move(*created);
@@ -134,19 +123,9 @@ TamPacker::record(VkCommandBuffer cmd, const TamImageSource& source,
 
     // Two descriptor sets of the packing's layout: pairs of the source, pairs of the box chain.
     const vk::DeviceRef& d = memory_.device;
-    VkBufferViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
-    viewInfo.buffer = scratch->box.get();
-    viewInfo.format = VK_FORMAT_R32_UINT;
-    viewInfo.range = VK_WHOLE_SIZE;
-    VkBufferView boxView = VK_NULL_HANDLE;
-    if (VkResult r = d.fn->vkCreateBufferView(d.device, &viewInfo, d.allocator, &boxView);
-        r != VK_SUCCESS)
-        return vk::vkError("vkCreateBufferView (TAM packing)", r);
-    scratch->boxView = vk::Unique<VkBufferView>(d, boxView);
-    const std::array<VkDescriptorPoolSize, 3> sizes{{
+    const std::array<VkDescriptorPoolSize, 2> sizes{{
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4},
-        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 2},
     }};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 2;
@@ -170,21 +149,19 @@ TamPacker::record(VkCommandBuffer cmd, const TamImageSource& source,
         const VkDescriptorBufferInfo box{scratch->box.get(), 0, VK_WHOLE_SIZE};
         const VkDescriptorBufferInfo out{(s == 0 ? scratch->pairs : scratch->boxPairs).get(), 0,
                                          VK_WHOLE_SIZE};
-        std::array<VkWriteDescriptorSet, 4> writes{};
-        for (uint32_t b = 0; b < 4; ++b) {
+        std::array<VkWriteDescriptorSet, 3> writes{};
+        for (uint32_t b = 0; b < 3; ++b) {
             writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
             writes[b].dstSet = sets[s];
             writes[b].dstBinding = b;
             writes[b].descriptorCount = 1;
-            writes[b].descriptorType = b == 0   ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
-                                       : b == 3 ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
-                                                : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            writes[b].descriptorType = b == 0 ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
+                                              : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         }
         writes[0].pImageInfo = &sourceInfo;
         writes[1].pBufferInfo = &box;
         writes[2].pBufferInfo = &out;
-        writes[3].pTexelBufferView = &boxView;
-        d.fn->vkUpdateDescriptorSets(d.device, 4, writes.data(), 0, nullptr);
+        d.fn->vkUpdateDescriptorSets(d.device, 3, writes.data(), 0, nullptr);
     }
 
     sourceBarrier(fn, cmd, source);

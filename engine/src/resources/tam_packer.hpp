@@ -15,16 +15,12 @@ namespace hatch::detail {
 /// What a packing keeps alive until the command buffer that records it has executed.
 struct TamPackScratch {
     vk::Buffer box, pairs, boxPairs;
-    vk::Unique<VkBufferView> boxView; ///< R32_UINT texel view of `box`, for the reads
     vk::Unique<VkDescriptorPool> pool;
 };
 
 class TamPacker {
 public:
-    /// `maxTexelBufferElements`: the device's limit; a TAM whose box chain has more texels
-    /// cannot be packed on the device (an error: upload it instead).
-    static Result<TamPacker> create(const vk::MemoryContext& memory,
-                                    uint32_t maxTexelBufferElements);
+    static Result<TamPacker> create(const vk::MemoryContext& memory);
     TamPacker() = default;
 
     /// Records the packing of `source` into `cmd` and returns the TAM's images (ready for
@@ -39,7 +35,6 @@ private:
     vk::Unique<VkPipelineLayout> layout_;
     vk::ComputePipeline pipeline_;
     vk::Unique<VkSampler> fetch_; ///< nearest, for the source's texelFetch
-    uint32_t maxTexelBufferElements_ = 0;
 };
 
 } // namespace hatch::detail

@@ -46,7 +46,6 @@ namespace hatch::vk {
     X(vkCmdResetQueryPool)                                                                         \
     X(vkCmdWriteTimestamp2)                                                                        \
     X(vkCreateBuffer)                                                                              \
-    X(vkCreateBufferView)                                                                          \
     X(vkCreateCommandPool)                                                                         \
     X(vkCreateComputePipelines)                                                                    \
     X(vkCreateDescriptorPool)                                                                      \
@@ -59,7 +58,6 @@ namespace hatch::vk {
     X(vkCreateSampler)                                                                             \
     X(vkCreateShaderModule)                                                                        \
     X(vkDestroyBuffer)                                                                             \
-    X(vkDestroyBufferView)                                                                         \
     X(vkDestroyCommandPool)                                                                        \
     X(vkDestroyDescriptorPool)                                                                     \
     X(vkDestroyDescriptorSetLayout)                                                                \

@@ -17,7 +17,6 @@ template <class T> struct Destroyer; // specialised below for each handle type
         }                                                                                          \
     };
 HATCH_VK_DESTROYER(VkBuffer, vkDestroyBuffer)
-HATCH_VK_DESTROYER(VkBufferView, vkDestroyBufferView)
 HATCH_VK_DESTROYER(VkImage, vkDestroyImage)
 HATCH_VK_DESTROYER(VkImageView, vkDestroyImageView)
 HATCH_VK_DESTROYER(VkDeviceMemory, vkFreeMemory)
