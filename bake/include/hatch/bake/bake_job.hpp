@@ -31,13 +31,13 @@
 // more than a host's frame (about 0.1–0.3 s on lavapipe). A slot may therefore also be
 // recorded split into subStepsPerStep() sub-steps (BakeBudget::subSteps): control, snapshot
 // and the pyramid's REDUCE stages; its EXPAND stages; then scoring in candidate ranges of at
-// most 128 (one indirect dispatch each, sized on the GPU from the cell's candidate count),
-// the last with select and draw. Consecutive sub-steps may go into different pieces (frames);
-// the step's state stays in the job's GPU buffers between them. Split and whole slots run the
-// same passes on the same data in the same order (only scoring is cut into ranges, each
-// candidate scored once), so the TAM is bit-identical whichever way, and in any mix, the
-// slots are recorded. A `steps` budget while a slot is part-way first records the rest of
-// that slot's sub-steps (counting as one of the steps).
+// most GpuBakeOptions::subStepCandidates, 128 (one indirect dispatch each, sized on the GPU from
+// the cell's candidate count), the last with select and draw. Consecutive sub-steps may go into
+// different pieces (frames); the step's state stays in the job's GPU buffers between them. Split
+// and whole slots run the same passes on the same data in the same order (only scoring is cut into
+// ranges, each candidate scored once), so the TAM is bit-identical whichever way, and in any mix,
+// the slots are recorded. A `steps` budget while a slot is part-way first records the rest of that
+// slot's sub-steps (counting as one of the steps).
 //
 // Cost: one slot is about 18 small commands; slots recorded past the end run no shader work.
 // The default spec (16 tones, 256…16 px, 1000 candidates) takes 511 steps.
