@@ -1,6 +1,7 @@
 #version 460
-// Scores the candidates of the step (all, or one range of them: see main). One subgroup per candidate: its lanes
-// walk adjacent columns of the candidate's footprint at each receiving level (coherent
+// Scores the candidates of the step (all, or one range of them: see main). One subgroup per
+// candidate: its lanes walk adjacent columns of the candidate's footprint at each receiving
+// level (coherent
 // control flow and memory access), summing the weight map under the ink and the tone the
 // stroke would add; lanes combine with subgroupAdd. Integer sums, so the order is free and
 // the result equals the CPU reference exactly.
