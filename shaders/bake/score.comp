@@ -1,10 +1,9 @@
 #version 460
 // Scores the candidates of the step (all, or one range of them: see main). One subgroup per
 // candidate: its lanes walk adjacent columns of the candidate's footprint at each receiving
-// level (coherent
-// control flow and memory access), summing the weight map under the ink and the tone the
-// stroke would add; lanes combine with subgroupAdd. Integer sums, so the order is free and
-// the result equals the CPU reference exactly.
+// level (coherent control flow and memory access), summing the weight map under the ink and
+// the tone the stroke would add; lanes combine with subgroupAdd. Integer sums, so the order is
+// free and the result equals the CPU reference exactly.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #include "bake_bindings.glsl"
