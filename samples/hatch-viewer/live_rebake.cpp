@@ -11,12 +11,16 @@ namespace hatch::viewer {
 
 namespace {
 
+/// Auto slicing records at most this many whole steps' worth of sub-steps a frame.
 constexpr uint32_t kMaxAutoSteps = 64;
 /// The bake's share of a frame that auto slicing aims for, relative to a frame without it
 /// (below 1: the per-step estimates lag by the frames in flight, and steps vary).
-constexpr double kTargetShare = 0.4;
-/// A TAM level has 4× the texels of the one below it.
-constexpr double kLevelCostRatio = 4.0;
+constexpr double kTargetShare = 0.3;
+/// Weight of the older frames in the per-level sums of extra GPU time and sub-steps.
+constexpr double kDecay = 0.75;
+/// A slice that takes more than this share of the median frame without a bake halves the
+/// next slice at once (the estimates catch up only over a few frames).
+constexpr double kOvershootShare = 2.0 * kTargetShare;
 
 double seconds(std::chrono::steady_clock::duration d) {
     return std::chrono::duration<double>(d).count();
@@ -102,7 +106,11 @@ Result<void> LiveRebake::applyRequests() {
     tamIndex_ = request.tamIndex;
     started_ = std::chrono::steady_clock::now();
     startFrame_ = UINT64_MAX; // set by the first frame that records a slice
-    msPerStepOfLevel_.assign(spec_.levelCount, 0.0);
+    extraMsOfLevel_.assign(spec_.levelCount, 0.0);
+    subStepsOfLevel_.assign(spec_.levelCount, 0.0);
+    lastSlice_ = 0;
+    overshoot_ = false;
+    report_.subStepsPerStep = job_->subStepsPerStep();
     return {};
 }
 
@@ -120,38 +128,53 @@ uint32_t LiveRebake::currentLevel() const {
     return report_.progress.cellsDone % levels; // a tone column's cells: coarsest to finest
 }
 
-double LiveRebake::stepCost(uint32_t level) const {
-    if (level < msPerStepOfLevel_.size() && msPerStepOfLevel_[level] > 0)
-        return msPerStepOfLevel_[level];
-    for (uint32_t below = level; below-- > 0;) // the nearest level below, scaled up
-        if (msPerStepOfLevel_[below] > 0)
-            return msPerStepOfLevel_[below] * std::pow(kLevelCostRatio, double(level - below));
-    for (uint32_t above = level + 1; above < msPerStepOfLevel_.size(); ++above)
-        if (msPerStepOfLevel_[above] > 0)
-            return msPerStepOfLevel_[above] / std::pow(kLevelCostRatio, double(above - level));
+double LiveRebake::subStepCost(uint32_t level) const {
+    auto known = [&](uint32_t l) { return l < subStepsOfLevel_.size() && subStepsOfLevel_[l] > 0; };
+    // Sums over frames, not an average of per-frame ratios: a frame of one sub-step is mostly
+    // the noise of the frame time, which the sums average out. At least 0.01 ms.
+    auto cost = [&](uint32_t l) {
+        return std::max(0.01, extraMsOfLevel_[l] / subStepsOfLevel_[l]);
+    };
+    if (known(level))
+        return cost(level);
+    // A level not seen yet: as the nearest seen one (a cell's strokes are scored and drawn in
+    // every finer level too, so a step at a coarse level costs about as much as at the finest).
+    for (uint32_t d = 1; d < subStepsOfLevel_.size(); ++d) {
+        if (level >= d && known(level - d))
+            return cost(level - d);
+        if (known(level + d))
+            return cost(level + d);
+    }
     return 0;
 }
 
-uint32_t LiveRebake::sliceSteps() const {
-    if (fixedSteps_ > 0)
-        return fixedSteps_;
-    // The GPU runs this frame's steps after those of the frames still in flight, which the job
-    // has not seen yet: they may have moved on to a finer level. So the slice is sized for the
-    // dearest level from the one seen up to the finest (a column's cells go coarse to fine).
+uint32_t LiveRebake::sliceSubSteps() {
+    // The GPU runs this frame's sub-steps after those of the frames still in flight, which the
+    // job has not seen yet: they may have moved on to a finer level. So the slice is sized for
+    // the dearest level from the one seen up to the finest (a column's cells go coarse to fine).
     double cost = 0;
-    for (uint32_t level = currentLevel(); level < msPerStepOfLevel_.size(); ++level)
-        cost = std::max(cost, stepCost(level));
+    for (uint32_t level = currentLevel(); level < subStepsOfLevel_.size(); ++level)
+        cost = std::max(cost, subStepCost(level));
     const double median = baselineMedian();
-    if (median <= 0 || cost <= 0)
-        return 1;
-    const double steps = std::floor(kTargetShare * median / cost);
-    return uint32_t(std::clamp(steps, 1.0, double(kMaxAutoSteps)));
+    uint32_t slice = 1;
+    if (median > 0 && cost > 0) {
+        const double most = double(kMaxAutoSteps) * std::max(job_->subStepsPerStep(), 1u);
+        slice = uint32_t(std::clamp(std::floor(kTargetShare * median / cost), 1.0, most));
+    }
+    // The estimates lag by the frames in flight and a low one would jump the slice: it grows
+    // by at most a quarter from one frame to the next, and a frame that overshot halves it.
+    slice = std::min(slice, lastSlice_ + lastSlice_ / 4 + 1);
+    if (overshoot_)
+        slice = std::min(slice, std::max(lastSlice_ / 2, 1u));
+    overshoot_ = false;
+    lastSlice_ = slice;
+    return slice;
 }
 
-void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
-    const size_t ring = frameIndex % stepsOfFrame_.size();
-    const uint32_t steps = stepsOfFrame_[ring];
-    if (steps == 0) {
+void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs, std::optional<double> sliceMs) {
+    const size_t ring = frameIndex % subStepsOfFrame_.size();
+    const uint32_t subSteps = subStepsOfFrame_[ring];
+    if (subSteps == 0) {
         if (!job_) { // a frame without a bake: the baseline
             baselineMs_[baselineCount_ % baselineMs_.size()] = gpuMs;
             ++baselineCount_;
@@ -160,11 +183,13 @@ void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs) {
     }
     const double median = baselineMedian();
     const uint32_t level = levelOfFrame_[ring];
-    if (median <= 0 || level >= msPerStepOfLevel_.size())
+    if (median <= 0 || level >= subStepsOfLevel_.size())
         return;
-    const double perStep = std::max(0.01, (gpuMs - median) / steps);
-    double& estimate = msPerStepOfLevel_[level];
-    estimate = estimate <= 0 ? perStep : 0.5 * estimate + 0.5 * perStep;
+    const double extra = sliceMs ? *sliceMs : gpuMs - median;
+    extraMsOfLevel_[level] = kDecay * extraMsOfLevel_[level] + extra;
+    subStepsOfLevel_[level] = kDecay * subStepsOfLevel_[level] + double(subSteps);
+    if (extra > kOvershootShare * median)
+        overshoot_ = true;
 }
 
 void LiveRebake::releaseFinished(uint64_t frameIndex) {
@@ -224,24 +249,26 @@ Result<bool> LiveRebake::swapBetweenFrames(ViewerScene& scene, uint64_t frameInd
 
 Result<bool> LiveRebake::record(VkCommandBuffer cmd, ViewerScene& scene, uint64_t frameIndex) {
     releaseFinished(frameIndex);
-    const size_t ring = frameIndex % stepsOfFrame_.size();
-    stepsOfFrame_[ring] = 0;
+    const size_t ring = frameIndex % subStepsOfFrame_.size();
+    subStepsOfFrame_[ring] = 0;
     report_.running = job_.has_value();
     if (!job_)
         return false;
     if (startFrame_ == UINT64_MAX)
         startFrame_ = frameIndex;
     levelOfFrame_[ring] = currentLevel();
-    const uint32_t before = job_->timings().slots;
-    const uint32_t budget = sliceSteps();
-    auto progress = job_->record(cmd, bake::BakeBudget{budget});
+    const uint32_t before = job_->timings().subSteps;
+    const bake::BakeBudget budget =
+        fixedSteps_ > 0 ? bake::BakeBudget{fixedSteps_, 0} : bake::BakeBudget{0, sliceSubSteps()};
+    auto progress = job_->record(cmd, budget);
     if (!progress) {
         report_.error = progress.error().message;
         return progress.error();
     }
-    stepsOfFrame_[ring] = job_->timings().slots - before;
+    subStepsOfFrame_[ring] = job_->timings().subSteps - before;
     report_.progress = *progress;
-    report_.stepsPerFrame = budget;
+    report_.stepsPerFrame = budget.steps;
+    report_.subStepsPerFrame = budget.subSteps;
     if (!job_->done() || uploadSwap())
         return false; // an upload swap happens between frames (swapBetweenFrames)
     if (auto swapped = finishSwap(scene, frameIndex, cmd); !swapped)

@@ -6,13 +6,21 @@
 // exports and the cell view) replaces the scene's.
 //
 // The slice is sized from the frame times: with `stepsPerFrame` 0 (auto) the job gets as many
-// step slots a frame as keep the bake's share of a frame's GPU time near 40 % of the frame time
-// of frames without a bake (the target is a longest frame at most 2× the median one). A
-// step's cost grows with the size of the TAM level it bakes (the cells of a tone column go from
-// the coarsest level to the finest), so it is estimated per level (a level not seen yet is
-// assumed 4× the cost of the one below: 4× the texels), and since the frames in flight may
-// already have moved the bake to a finer level, a slice is sized for the dearest level from the
-// current one to the finest.
+// sub-steps a frame (BakeBudget::subSteps: a step slot split into its pyramid halves and
+// candidate ranges, BakeJob::subStepsPerStep() of them, 10 for the default spec) as keep the
+// bake's share of a frame's GPU time near 30 % of the frame time of frames without a bake (the
+// issue's target is a longest frame at most 2× the median one); at least one. A whole step at
+// the finest level costs more than a frame on lavapipe, one sub-step of it a fraction. The
+// cost of a sub-step is estimated per TAM level (the cells of a tone column go from the
+// coarsest level to the finest) from decayed sums of the slices' own GPU time (timestamps
+// around the slice; the frame's GPU time over the median where there are none) and of their
+// sub-steps, so that a busier render is not taken for bake work and the noise of single
+// frames averages out; a level not seen yet is taken to cost as much as the nearest seen one
+// (a coarse cell's strokes are scored and drawn in every finer level too). Since the frames in
+// flight may already have moved the bake on, a slice is sized for the dearest level from the
+// current one to the finest. The slice grows by at most a quarter from one frame to the next,
+// and halves after a slice that took more than twice the target share of the median frame. A
+// fixed `stepsPerFrame` records that many whole step slots.
 //
 // The swap: SwapPath::Device packs the job's TAM image on the GPU in the frame's command buffer
 // (updateTam(cmd, …)). SwapPath::Upload instead uploads the TAM the job read back
@@ -54,14 +62,16 @@ enum class SwapPath { Auto, Device, Upload };
 struct RebakeReport {
     bool running = false;
     bake::BakeProgress progress;
-    uint32_t stepsPerFrame = 0; ///< the slice of the last frame (auto or fixed)
-    uint32_t completed = 0;     ///< re-bakes swapped in so far
-    double lastSeconds = 0;     ///< the last completed re-bake, start to swap, wall clock
-    uint64_t lastFrames = 0;    ///< frames it ran over
-    uint32_t lastSteps = 0;     ///< bake steps it ran
-    std::string lastSpecText;   ///< bake::specToText of the last swapped-in spec
-    std::string error;          ///< the last failure (empty: none)
-    bool uploadSwap = false;    ///< the last swap went through SwapPath::Upload
+    uint32_t stepsPerFrame = 0;    ///< the last frame's slice in whole steps (fixed slicing)
+    uint32_t subStepsPerFrame = 0; ///< the last frame's slice in sub-steps (auto slicing)
+    uint32_t subStepsPerStep = 0;  ///< sub-steps of one step slot of the job
+    uint32_t completed = 0;        ///< re-bakes swapped in so far
+    double lastSeconds = 0;        ///< the last completed re-bake, start to swap, wall clock
+    uint64_t lastFrames = 0;       ///< frames it ran over
+    uint32_t lastSteps = 0;        ///< bake steps it ran
+    std::string lastSpecText;      ///< bake::specToText of the last swapped-in spec
+    std::string error;             ///< the last failure (empty: none)
+    bool uploadSwap = false;       ///< the last swap went through SwapPath::Upload
 };
 
 class LiveRebake {
@@ -93,8 +103,9 @@ public:
     Result<bool> swapBetweenFrames(ViewerScene& scene, uint64_t frameIndex);
     void setSwapPath(SwapPath path) { swapPath_ = path; }
 
-    /// The GPU time of an earlier frame (GpuTimer), to size the slices.
-    void observeGpuTime(uint64_t frameIndex, double gpuMs);
+    /// The GPU time of an earlier frame (GpuTimer), and of its slice of the bake when known
+    /// (timestamps around record()), to size the slices.
+    void observeGpuTime(uint64_t frameIndex, double gpuMs, std::optional<double> sliceMs);
 
     bool running() const { return job_.has_value(); }
     /// 0: auto; else this many step slots each frame.
@@ -103,10 +114,11 @@ public:
     const RebakeReport& report() const { return report_; }
 
 private:
-    uint32_t sliceSteps() const;
+    /// Auto slicing: the sub-steps to record this frame.
+    uint32_t sliceSubSteps();
     double baselineMedian() const;
-    /// The estimated GPU time of one step at TAM level `level` (0 when nothing is known).
-    double stepCost(uint32_t level) const;
+    /// The estimated GPU time of one sub-step at TAM level `level` (0 when nothing is known).
+    double subStepCost(uint32_t level) const;
     uint32_t currentLevel() const;
     bool uploadSwap() const;
     Result<void> finishSwap(ViewerScene& scene, uint64_t frameIndex, VkCommandBuffer cmd);
@@ -138,12 +150,17 @@ private:
     };
     std::vector<Retired> retired_;
 
-    // Slice sizing: the steps recorded in recent frames, the level they baked, the GPU times.
-    std::array<uint32_t, 8> stepsOfFrame_{};
+    // Slice sizing: the sub-steps recorded in recent frames, the level they baked, the GPU
+    // times.
+    std::array<uint32_t, 8> subStepsOfFrame_{};
     std::array<uint32_t, 8> levelOfFrame_{};
     std::array<double, 16> baselineMs_{};
     uint32_t baselineCount_ = 0;
-    std::vector<double> msPerStepOfLevel_; ///< per TAM level of the job's spec; 0: unknown
+    /// Per TAM level of the job's spec, decayed sums over the frames that baked there: GPU time
+    /// over the median without a bake, and sub-steps (0: the level was not seen yet).
+    std::vector<double> extraMsOfLevel_, subStepsOfLevel_;
+    uint32_t lastSlice_ = 0;
+    bool overshoot_ = false; ///< a frame seen since the last slice took far over its budget
     uint32_t fixedSteps_ = 0;
     SwapPath swapPath_ = SwapPath::Auto;
     bool cpuDevice_ = false;
