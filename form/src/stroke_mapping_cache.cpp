@@ -8,8 +8,9 @@ namespace hatch::form {
 
 namespace {
 
-/// Bumped whenever the algorithm's output changes, so old caches are recomputed.
-constexpr uint32_t kAlgorithmVersion = 4; // 2: single-slot triangles; 3: field-aligned (half way), phase-matched patches; 4: both
+/// Bumped whenever the algorithm's output changes, so old caches are recomputed. 2: single-slot
+/// triangles; 3: field-aligned (half way), phase-matched patches; 4: both.
+constexpr uint32_t kAlgorithmVersion = 4;
 constexpr char kMagic[4] = {'H', 'F', 'S', 'M'};
 constexpr size_t kHeaderBytes = 4 + 4 + 8 + 4 + 4 + 4;
 

@@ -29,7 +29,7 @@ layout(location = 8 + TONE_WEIGHT_VECS) in vec4 inDarkerWeights[TONE_WEIGHT_VECS
 #endif
 
 #ifdef VERTEX_COLORS
-layout(location = 16) in vec3 inObjectColor;
+layout(location = OBJECT_COLOR_LOCATION) in vec3 inObjectColor;
 #endif
 
 layout(location = 0) out vec4 outColor;

@@ -16,8 +16,9 @@ layout(location = 6) in vec2 inPatchWeights; // … and their splotch weights
 #endif
 
 #ifdef VERTEX_COLORS
-layout(location = 7) in vec4 inColor;          // MeshData::colors (RGBA8 unorm)
-layout(location = 16) out vec3 outObjectColor; // the object colour times the vertex's
+layout(location = 7) in vec4 inColor; // MeshData::colors (RGBA8 unorm)
+// The object colour times the vertex's.
+layout(location = OBJECT_COLOR_LOCATION) out vec3 outObjectColor;
 #endif
 
 layout(location = 0) out vec3 outWorld;

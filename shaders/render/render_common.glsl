@@ -34,6 +34,8 @@ layout(constant_id = 10) const bool FIELD = false;
 // The hatching shaders' flat single-slot flag of field mapping: after the per-vertex tone
 // weights (locations 8 to 8 + 2 * TONE_WEIGHT_VECS - 1, tone_weights.glsl).
 #define SECOND_SLOT_LOCATION 16
+// The *_colors shaders' interpolated object colour (MeshData::colors), after that flag.
+#define OBJECT_COLOR_LOCATION 17
 // A cutout: fragments whose surface-texture alpha is below the material's cutoff are dropped.
 layout(constant_id = 11) const bool ALPHA_CUTOUT = false;
 
