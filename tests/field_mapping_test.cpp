@@ -164,7 +164,7 @@ TEST_F(FieldMappingTest, StrokeDensityIgnoresTheMeshUnitsByDefault) {
 
 TEST_F(FieldMappingTest, SingleSlotTrianglesDrawTheTwoSlotImage) {
     // The same knot mapped with two slots on every triangle (two TAM lookups per fragment) and
-    // with the default single-slot bound (one lookup where the second slot's blend share stays
+    // with the invisible single-slot bound (one lookup where the second slot's blend share stays
     // below 1/512). That share bounds the change of the hatching value h in [0, 1], and so of
     // each colour channel (h bg + (1 - h) fg, both in [0, 1]) to under half an 8-bit level:
     // after rounding, at most 1.
@@ -172,7 +172,9 @@ TEST_F(FieldMappingTest, SingleSlotTrianglesDrawTheTwoSlotImage) {
     form::StrokeMappingOptions both;
     both.singleSlotShare = 0;
     auto twoSlot = form::buildStrokeMapping(knot, both);
-    auto oneSlot = form::buildStrokeMapping(knot);
+    form::StrokeMappingOptions one;
+    one.singleSlotShare = form::kSingleSlotShareInvisible;
+    auto oneSlot = form::buildStrokeMapping(knot, one);
     ASSERT_TRUE(twoSlot && oneSlot);
     // Measured: 1,025 of its 6,144 triangles take one lookup.
     ASSERT_GT(oneSlot->singleSlotTriangles, twoSlot->singleSlotTriangles + knot.indices.size() / 30)

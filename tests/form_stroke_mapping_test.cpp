@@ -235,7 +235,8 @@ bool sameCoords(const hatch::VertexPatchCoords& a, int slotA, const hatch::Verte
 void expectNegligibleDroppedShare(const MeshData& input, const char* name, double minDropped) {
     hatch::form::StrokeMappingOptions both;
     both.singleSlotShare = 0;
-    const hatch::form::StrokeMappingOptions one; // the default bound
+    hatch::form::StrokeMappingOptions one;
+    one.singleSlotShare = hatch::form::kSingleSlotShareInvisible;
     auto reference = hatch::form::buildStrokeMapping(input, both);
     auto mapping = hatch::form::buildStrokeMapping(input, one);
     ASSERT_TRUE(reference && mapping);
@@ -356,7 +357,7 @@ TEST(FormStrokeMappingCache, RoundTripsAndRefusesDamagedOrStaleBytes) {
     other.patchSpacing = 0.2f;
     EXPECT_NE(hatch::form::strokeMappingKey(mesh, other), key);
     other = {};
-    other.singleSlotShare = 0;
+    other.singleSlotShare = hatch::form::kSingleSlotShareInvisible;
     EXPECT_NE(hatch::form::strokeMappingKey(mesh, other), key);
     EXPECT_FALSE(hatch::form::decodeStrokeMapping(bytes, key + 1, mesh));
 }

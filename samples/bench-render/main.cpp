@@ -11,7 +11,8 @@
 //                      [--scene FILE.json] [--single-slot-share S]
 //
 // --single-slot-share: StrokeMappingOptions::singleSlotShare of the field modes' meshes
-// (default 1/512; 0 draws every triangle with both patch slots, two TAM lookups per fragment).
+// (default 0: every triangle with both patch slots, two TAM lookups per fragment; 0.001953125,
+// i.e. 1/512, kSingleSlotShareInvisible: one lookup where the second slot cannot show).
 #include "part_materials.hpp"
 #include "render_options.hpp"
 #include "render_session.hpp"

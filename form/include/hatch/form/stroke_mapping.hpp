@@ -13,6 +13,10 @@
 
 namespace hatch::form {
 
+/// The largest single-slot share whose dropped slot cannot change an 8-bit channel by more than
+/// one level: StrokeMappingOptions::singleSlotShare's recommended value where it is on.
+inline constexpr float kSingleSlotShareInvisible = 1.0f / 512.0f;
+
 struct StrokeMappingOptions {
     DirectionFieldOptions field;
     /// The distance between patch centres as a fraction of the mesh's bounding size (the
@@ -29,9 +33,11 @@ struct StrokeMappingOptions {
     /// blend) stays below this at all three corners, and so everywhere on it, draws with the
     /// other slot alone: its second slot's weights are stored as exactly 0 and the renderer
     /// takes one TAM lookup there instead of two. The image changes by less than this share
-    /// of the hatching contrast (1/512: under half an 8-bit level). 0 keeps two slots on every
-    /// triangle that has two patches. In [0, 0.5).
-    float singleSlotShare = 1.0f / 512.0f;
+    /// of the hatching contrast (kSingleSlotShareInvisible, 1/512: under half an 8-bit level).
+    /// 0 (default) keeps two slots on every triangle that has two patches: on lavapipe the
+    /// one-lookup branch measured slower than two lookups (docs/form_mapping.md), so it is
+    /// opt-in until a GPU measures it. In [0, 0.5).
+    float singleSlotShare = 0.0f;
     /// true (default): each patch's coordinates are flattened along the cross field (their
     /// gradients follow the field's branch nearest the patch's frame, at unit scale, by one
     /// small least-squares solve per patch), so strokes curve with the field inside a patch.
