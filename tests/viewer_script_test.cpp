@@ -815,6 +815,20 @@ TEST_F(ViewerScript, MsaaWithTheUiAndRefusedCounts) {
 // lights and the azimuth, the rates in "animation"), the zoom and Material::ambientScale. The
 // saved scene is hatch-render's picture of the frame shown; opened again, the viewer shows it
 // and keeps the rates.
+TEST_F(ViewerScript, ZoomStopsWhereSceneFilesDoSoASavedSceneLoads) {
+    requireXvfb();
+    // 500 units a second for two steps of 0.1 s would take the camera to 103 units, past the
+    // 45 that a scene file's camera.distance accepts; the viewer stops there, so hatch-render
+    // renders what it saves.
+    const RunResult run =
+        runScript("0 zoom camera 500\n3 save scene " + path("far.json") + "\n", 4);
+    expectClean(run);
+    const std::vector<uint8_t> bytes = hatch::test::fileBytes(path("far.json"));
+    const std::string saved(bytes.begin(), bytes.end());
+    EXPECT_TRUE(contains(saved, R"("distance": 45)")) << saved;
+    render({"--scene", path("far.json")}, path("far.png"));
+}
+
 TEST_F(ViewerScript, SavedSceneKeepsPanSpinOrbitsZoomAndAmbientScale) {
     requireXvfb();
     // Frame 2 is drawn with the pose after two steps of 0.1 s; the save at frame 3 comes

@@ -35,8 +35,9 @@ void applyInput(ViewerControls& controls) {
             controls.camera.pan[1] -= io.MouseDelta.y * perPixel;
         }
     if (io.MouseWheel != 0.0f)
-        camera.distance =
-            std::clamp(camera.distance * std::pow(kZoomPerNotch, io.MouseWheel), 0.05f, 1000.0f);
+        camera.distance = std::clamp(camera.distance * std::pow(kZoomPerNotch, io.MouseWheel),
+                                     render_cli::OrbitCamera::kMinDistance,
+                                     render_cli::OrbitCamera::kMaxDistance);
 }
 
 } // namespace hatch::viewer

@@ -75,8 +75,9 @@ void ScenePoser::advance(AnimationControls& animation, double wallSeconds,
     lightOrbitDegrees_ += step * animation.lightOrbitDegreesPerSecond;
     cameraOrbitDegrees_ += step * animation.cameraOrbitDegreesPerSecond;
     if (animation.zoomPerSecond != 0)
-        camera.distance =
-            std::clamp(float(camera.distance + step * animation.zoomPerSecond), 0.05f, 1000.0f);
+        camera.distance = std::clamp(float(camera.distance + step * animation.zoomPerSecond),
+                                     render_cli::OrbitCamera::kMinDistance,
+                                     render_cli::OrbitCamera::kMaxDistance);
     for (size_t object = 0; object < spinDegrees_.size(); ++object)
         if (object < animation.spinDegreesPerSecond.size())
             spinDegrees_[object] += step * animation.spinDegreesPerSecond[object];

@@ -11,7 +11,7 @@ namespace {
 constexpr uint32_t kMaxFrames = 1000;
 constexpr uint32_t kMaxFramesPerSecond = 50;
 /// Beyond the far plane (50, see frameView) a mesh of radius about 1 disappears.
-const NumberRange kDistance{0.1f, 45.0f, true};
+const NumberRange kDistance{OrbitCamera::kMinDistance, OrbitCamera::kMaxDistance, true};
 const NumberRange kElevation{-89.0f, 89.0f};
 const NumberRange kFieldOfView{10.0f, 120.0f};
 

@@ -94,6 +94,9 @@ struct NamedTam {
 
 /// The camera orbits the origin, looking at it with +Y up.
 struct OrbitCamera {
+    /// The distances `--camera-distance` and a scene file's camera.distance accept; hatch-viewer
+    /// zooms within them, so that a scene it saves always loads.
+    static constexpr float kMinDistance = 0.1f, kMaxDistance = 45.0f;
     float distance = 3.0f;
     float azimuthDegrees = 0.0f;    ///< 0 = on +Z, growing towards +X
     float elevationDegrees = 20.0f; ///< above the XZ plane
