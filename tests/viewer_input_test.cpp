@@ -340,10 +340,24 @@ protected:
     /// the keyboard focus and returns its position on the screen.
     Point startViewer(const std::vector<std::string>& extra) {
         viewer_.start(viewerArgs(extra), scratch_, path("viewer.out"), path("viewer.err"));
-        const RunResult search =
-            xdotool({"search", "--sync", "--onlyvisible", "--name", "^hatch-viewer$"}, 120);
-        EXPECT_EQ(search.exitCode, 0) << "no window: " << fileText(path("viewer.err"));
-        window_ = hatch::test::lines(search.out).empty() ? "" : hatch::test::lines(search.out)[0];
+        // Searched again until a window is found: in CI one `xdotool search --sync` exited 1
+        // within seconds, with nothing on the viewer's stderr, and the rest of the test went
+        // on to pass. The window list, not the status, decides.
+        std::vector<std::string> found;
+        std::string searchErrors;
+        const Clock::time_point end = Clock::now() + std::chrono::seconds(120);
+        while (found.empty() && Clock::now() < end) {
+            const RunResult search =
+                xdotool({"search", "--onlyvisible", "--name", "^hatch-viewer$"}, 30);
+            found = hatch::test::lines(search.out);
+            if (found.empty()) {
+                searchErrors = search.err;
+                std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            }
+        }
+        EXPECT_FALSE(found.empty()) << "no window: " << searchErrors << " / "
+                                    << fileText(path("viewer.err"));
+        window_ = found.empty() ? "" : found[0];
         expectXdotool({"windowfocus", "--sync", window_});
         const RunResult geometry = xdotool({"getwindowgeometry", "--shell", window_});
         Point at;
