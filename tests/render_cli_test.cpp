@@ -168,6 +168,23 @@ TEST_F(RenderCli, SmallRenderWritesOnePng) {
     expectInkOnPaper(png);
 }
 
+// --msaa takes 1, 2, 4 or 8, as the device allows: lavapipe's framebuffers allow 1 and 4, so
+// 2 and 8 are a runtime error (exit 1) that names what it allows, and nothing is written.
+TEST_F(RenderCli, MsaaTheDeviceDoesNotAllowIsAnErrorThatSaysWhatItAllows) {
+    const std::string dir = hatch::test::scratchDir("render_cli_msaa");
+    for (const char* samples : {"2", "8"}) {
+        const std::string png = dir + "/r" + samples + ".png";
+        const RunResult run = runHatchRender(withTinySpec(
+            {"--validation", "--device", "lavapipe", "--msaa", samples, "--out", png}));
+        EXPECT_EQ(run.exitCode, 1) << run.err;
+        EXPECT_TRUE(contains(run.err, std::string("RendererDesc::samples ") + samples +
+                                          " is not a sample count the device supports for "
+                                          "colour and depth (1, 4)"))
+            << run.err;
+        EXPECT_EQ(entriesOf(dir), std::set<std::string>{});
+    }
+}
+
 // The on-the-fly bake is cached by its spec: the second run reads it back instead of baking,
 // and draws the same picture; a damaged cache file is baked over.
 std::vector<uint8_t> readFile(const std::string& path) {
@@ -330,7 +347,7 @@ INSTANTIATE_TEST_SUITE_P(
                     BadInputCase{"specular_trap",
                                  {"--lookup", "specular", "--specular", "0"},
                                  "would draw every pixel at the darkest tone"},
-                    BadInputCase{"bad_msaa", {"--msaa", "2"}, "expected 1 or 4"},
+                    BadInputCase{"bad_msaa", {"--msaa", "3"}, "expected 1, 2, 4 or 8"},
                     BadInputCase{"bad_box_cell", {"--box-cell", "24"}, "power of two"},
                     BadInputCase{"nine_lights", nineLights(), "at most 8 lights"},
                     BadInputCase{"bad_light_type", {"--light", "sun:0,1,0"}, "--light 'sun:0,1,0'"},

@@ -873,6 +873,54 @@ TEST_F(ViewerScript, SavedSceneKeepsPanSpinOrbitsZoomAndAmbientScale) {
         EXPECT_TRUE(contains(resaved, key)) << key << " in\n" << resaved;
 }
 
+// The timeline is saved as shown: each clip's time as its "animation-time" (hatch-render poses
+// the same), and the timeline's speed and pause ("clip-speed", "clip-playing"), which the
+// viewer takes up again when it opens the file. Playing, the time saved is the time shown.
+TEST_F(ViewerScript, SavedSceneKeepsTheTimelinesTimeSpeedAndPause) {
+    requireXvfb();
+    const std::string bend = modelsDir() + "/bend.gltf";
+    const std::vector<std::string> model = {"--model", bend, "--animation", "bend"};
+    RunResult run =
+        runScript("0 clip pause\n0 clip time 0.25\n0 clip speed 0.5\n1 screenshot " +
+                      path("paused.png") + "\n2 save scene " + path("paused.json") + "\n",
+                  3, model);
+    expectClean(run);
+    const std::vector<uint8_t> bytes = hatch::test::fileBytes(path("paused.json"));
+    const std::string saved(bytes.begin(), bytes.end());
+    for (const char* key :
+         {R"("animation-time": 0.25)", R"("clip-speed": 0.5)", R"("clip-playing": false)"})
+        EXPECT_TRUE(contains(saved, key)) << key << " in\n" << saved;
+    const Rgb8 paused = readRgb(path("paused.png"));
+    render({"--scene", path("paused.json")}, path("render.png"));
+    EXPECT_LT(changedFraction(paused, readRgb(path("render.png")), 8), 0.001);
+    render(model, path("start.png"));
+    EXPECT_GT(changedFraction(paused, readRgb(path("start.png")), 32), 0.005)
+        << "the comparison can fail: time 0 looks different";
+    // Opened again: still paused at 0.25 s two frames on, and saved again the same.
+    run = runScript("2 save scene " + path("again.json") + "\n", 3,
+                    {"--scene", path("paused.json")}, path("reopened.png"));
+    expectClean(run);
+    EXPECT_EQ(changedFraction(paused, readRgb(path("reopened.png")), 0), 0.0);
+    const std::vector<uint8_t> againBytes = hatch::test::fileBytes(path("again.json"));
+    const std::string again(againBytes.begin(), againBytes.end());
+    for (const char* key :
+         {R"("animation-time": 0.25)", R"("clip-speed": 0.5)", R"("clip-playing": false)"})
+        EXPECT_TRUE(contains(again, key)) << key << " in\n" << again;
+    // Playing at 0.5x: frame 2 is drawn 0.25 + 2 steps of 0.1 s x 0.5 = 0.35 s in; the save at
+    // frame 3 comes before frame 3 moves it on.
+    run = runScript("0 clip time 0.25\n0 clip speed 0.5\n2 screenshot " + path("playing.png") +
+                        "\n3 save scene " + path("playing.json") + "\n",
+                    4, model);
+    expectClean(run);
+    const std::vector<uint8_t> playingBytes = hatch::test::fileBytes(path("playing.json"));
+    const std::string playing(playingBytes.begin(), playingBytes.end());
+    EXPECT_TRUE(contains(playing, R"("animation-time": 0.35)")) << playing;
+    EXPECT_FALSE(contains(playing, "clip-playing")) << "playing is the default";
+    render({"--scene", path("playing.json")}, path("render_playing.png"));
+    EXPECT_LT(changedFraction(readRgb(path("playing.png")), readRgb(path("render_playing.png")), 8),
+              0.001);
+}
+
 // A TAM loaded from a KTX2 file and re-baked live is saved with the re-bake's spec, not its
 // file (which holds the TAM before the re-bake): hatch-render bakes the same TAM from it.
 TEST_F(ViewerScript, RebakedKtx2TamIsSavedAsItsSpec) {

@@ -31,7 +31,15 @@ render_cli::RenderOptions edited(const render_cli::RenderOptions& scene,
     out.animation.orbitDegreesPerSecond = animation.cameraOrbitDegreesPerSecond;
     out.animation.lightOrbitDegreesPerSecond = animation.lightOrbitDegreesPerSecond;
     out.animation.zoomPerSecond = animation.zoomPerSecond;
+    out.animation.clipSpeed = animation.speed;
+    out.animation.clipPlaying = animation.playing;
     if (pose) {
+        // The clips at the time shown: their start time plus the timeline's (not folded into a
+        // clip's length: posing wraps it).
+        if (out.modelClipTime)
+            *out.modelClipTime += float(animation.seconds);
+        for (render_cli::SceneObject& object : out.objects)
+            object.animationTime += float(animation.seconds);
         // The orbits so far as the frame applies them (viewer_app.cpp: frame 1 of 2 of
         // hatch-render's sweep by twice the angle), so the file's camera and lights draw the
         // same: the azimuth plus the angle, the lights turned by frameView itself.

@@ -125,10 +125,16 @@ Result<Renderer> Renderer::create(const DeviceHandles& handles, const RendererDe
     impl->fn->vkGetPhysicalDeviceProperties(handles.physicalDevice, &props);
     VkSampleCountFlags samples =
         props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
-    if ((samples & desc.samples) == 0 || std::popcount(uint32_t(desc.samples)) != 1)
+    if ((samples & desc.samples) == 0 || std::popcount(uint32_t(desc.samples)) != 1) {
+        std::string allowed;
+        for (uint32_t count = 1; count <= 64; count *= 2)
+            if ((samples & count) != 0)
+                allowed += (allowed.empty() ? "" : ", ") + std::to_string(count);
         return makeError(ErrorCode::Unsupported,
                          "RendererDesc::samples " + std::to_string(uint32_t(desc.samples)) +
-                             " is not a sample count the device supports for colour and depth");
+                             " is not a sample count the device supports for colour and depth (" +
+                             allowed + ")");
+    }
     if (desc.maxAnisotropy > props.limits.maxSamplerAnisotropy) {
         impl->desc.maxAnisotropy = props.limits.maxSamplerAnisotropy;
         impl->message(MessageSeverity::Info, "maxAnisotropy clamped to the device's " +

@@ -45,11 +45,9 @@ Result<void> setFrames(std::string_view value, RenderOptions& options) {
 }
 
 Result<void> setMsaa(std::string_view value, RenderOptions& options) {
-    auto samples = parseCount(value, 1, 4);
-    if (!samples)
-        return samples.error();
-    if (*samples != 1 && *samples != 4)
-        return makeError("expected 1 or 4 samples a pixel");
+    auto samples = parseCount(value, 1, 8);
+    if (!samples || (*samples & (*samples - 1)) != 0)
+        return makeError("expected 1, 2, 4 or 8 samples a pixel");
     options.samples = *samples;
     return {};
 }
@@ -126,7 +124,10 @@ std::vector<RenderFlag> cameraFlags() {
          "move the camera sideways and up by X and Y world units after it is placed, so it "
          "looks past the origin (default: 0,0)",
          setCameraPan},
-        {"msaa", "N", "samples a pixel, 1 or 4 (multisample antialiasing; default: 1)", setMsaa},
+        {"msaa", "N",
+         "samples a pixel, 1, 2, 4 or 8 as the device allows (multisample antialiasing; "
+         "Vulkan devices allow 1 and 4; default: 1)",
+         setMsaa},
         {"reverse-z", "", "reversed depth (1 near, 0 far; depth test GREATER), as engines use",
          setReverseZ},
         {"frames", "N",

@@ -119,6 +119,11 @@ struct Animation {
     float orbitDegreesPerSecond = 0;      ///< the camera's azimuth
     float lightOrbitDegreesPerSecond = 0; ///< every light about +Y
     float zoomPerSecond = 0;              ///< the camera distance, units a second
+    /// hatch-viewer's timeline: its speed (timeline seconds a second, "clip-speed") and whether
+    /// it plays ("clip-playing"); hatch-render reads them and poses its clips at
+    /// SceneObject::animationTime (the viewer saves the time it shows there).
+    float clipSpeed = 1.0f;
+    bool clipPlaying = true;
 };
 
 /// The shading of hatch-render: one material for every object, and the frame's ambient light.
@@ -155,7 +160,7 @@ struct RenderOptions {
     bool specFlagsGiven = false;              ///< on the command line
     uint32_t width = 640;
     uint32_t height = 480;
-    uint32_t samples = 1;  ///< --msaa: 1 or 4 samples a pixel
+    uint32_t samples = 1;  ///< --msaa: 1, 2, 4 or 8 samples a pixel
     bool reverseZ = false; ///< --reverse-z: depth 1 near … 0 far, depth test GREATER
     OrbitCamera camera;
     std::vector<Light> lights; ///< at most kMaxLights; empty: defaultLight()

@@ -135,6 +135,8 @@ private:
             keys.emplace_back(flag.key);
         for (const Rate& rate : kRates)
             keys.emplace_back(rate.key);
+        keys.emplace_back("clip-speed");
+        keys.emplace_back("clip-playing");
         if (auto checked = checkObject(section, "animation", keys); !checked)
             return checked;
         if (auto applied = applyFlags(section, "animation", kAnimationFlags, false); !applied)
@@ -147,6 +149,19 @@ private:
             if (!value)
                 return value.error();
             options_.animation.*rate.field = *value;
+        }
+        if (section.contains("clip-speed")) { // the timeline's slider: 0 (still) and up
+            auto speed = numberAt(section["clip-speed"], childPath("animation", "clip-speed"),
+                                  NumberRange{0.0f, 1e6f});
+            if (!speed)
+                return speed.error();
+            options_.animation.clipSpeed = *speed;
+        }
+        if (section.contains("clip-playing")) {
+            auto playing = boolAt(section["clip-playing"], childPath("animation", "clip-playing"));
+            if (!playing)
+                return playing.error();
+            options_.animation.clipPlaying = *playing;
         }
         return {};
     }

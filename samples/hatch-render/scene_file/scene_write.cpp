@@ -248,6 +248,10 @@ Json animationOf(const Animation& animation) {
         json["light-orbit-speed"] = number(animation.lightOrbitDegreesPerSecond);
     if (animation.zoomPerSecond != 0)
         json["zoom-speed"] = number(animation.zoomPerSecond);
+    if (animation.clipSpeed != Animation{}.clipSpeed)
+        json["clip-speed"] = number(animation.clipSpeed);
+    if (!animation.clipPlaying)
+        json["clip-playing"] = false;
     return json;
 }
 
