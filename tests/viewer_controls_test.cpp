@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -346,6 +347,65 @@ TEST_F(ViewerControls, RebakeSwapsTheTamAndMatchesHatchRender) {
 // viewer draws its parts with the same double-sided and cutout material copies as hatch-render
 // (render_cli::drawWithPartMaterials), so the leaf has its hole, and the picture is
 // hatch-render's.
+// --stats-trace: one CSV line a frame, in order; the frames of a live re-bake with auto slicing
+// record at least one sub-step each, at a level of the spec, with their own GPU time, and
+// together at least the sub-steps of the bake steps the summary reports.
+TEST_F(ViewerControls, StatsTraceRecordsEachRebakeSlice) {
+    const std::string trace = scratch_ + "/trace.csv";
+    std::string out;
+    screenshot(
+        "traced",
+        {"--stats", "--stats-trace", trace, "--action", "rebake style=parallel base-angle=45"}, "",
+        &out);
+    EXPECT_TRUE(contains(out, "wrote " + trace)) << out;
+    unsigned steps = 0, perStep = 0;
+    const size_t at = out.find("stats: re-bakes: 1;");
+    ASSERT_NE(at, std::string::npos) << out;
+    ASSERT_EQ(std::sscanf(out.c_str() + out.find(" frames, ", at), " frames, %u bake steps of %u",
+                          &steps, &perStep),
+              2)
+        << out;
+    EXPECT_GT(steps, 0u);
+    EXPECT_GT(perStep, 1u);
+
+    const std::vector<uint8_t> bytes = hatch::test::fileBytes(trace);
+    const std::vector<std::string> rows =
+        hatch::test::lines(std::string(bytes.begin(), bytes.end()));
+    ASSERT_GT(rows.size(), 4u);
+    EXPECT_EQ(rows[0], "frame,frame_ms,gpu_ms,ui_cpu_ms,rebaking,slice_sub_steps,slice_steps,"
+                       "tam_level,slice_gpu_ms");
+    size_t rebakeFrames = 0, timedSlices = 0, subSteps = 0;
+    for (size_t i = 1; i < rows.size(); ++i) {
+        std::vector<std::string> cells;
+        std::string cell;
+        for (char c : rows[i] + ",") {
+            if (c == ',') {
+                cells.push_back(cell);
+                cell.clear();
+            } else {
+                cell += c;
+            }
+        }
+        ASSERT_EQ(cells.size(), 9u) << rows[i];
+        EXPECT_EQ(cells[0], std::to_string(i - 1)) << "one line a frame, in order";
+        if (cells[4] != "1")
+            continue;
+        ++rebakeFrames;
+        const int slice = std::atoi(cells[5].c_str()), level = std::atoi(cells[7].c_str());
+        EXPECT_GE(slice, 1) << rows[i];
+        EXPECT_EQ(cells[6], "0") << "auto slicing records sub-steps, not whole steps";
+        EXPECT_GE(level, 0);
+        EXPECT_LT(level, 3) << "the small spec has 3 levels";
+        subSteps += size_t(std::max(slice, 0));
+        if (!cells[8].empty() && std::atof(cells[8].c_str()) > 0)
+            ++timedSlices;
+    }
+    EXPECT_GT(rebakeFrames, 2u);
+    EXPECT_GE(subSteps, size_t(steps) * perStep) << "the slices cover every step's sub-steps";
+    // The last frames' timestamps are not read before the viewer exits; the others are.
+    EXPECT_GE(timedSlices + 2, rebakeFrames);
+}
+
 TEST_F(ViewerControls, CutoutModelHasHolesAsInHatchRender) {
     hatch::test::RgbaImage leaf{2, 1, {128, 128, 128, 0, 128, 128, 128, 255}};
     ASSERT_TRUE(hatch::test::writePng(leaf, scratch_ + "/leaf.png"));

@@ -88,6 +88,8 @@ ViewerControls initialControls(const render_cli::RenderOptions& scenery, const V
     controls.animation.cameraOrbitDegreesPerSecond = scenery.animation.orbitDegreesPerSecond;
     controls.animation.lightOrbitDegreesPerSecond = scenery.animation.lightOrbitDegreesPerSecond;
     controls.animation.zoomPerSecond = scenery.animation.zoomPerSecond;
+    controls.animation.speed = scenery.animation.clipSpeed;
+    controls.animation.playing = scenery.animation.clipPlaying;
     return controls;
 }
 
@@ -251,6 +253,11 @@ void Viewer::recordFrame(FrameSlot& slot, uint32_t image, bool copy) {
     }
     rebakeTimer_.end(slot.cmd, slotIndex);
     rebakedLastFrame_ = rebaking;
+    if (rebaking) {
+        const RebakeReport& report = rebake_.report();
+        stats_.addSlice(frameIndex_, report.subStepsPerFrame, report.stepsPerFrame,
+                        report.sliceLevel);
+    }
     uiTimer_.reset(slot.cmd, slotIndex);
     beginFramePass(slot.cmd, begin);
 
@@ -329,8 +336,10 @@ bool Viewer::drawFrame(bool last) {
         totals_.gpuMs += *gpu;
         ++totals_.gpuFrames;
         if (frameIndex_ >= kFramesInFlight) {
-            rebake_.observeGpuTime(frameIndex_ - kFramesInFlight, *gpu,
-                                   rebakeTimer_.read(slotIndex));
+            const std::optional<double> sliceMs = rebakeTimer_.read(slotIndex);
+            rebake_.observeGpuTime(frameIndex_ - kFramesInFlight, *gpu, sliceMs);
+            if (sliceMs)
+                stats_.addSliceGpuTime(frameIndex_ - kFramesInFlight, *sliceMs);
             stats_.addGpuTime(frameIndex_ - kFramesInFlight, *gpu);
         }
     }
@@ -418,6 +427,11 @@ void Viewer::run() {
         printSummary();
     if (options_.stats)
         stats_.print(stdout, rebake_.report());
+    if (!options_.statsTrace.empty()) {
+        if (auto written = stats_.writeTrace(options_.statsTrace); !written)
+            throwRuntime(written.error().message);
+        std::printf("wrote %s\n", options_.statsTrace.c_str());
+    }
 }
 
 void Viewer::runActions() {

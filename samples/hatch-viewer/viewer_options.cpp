@@ -31,7 +31,7 @@ struct OwnFlag {
     const char* help;
 };
 
-constexpr std::array<OwnFlag, 9> kOwnFlags = {{
+constexpr std::array<OwnFlag, 10> kOwnFlags = {{
     {"frames", "N",
      "render N frames without waiting for input, then exit (non-interactive runs and tests)"},
     {"screenshot", "FILE.png", "with --frames: write the last frame (as presented) to FILE.png"},
@@ -40,6 +40,9 @@ constexpr std::array<OwnFlag, 9> kOwnFlags = {{
      "run a viewer action before frame FRAME (default 0), e.g. 'add-light spot', 'object 0 "
      "surface off', 'load-tam a.ktx2', 'rebake style=parallel' (repeatable; docs/viewer.md)"},
     {"stats", "", "print frame, UI and re-bake times at exit (median, longest, totals)"},
+    {"stats-trace", "FILE.csv",
+     "write each frame's times and re-bake slice (sub-steps, TAM level, GPU time) to FILE.csv "
+     "at exit"},
     {"rebake-swap", "auto|device|upload",
      "how a live re-bake's TAM replaces the old one: packed on the GPU in the frame "
      "(updateTam(cmd, ...)), or uploaded from its read-back; auto: upload on CPU devices"},
@@ -126,6 +129,10 @@ parseViewerArgs(std::span<const std::string_view> args) {
             options.actions.push_back(std::move(*action));
         } else if (flag.name == "stats") {
             options.stats = true;
+        } else if (flag.name == "stats-trace") {
+            if (flag.value.empty())
+                return badInput("--stats-trace: expected a .csv path");
+            options.statsTrace = flag.value;
         } else if (flag.name == "msaa") {
             auto samples = render_cli::parseCount(flag.value, 1, 8);
             if (!samples || (*samples & (*samples - 1)) != 0)

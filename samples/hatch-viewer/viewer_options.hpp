@@ -36,7 +36,8 @@ struct ViewerOptions {
     /// --action [@FRAME ]TEXT: viewer actions (viewer_actions.hpp) run before frame FRAME
     /// (default 0), in the order given.
     std::vector<ScheduledAction> actions;
-    bool stats = false; ///< --stats: frame, UI and re-bake statistics at exit
+    bool stats = false;     ///< --stats: frame, UI and re-bake statistics at exit
+    std::string statsTrace; ///< --stats-trace FILE: the per-frame times and slices as CSV
     /// --rebake-swap: how a live re-bake's TAM goes into the renderer (live_rebake.hpp).
     std::string rebakeSwap = "auto";
     /// --msaa N (1, 2, 4, 8): the samples a pixel of the viewer's pass, in scene.samples too.

@@ -1,5 +1,7 @@
 #include "viewer_stats.hpp"
 
+#include "hatch/bake/atomic_file.hpp"
+
 #include <algorithm>
 #include <numeric>
 
@@ -37,7 +39,14 @@ void line(std::FILE* out, const char* what, const Summary& s) {
 
 } // namespace
 
+ViewerStats::TraceRow& ViewerStats::row(uint64_t frame) {
+    if (trace_.size() <= frame)
+        trace_.resize(frame + 1);
+    return trace_[frame];
+}
+
 void ViewerStats::addFrameTime(uint64_t frame, double frameMs, bool rebaking) {
+    row(frame).frameMs = frameMs;
     if (frame <= kWarmupFrames)
         return;
     (rebaking ? frameBaking_ : frameIdle_).push_back(frameMs);
@@ -47,6 +56,8 @@ void ViewerStats::addFrame(uint64_t frame, double uiMs, bool rebaking) {
     if (bakingOfFrame_.size() <= frame)
         bakingOfFrame_.resize(frame + 1, 0);
     bakingOfFrame_[frame] = rebaking ? 1 : 0;
+    row(frame).uiMs = uiMs;
+    row(frame).baking = rebaking;
     if (frame >= kWarmupFrames)
         uiMs_.push_back(uiMs);
 }
@@ -56,7 +67,19 @@ void ViewerStats::addUiGpuTime(uint64_t frame, double gpuMs) {
         uiGpuMs_.push_back(gpuMs);
 }
 
+void ViewerStats::addSlice(uint64_t frame, uint32_t subSteps, uint32_t steps, uint32_t level) {
+    TraceRow& r = row(frame);
+    r.subSteps = subSteps;
+    r.steps = steps;
+    r.level = level;
+}
+
+void ViewerStats::addSliceGpuTime(uint64_t frame, double gpuMs) {
+    row(frame).sliceGpuMs = gpuMs;
+}
+
 void ViewerStats::addGpuTime(uint64_t frame, double gpuMs) {
+    row(frame).gpuMs = gpuMs;
     if (frame < kWarmupFrames)
         return;
     const bool baking = frame < bakingOfFrame_.size() && bakingOfFrame_[frame] != 0;
@@ -83,11 +106,39 @@ void ViewerStats::print(std::FILE* out, const RebakeReport& rebake) const {
     }
     if (rebake.completed > 0)
         std::fprintf(out,
-                     "stats: re-bakes: %u; the last took %.3f s over %llu frames, %u bake steps\n",
+                     "stats: re-bakes: %u; the last took %.3f s over %llu frames, %u bake steps "
+                     "of %u sub-steps\n",
                      rebake.completed, rebake.lastSeconds,
-                     static_cast<unsigned long long>(rebake.lastFrames), rebake.lastSteps);
+                     static_cast<unsigned long long>(rebake.lastFrames), rebake.lastSteps,
+                     rebake.subStepsPerStep);
     else if (rebake.running)
         std::fprintf(out, "stats: a re-bake was still running at exit\n");
+}
+
+Result<void> ViewerStats::writeTrace(const std::string& path) const {
+    // frame_ms: from this frame's start to the previous one's (so it includes waiting for the
+    // GPU work of the frames before); gpu_ms and slice_gpu_ms: this frame's own timestamps.
+    std::string text = "frame,frame_ms,gpu_ms,ui_cpu_ms,rebaking,slice_sub_steps,slice_steps,"
+                       "tam_level,slice_gpu_ms\n";
+    auto number = [](double ms) {
+        if (ms < 0)
+            return std::string();
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, "%.3f", ms);
+        return std::string(buffer);
+    };
+    for (size_t frame = 0; frame < trace_.size(); ++frame) {
+        const TraceRow& r = trace_[frame];
+        text += std::to_string(frame) + "," + number(r.frameMs) + "," + number(r.gpuMs) + "," +
+                number(r.uiMs) + "," + (r.baking ? "1" : "0") + "," +
+                (r.baking ? std::to_string(r.subSteps) + "," + std::to_string(r.steps) + "," +
+                                std::to_string(r.level)
+                          : std::string(",,")) +
+                "," + number(r.sliceGpuMs) + "\n";
+    }
+    if (auto written = bake::writeFileAtomically(path, text); !written)
+        return makeError("--stats-trace: " + written.error().message);
+    return {};
 }
 
 } // namespace hatch::viewer
