@@ -8,7 +8,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libopenimageio-dev libgtest-dev clang-format
   libassimp-dev nlohmann-json3-dev libglm-dev libpng-dev
-  libglfw3-dev libimgui-dev xvfb xauth xdotool
+  libglfw3-dev libimgui-dev xvfb xauth xdotool libx11-dev
   libeigen3-dev
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )

@@ -108,6 +108,18 @@ hatch_doc_snippets(TARGET doc_snippets
 add_test(NAME Docs.CodeBlocksCompile
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target doc_snippets)
 
+# A drag source for the XDND protocol (tests/xdnd_drop): ViewerInput drops files on the
+# viewer's window with it. Built where Xlib is (libx11-dev).
+find_package(X11 QUIET)
+if(X11_FOUND AND TARGET viewer_input_test)
+  add_executable(hatch-test-xdnd-drop ${CMAKE_CURRENT_SOURCE_DIR}/xdnd_drop/xdnd_drop.cpp)
+  target_link_libraries(hatch-test-xdnd-drop PRIVATE X11::X11)
+  hatch_warnings(hatch-test-xdnd-drop)
+  add_dependencies(viewer_input_test hatch-test-xdnd-drop)
+  target_compile_definitions(viewer_input_test PRIVATE
+    HATCH_XDND_DROP_EXE="$<TARGET_FILE:hatch-test-xdnd-drop>")
+endif()
+
 # hatch-viewer end to end under xvfb-run (skipped where xvfb-run or the viewer is missing).
 foreach(viewer_suite viewer_test viewer_controls_test viewer_input_test)
   if(TARGET ${viewer_suite})

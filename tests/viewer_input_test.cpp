@@ -45,6 +45,14 @@ constexpr int kWidth = 640, kHeight = 480; // the window: the question fits in i
 const std::vector<std::string> kSmallSpec = {"--tone-count",  "6", "--finest-size", "64",
                                              "--level-count", "3", "--candidates",  "32"};
 
+std::string xdndDropBinary() {
+#ifdef HATCH_XDND_DROP_EXE
+    return HATCH_XDND_DROP_EXE;
+#else
+    return {};
+#endif
+}
+
 std::string viewerBinary() {
 #ifdef HATCH_VIEWER_EXE
     return HATCH_VIEWER_EXE;
@@ -355,8 +363,8 @@ protected:
                 std::this_thread::sleep_for(std::chrono::milliseconds(200));
             }
         }
-        EXPECT_FALSE(found.empty()) << "no window: " << searchErrors << " / "
-                                    << fileText(path("viewer.err"));
+        EXPECT_FALSE(found.empty())
+            << "no window: " << searchErrors << " / " << fileText(path("viewer.err"));
         window_ = found.empty() ? "" : found[0];
         expectXdotool({"windowfocus", "--sync", window_});
         const RunResult geometry = xdotool({"getwindowgeometry", "--shell", window_});
@@ -456,6 +464,26 @@ protected:
     }
 
     std::string path(const std::string& name) const { return scratch_ + "/" + name; }
+
+    /// Drops `file` on the middle of the viewer's window (at `at` on the screen) by XDND, as a
+    /// file manager does (tests/xdnd_drop); true when the viewer accepted it.
+    bool dropFile(Point at, const std::string& file) {
+        const RunResult run =
+            hatch::test::runProgram(xdndDropBinary(), {window_, std::to_string(at.x + kWidth / 2),
+                                                       std::to_string(at.y + kHeight / 2), file});
+        EXPECT_EQ(run.exitCode, 0) << "the drop: " << run.err;
+        return run.exitCode == 0;
+    }
+    /// Waits up to a minute for `part` in the viewer's stdout.
+    bool waitForOutput(const std::string& part) {
+        const Clock::time_point end = Clock::now() + std::chrono::seconds(60);
+        while (Clock::now() < end) {
+            if (contains(fileText(path("viewer.out")), part))
+                return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+        return false;
+    }
 
     std::string scratch_, display_, screenFile_, window_;
     Child server_, viewer_;
@@ -557,6 +585,62 @@ TEST_F(ViewerInput, MsaaSurvivesAResize) {
     EXPECT_EQ(shot->height, 300);
     EXPECT_GT(inkOf(*shot), 0.005);
     quitAndExpectCleanExit();
+}
+
+// A scene file dropped on the window (XDND, as a file manager drops it: GLFW's drop callback)
+// opens: the viewer says so, and F12 then shows what a --frames run of that scene shows.
+TEST_F(ViewerInput, DroppedSceneFileOpens) {
+    if (xdndDropBinary().empty())
+        GTEST_SKIP() << "hatch-test-xdnd-drop is not built (needs libx11-dev)";
+    writeText(path("sphere.json"), R"({"objects": [{"mesh": "sphere"}]})");
+    const Point at = startViewer({"--hide-ui"});
+    ASSERT_TRUE(waitForScreen(at, [](const Rgb8& w) { return inkOf(w) > 0.005; }));
+    ASSERT_TRUE(dropFile(at, path("sphere.json")));
+    ASSERT_TRUE(waitForOutput("opened " + path("sphere.json"))) << fileText(path("viewer.err"));
+    pointerAway();
+    pressKeys("F12");
+    const std::optional<Rgb8> opened = waitForPng(path("hatch-viewer_0001.png"));
+    ASSERT_TRUE(opened);
+    quitAndExpectCleanExit();
+    EXPECT_EQ(changedFraction(*opened, reference({"--hide-ui", "--scene", path("sphere.json")}), 0),
+              0.0);
+    EXPECT_GT(changedFraction(*opened, reference({"--hide-ui"}), 0), 0.02)
+        << "the comparison can fail: the knot looks different";
+}
+
+// A dropped file the viewer cannot open (a model file that is not one) is an error on stderr
+// naming it, and the scene stays as it was; a model dropped after it opens.
+TEST_F(ViewerInput, DroppedBadFileKeepsTheSceneAndAModelOpens) {
+    if (xdndDropBinary().empty())
+        GTEST_SKIP() << "hatch-test-xdnd-drop is not built (needs libx11-dev)";
+    writeText(path("broken.gltf"), "{ not a glTF file");
+    const Point at = startViewer({"--hide-ui"});
+    pointerAway();
+    ASSERT_TRUE(waitForScreen(at, [](const Rgb8& w) { return inkOf(w) > 0.005; }));
+    pressKeys("F12");
+    const std::optional<Rgb8> before = waitForPng(path("hatch-viewer_0001.png"));
+    ASSERT_TRUE(before);
+    ASSERT_TRUE(dropFile(at, path("broken.gltf")));
+    const Clock::time_point end = Clock::now() + std::chrono::seconds(60);
+    while (Clock::now() < end && !contains(fileText(path("viewer.err")), "broken.gltf"))
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    EXPECT_TRUE(contains(fileText(path("viewer.err")), "drop: ")) << fileText(path("viewer.err"));
+    EXPECT_TRUE(contains(fileText(path("viewer.err")), "broken.gltf"))
+        << fileText(path("viewer.err"));
+    pointerAway();
+    pressKeys("F12");
+    const std::optional<Rgb8> after = waitForPng(path("hatch-viewer_0002.png"));
+    ASSERT_TRUE(after);
+    EXPECT_EQ(changedFraction(*before, *after, 0), 0.0) << "the scene stayed";
+    const std::string model = hatch::test::dataDir() + "/models/bend.gltf";
+    ASSERT_TRUE(dropFile(at, model));
+    EXPECT_TRUE(waitForOutput("opened " + model)) << fileText(path("viewer.err"));
+    pressKeys("ctrl+q");
+    const std::optional<int> status = viewer_.wait(60);
+    ASSERT_TRUE(status) << "the viewer did not exit";
+    EXPECT_EQ(*status, 0) << fileText(path("viewer.err"));
+    EXPECT_FALSE(contains(fileText(path("viewer.err")), "validation"))
+        << fileText(path("viewer.err"));
 }
 
 } // namespace

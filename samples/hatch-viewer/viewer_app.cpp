@@ -488,6 +488,7 @@ void Viewer::carryOut(const ViewerRequest& request) {
         } else {
             session_.markSaved();
             std::printf("saved %s\n", request.path.c_str());
+            std::fflush(stdout);
         }
         return;
     }
@@ -535,6 +536,7 @@ void Viewer::carryOut(const ViewerRequest& request) {
         }
         replaceScene(std::move(next));
         std::printf("opened %s\n", request.path.c_str());
+        std::fflush(stdout); // seen at once by whatever reads the viewer's output
     } catch (const ViewerError& error) {
         session_.report(origin + error.what());
     }
