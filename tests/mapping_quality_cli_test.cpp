@@ -33,6 +33,8 @@ TEST(MappingQualityCli, BadInputIsRefusedBeforeAnyWork) {
     expectBadInput(runTool({"--model", "builtin:teapot"}), kProgram, "unknown built-in mesh");
     expectBadInput(runTool({"--model", "builtin:plane", "--frobnicate"}), kProgram, "frobnicate");
     expectBadInput(runTool({"--model", "builtin:plane", "--per-cell"}), kProgram, "--json");
+    expectBadInput(runTool({"--model", "builtin:plane", "--seed", "1.5"}), kProgram, "--seed");
+    expectBadInput(runTool({"--model", "builtin:plane", "--seed", "-1"}), kProgram, "--seed");
 }
 
 TEST(MappingQualityCli, HelpAndVersion) {
@@ -86,6 +88,35 @@ TEST(MappingQualityCli, MeasuresABuiltinMeshUnderValidation) {
     }
     EXPECT_EQ(entriesOf((dir / "images").string()),
               (std::set<std::string>{"builtin_torus_uv.png", "builtin_torus_triplanar.png"}));
+}
+
+std::string fileBytes(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
+}
+
+TEST(MappingQualityCli, TheSeedMovesTheFieldMappingsPatches) {
+    // --seed reaches StrokeMappingOptions::seed: the same seed draws the same picture, another
+    // seed starts the phase chain elsewhere and draws a different one.
+    const std::filesystem::path dir =
+        std::filesystem::path(HATCH_BINARY_DIR) / "test-output" / "mapping_quality_cli_seed";
+    std::filesystem::remove_all(dir);
+    auto render = [&](const std::string& seed, const std::string& name) {
+        const std::filesystem::path images = dir / name;
+        std::filesystem::create_directories(images);
+        const RunResult run =
+            runTool({"--model", "builtin:torus", "--mapping", "field", "--size", "128x128",
+                     "--device", "lavapipe", "--seed", seed, "--images", images.string()});
+        EXPECT_EQ(run.exitCode, 0) << run.err;
+        return fileBytes(images / "builtin_torus_field.png");
+    };
+    const std::string one = render("1", "one"), again = render("1", "again"),
+                      two = render("2", "two");
+    ASSERT_FALSE(one.empty());
+    EXPECT_EQ(one, again);
+    EXPECT_NE(one, two);
 }
 
 } // namespace

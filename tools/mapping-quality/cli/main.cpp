@@ -72,6 +72,7 @@ int measure(const QualityOptions& options) {
         mappingOptions.patchSpacing = options.patchSpacing;
         mappingOptions.fieldAlignedPatches = !options.expMapPatches;
         mappingOptions.phaseMatchedPatches = !options.expMapPatches;
+        mappingOptions.seed = options.seed;
         auto field = prepareField(model.scene.meshes, withField, mappingOptions);
         if (!field)
             return fail(samples::runtimeError(model.scene.name + ": " + field.error().message));

@@ -114,6 +114,12 @@ std::optional<Failure> apply(const samples::FlagValue& flag, QualityOptions& o) 
         if (auto failure = numberIn(flag, 0.01, 1, number))
             return failure;
         o.patchSpacing = float(number);
+    } else if (flag.name == "seed") {
+        if (auto failure = numberIn(flag, 0, 4294967295.0, number))
+            return failure;
+        if (number != std::floor(number))
+            return badInput("--seed " + quoted(flag.value) + ": expected a whole number");
+        o.seed = uint32_t(number);
     } else if (flag.name == "distance") {
         if (auto failure = numberIn(flag, 1.8, 100, number))
             return failure;
@@ -151,7 +157,7 @@ std::optional<Failure> apply(const samples::FlagValue& flag, QualityOptions& o) 
 std::optional<bool> takesValue(std::string_view name) {
     for (const char* flag :
          {"model", "mapping", "size", "cell", "min-coverage", "tiling", "object-tiling",
-          "patch-spacing", "distance", "azimuth", "elevation", "json", "images", "device"})
+          "patch-spacing", "seed", "distance", "azimuth", "elevation", "json", "images", "device"})
         if (name == flag)
             return true;
     if (name == "validation" || name == "per-cell" || name == "exp-map-patches" || name == "help" ||
@@ -215,6 +221,7 @@ std::string qualityUsage() {
           "field: lapped patch spacing, fraction of the object's size (the library's default)"},
          {flagColumn("exp-map-patches", ""),
           "field: the patches before field-aligned flattening and phase matching"},
+         {flagColumn("seed", "N"), "field: the patches' random seed (the library's default)"},
          {flagColumn("size", "WxH"), "image size (512x512)"},
          {flagColumn("distance", "D"), "camera distance from the origin (3)"},
          {flagColumn("azimuth", "DEG"), "camera azimuth from +Z towards +X (0)"},

@@ -30,6 +30,9 @@ struct QualityOptions {
     /// Field mapping: the patches before field-aligned flattening and phase matching (the
     /// exponential map in the centre's direction, random offsets).
     bool expMapPatches = false;
+    /// Field mapping: hatch::form::StrokeMappingOptions::seed (the first patch's random
+    /// offset per connected part: the phase chain starts elsewhere, the same algorithm).
+    uint32_t seed = hatch::form::StrokeMappingOptions{}.seed;
     OrbitView view;
     std::string jsonPath; ///< empty: no JSON file
     std::string imageDir; ///< empty: no images
