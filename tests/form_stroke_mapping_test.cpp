@@ -187,6 +187,40 @@ TEST(FormStrokeMapping, PhaseMatchedPatchesContinueTheirNeighbours) {
     EXPECT_GT(randomMismatch, 1.0);
 }
 
+TEST(FormStrokeMapping, TheSeedOnlyShiftsAPhaseMatchedPartsCoordinates) {
+    // With phase matching, each patch starts at the coordinates of an earlier one, so the seed
+    // (the random offset of a connected part's first patch) moves every coordinate of the part
+    // by one constant vector and changes nothing else: the same joins, the TAM's phase
+    // elsewhere (docs/form_mapping.md: why the stroke measures are compared over seeds).
+    const MeshData torus = hatch::makeTorus(48, 24);
+    hatch::form::StrokeMappingOptions one, two;
+    two.seed = 2;
+    const auto a = hatch::form::buildStrokeMapping(torus, one);
+    const auto b = hatch::form::buildStrokeMapping(torus, two);
+    ASSERT_TRUE(a && b);
+    ASSERT_EQ(a->mesh.indices, b->mesh.indices);
+    ASSERT_EQ(a->mesh.patchCoords.size(), b->mesh.patchCoords.size());
+    const hatch::VertexPatchCoords &a0 = a->mesh.patchCoords[0], &b0 = b->mesh.patchCoords[0];
+    const double shiftX = double(b0.coords[0]) - a0.coords[0];
+    const double shiftY = double(b0.coords[1]) - a0.coords[1];
+    EXPECT_GT(std::hypot(shiftX, shiftY), 0.01); // the seeds' offsets differ
+    double worst = 0;
+    for (size_t v = 0; v < a->mesh.patchCoords.size(); ++v) {
+        const hatch::VertexPatchCoords &p = a->mesh.patchCoords[v], &q = b->mesh.patchCoords[v];
+        EXPECT_EQ(p.weights[0], q.weights[0]);
+        EXPECT_EQ(p.weights[1], q.weights[1]);
+        for (int slot = 0; slot < 2; ++slot) {
+            worst =
+                std::max(worst, std::abs(double(q.coords[2 * slot]) - p.coords[2 * slot] - shiftX));
+            worst = std::max(
+                worst, std::abs(double(q.coords[2 * slot + 1]) - p.coords[2 * slot + 1] - shiftY));
+        }
+    }
+    std::printf("torus: seed 2 - seed 1 shift (%.3f, %.3f), worst deviation %.2e\n", shiftX, shiftY,
+                worst);
+    EXPECT_LT(worst, 1e-5 * std::max(1.0, std::hypot(shiftX, shiftY))); // float rounding
+}
+
 TEST(FormStrokeMapping, SkinIsCarriedThroughSplits) {
     MeshData mesh = hatch::makeSphere(24, 12);
     mesh.jointCount = 2;
