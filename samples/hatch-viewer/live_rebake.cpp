@@ -21,11 +21,6 @@ constexpr double kDecay = 0.75;
 /// A slice that takes more than this share of the median frame without a bake halves the
 /// next slice at once (the estimates catch up only over a few frames).
 constexpr double kOvershootShare = 2.0 * kTargetShare;
-/// A frame's render and slice together are kept under this many median frames without a bake:
-/// when the render alone grows (a busier host, a heavier view), the slice shrinks to fit.
-constexpr double kFrameCeiling = 1.6;
-/// ... but never below this share, so that a busy host slows the bake and does not stop it.
-constexpr double kLeastShare = 0.1;
 
 double seconds(std::chrono::steady_clock::duration d) {
     return std::chrono::duration<double>(d).count();
@@ -115,8 +110,6 @@ Result<void> LiveRebake::applyRequests() {
     subStepsOfLevel_.assign(spec_.levelCount, 0.0);
     lastSlice_ = 0;
     overshoot_ = false;
-    renderMs_.fill(0.0);
-    renderCount_ = 0;
     report_.subStepsPerStep = job_->subStepsPerStep();
     return {};
 }
@@ -158,28 +151,18 @@ double LiveRebake::subStepCost(uint32_t level) const {
 uint32_t LiveRebake::sliceSubSteps() {
     // The GPU runs this frame's sub-steps after those of the frames still in flight, which the
     // job has not seen yet: they may have moved on to a finer level. So the slice is sized for
-    // the dearest level from the one seen up to the finest (a column's cells go coarse to fine);
-    // at the finest, the next tone column's coarse cells may already run, and they are the
-    // dearest (their strokes are drawn and measured at every finer level): then every level.
-    const uint32_t current = currentLevel();
-    const uint32_t from = current + 1 >= subStepsOfLevel_.size() ? 0 : current;
+    // the dearest level from the one seen up to the finest (a column's cells go coarse to fine).
+    // (Sizing for every level at the finest, where the next column's dearer coarse cells may
+    // already run, and shrinking the slice to the room a slower render leaves, were measured
+    // and made the longest frame longer: docs/viewer.md.)
     double cost = 0;
-    for (uint32_t level = from; level < subStepsOfLevel_.size(); ++level)
+    for (uint32_t level = currentLevel(); level < subStepsOfLevel_.size(); ++level)
         cost = std::max(cost, subStepCost(level));
     const double median = baselineMedian();
     uint32_t slice = 1;
     if (median > 0 && cost > 0) {
         const double most = double(kMaxAutoSteps) * std::max(job_->subStepsPerStep(), 1u);
-        // The slice's share of a frame, and no more than the room the render leaves under the
-        // ceiling (the median of the last three frames' render times, their GPU time less the
-        // slice's: a lasting change of the render, not one frame's noise).
-        std::array<double, 3> recent = renderMs_;
-        std::sort(recent.begin(), recent.end());
-        const double render = recent[1];
-        const double budget = std::max(
-            kLeastShare * median,
-            std::min(kTargetShare * median, kFrameCeiling * median - std::max(render, median)));
-        slice = uint32_t(std::clamp(std::floor(budget / cost), 1.0, most));
+        slice = uint32_t(std::clamp(std::floor(kTargetShare * median / cost), 1.0, most));
     }
     // The estimates lag by the frames in flight and a low one would jump the slice: it grows
     // by at most a quarter from one frame to the next, and a frame that overshot halves it.
@@ -206,8 +189,6 @@ void LiveRebake::observeGpuTime(uint64_t frameIndex, double gpuMs, std::optional
     if (median <= 0 || level >= subStepsOfLevel_.size())
         return;
     const double extra = sliceMs ? *sliceMs : gpuMs - median;
-    if (sliceMs)
-        renderMs_[renderCount_++ % renderMs_.size()] = gpuMs - *sliceMs;
     extraMsOfLevel_[level] = kDecay * extraMsOfLevel_[level] + extra;
     subStepsOfLevel_[level] = kDecay * subStepsOfLevel_[level] + double(subSteps);
     if (extra > kOvershootShare * median)

@@ -18,14 +18,9 @@
 // frames averages out; a level not seen yet is taken to cost as much as the nearest seen one
 // (a coarse cell's strokes are scored and drawn in every finer level too). Since the frames in
 // flight may already have moved the bake on, a slice is sized for the dearest level from the
-// current one to the finest, and for every level at the finest (the next tone column's coarse
-// cells, the dearest, may already run). The slice also fits the room the render leaves: a frame
-// (the median render of the last three re-bake frames, plus the slice) stays under 1.6 median
-// frames without a bake, so a render that grows (a busier host) shrinks the slice, down to
-// 10 % of the median frame (the bake slows down, it does not stop). The slice
-// grows by at most a quarter from one frame to the next, and halves after a slice that took
-// more than twice the target share of the median frame. A fixed `stepsPerFrame` records that
-// many whole step slots.
+// current one to the finest. The slice grows by at most a quarter from one frame to the next,
+// and halves after a slice that took more than twice the target share of the median frame. A
+// fixed `stepsPerFrame` records that many whole step slots.
 //
 // The swap: SwapPath::Device packs the job's TAM image on the GPU in the frame's command buffer
 // (updateTam(cmd, …)). SwapPath::Upload instead uploads the TAM the job read back
@@ -165,9 +160,6 @@ private:
     /// Per TAM level of the job's spec, decayed sums over the frames that baked there: GPU time
     /// over the median without a bake, and sub-steps (0: the level was not seen yet).
     std::vector<double> extraMsOfLevel_, subStepsOfLevel_;
-    /// The render's GPU time (the frame's less its slice's) of the last few re-bake frames.
-    std::array<double, 3> renderMs_{};
-    uint32_t renderCount_ = 0;
     uint32_t lastSlice_ = 0;
     bool overshoot_ = false; ///< a frame seen since the last slice took far over its budget
     uint32_t fixedSteps_ = 0;

@@ -104,6 +104,27 @@ void ViewerStats::print(std::FILE* out, const RebakeReport& rebake) const {
                          baking.max / idle.median, static_cast<long long>(over), baking.count);
         }
     }
+    // Which frames a slice made long: of the re-bake frames whose GPU time is over twice the
+    // median GPU time without a re-bake, those whose render alone (the frame's GPU time less
+    // its slice's) is over twice it too (the host or the view, not the slice).
+    if (const Summary idleGpu = summarize(gpuIdle_); idleGpu.count > 0 && idleGpu.median > 0) {
+        size_t timed = 0, over = 0, renderOver = 0;
+        for (const TraceRow& r : trace_) {
+            if (!r.baking || r.gpuMs < 0 || r.sliceGpuMs < 0)
+                continue;
+            ++timed;
+            if (r.gpuMs > 2 * idleGpu.median) {
+                ++over;
+                if (r.gpuMs - r.sliceGpuMs > 2 * idleGpu.median)
+                    ++renderOver;
+            }
+        }
+        if (timed > 0)
+            std::fprintf(out,
+                         "stats: re-bake frames with gpu time over 2x the median without: %zu of "
+                         "%zu; the render alone over 2x in %zu of them\n",
+                         over, timed, renderOver);
+    }
     if (rebake.completed > 0)
         std::fprintf(out,
                      "stats: re-bakes: %u; the last took %.3f s over %llu frames, %u bake steps "
