@@ -15,7 +15,7 @@ packages=(
 # --model-data: also the public model files docs/real_models.md is measured on (not needed to
 # build or test; docs/figures/real_models/render.sh uses them).
 if [ "${1:-}" = "--model-data" ]; then
-  packages+=(assimp-testmodels glmark2-data libcgal-demo)
+  packages+=(assimp-testmodels glmark2-data libcgal-demo flightgear-data-models)
 fi
 
 missing=()

@@ -90,6 +90,69 @@ TEST(MappingQualityCli, MeasuresABuiltinMeshUnderValidation) {
               (std::set<std::string>{"builtin_torus_uv.png", "builtin_torus_triplanar.png"}));
 }
 
+/// An OBJ of two objects: an n × n grid of quads in z = 0 with UVs, and a grid of m × m quads
+/// without them beside it (assimp makes each object a part of its own).
+std::string twoPartObj(int n, int m) {
+    std::ostringstream obj;
+    obj << "o with_uvs\n";
+    for (int y = 0; y <= n; ++y)
+        for (int x = 0; x <= n; ++x)
+            obj << "v " << double(x) / n - 1.0 << " " << double(y) / n - 0.5 << " 0\n"
+                << "vt " << double(x) / n << " " << double(y) / n << "\n";
+    auto at = [](int x, int y, int side) { return y * (side + 1) + x + 1; };
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const int a = at(x, y, n), b = at(x + 1, y, n), c = at(x + 1, y + 1, n),
+                      d = at(x, y + 1, n);
+            obj << "f " << a << "/" << a << " " << b << "/" << b << " " << c << "/" << c << "\n"
+                << "f " << a << "/" << a << " " << c << "/" << c << " " << d << "/" << d << "\n";
+        }
+    const int first = (n + 1) * (n + 1);
+    obj << "o without_uvs\n";
+    for (int y = 0; y <= m; ++y)
+        for (int x = 0; x <= m; ++x)
+            obj << "v " << double(x) / m << " " << double(y) / m - 0.5 << " 0\n";
+    for (int y = 0; y < m; ++y)
+        for (int x = 0; x < m; ++x) {
+            const int a = first + at(x, y, m), b = first + at(x + 1, y, m),
+                      c = first + at(x + 1, y + 1, m), d = first + at(x, y + 1, m);
+            obj << "f " << a << " " << b << " " << c << "\nf " << a << " " << c << " " << d << "\n";
+        }
+    return obj.str();
+}
+
+// A model whose parts do not all have UVs: the UV mapping is measured, the parts without UVs
+// drawn triplanar, when at least 90 % of the triangles have UVs (said in a note); with fewer it
+// is skipped, saying how many have them.
+TEST(MappingQualityCli, UvMappingOfAModelWithSomePartsWithoutUvs) {
+    const std::filesystem::path dir =
+        std::filesystem::path(HATCH_BINARY_DIR) / "test-output" / "mapping_quality_partial_uvs";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    std::ofstream((dir / "mostly.obj").string()) << twoPartObj(20, 1); // 800 + 2 triangles
+    std::ofstream((dir / "hardly.obj").string()) << twoPartObj(1, 20); // 2 + 800 triangles
+    const std::string json = (dir / "table.json").string();
+    const RunResult run =
+        runTool({"--model", (dir / "mostly.obj").string(), "--model", (dir / "hardly.obj").string(),
+                 "--mapping", "uv", "--size", "256x256", "--device", "lavapipe", "--validation",
+                 "--json", json});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(
+        contains(run.out, "(uv on 99.8 % of the triangles, triplanar on the parts without)"))
+        << run.out;
+    EXPECT_TRUE(contains(run.out, "skipped: too few UVs (0.2 % of the triangles have UVs)"))
+        << run.out;
+    std::ifstream in(json);
+    std::stringstream text;
+    text << in.rdbuf();
+    const nlohmann::json table = nlohmann::json::parse(text.str());
+    ASSERT_EQ(table["rows"].size(), 2u);
+    EXPECT_FALSE(table["rows"][0].contains("skipped"));
+    EXPECT_TRUE(table["rows"][0].contains("note"));
+    EXPECT_GT(table["rows"][0]["covered_cells"].get<int>(), 0);
+    EXPECT_TRUE(table["rows"][1].contains("skipped"));
+}
+
 std::string fileBytes(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::stringstream bytes;

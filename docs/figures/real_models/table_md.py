@@ -27,7 +27,8 @@ def main(path):
     print("| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
           "| ---: | ---: | ---: | ---: | ---: |")
     for row in table["rows"]:
-        head = f"| {row['model']} | {row['triangles']} | {row['mapping']} "
+        mapping = row["mapping"] + ("*" if "note" in row else "")
+        head = f"| {row['model']} | {row['triangles']} | {mapping} "
         if "skipped" in row:
             print(head + f"| {row['skipped']} | | | | | | | | | | | | |")
             continue

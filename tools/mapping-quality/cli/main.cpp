@@ -28,6 +28,9 @@ using namespace hatch::mapping_quality;
 namespace {
 
 constexpr const char* kProgram = "hatch-mapping-quality";
+/// The UV mapping is measured on a model whose parts do not all have UVs (those drawn
+/// triplanar) when at least this share of its triangles have them.
+constexpr double kLeastUvShare = 0.9;
 
 int fail(const samples::Failure& failure) {
     return samples::reportFailure(kProgram, failure);
@@ -109,7 +112,23 @@ int measure(const QualityOptions& options) {
                 row.preprocessSeconds = model.field.seconds;
             const std::optional<TextureMapping> mapping = libraryMapping(choice);
             if (*mapping == TextureMapping::Uv && !model.scene.hasUvs) {
-                row.skipped = "no UVs";
+                // Parts without UVs are drawn triplanar: measured where that is a small share.
+                const double share = double(model.scene.uvTriangles) /
+                                     double(std::max<size_t>(model.scene.triangles, 1));
+                if (model.scene.uvTriangles == 0) {
+                    row.skipped = "no UVs";
+                } else if (share < kLeastUvShare) {
+                    char why[96];
+                    std::snprintf(why, sizeof why,
+                                  "too few UVs (%.1f %% of the triangles have UVs)", 100.0 * share);
+                    row.skipped = why;
+                } else {
+                    char note[96];
+                    std::snprintf(note, sizeof note,
+                                  "uv on %.1f %% of the triangles, triplanar on the parts without",
+                                  100.0 * share);
+                    row.note = note;
+                }
             }
             if (!row.skipped.empty()) {
                 rows.push_back(row);
@@ -118,6 +137,7 @@ int measure(const QualityOptions& options) {
             ToneRequest request;
             request.mapping = *mapping;
             request.tiling = *mapping == TextureMapping::Uv ? options.tiling : options.objectTiling;
+            request.triplanarTiling = options.objectTiling;
             request.width = options.width;
             request.height = options.height;
             request.camera = orbitCamera(options.view, options.width, options.height);

@@ -38,6 +38,8 @@ std::string textTable(const std::vector<QualityRow>& rows) {
                 line, sizeof line, "%-24s %8zu %-9s %3zu/%-3zu no cell with resolved strokes\n",
                 model.c_str(), row.triangles, row.mapping.c_str(), s.cells, s.coveredCells);
             text += line;
+            if (!row.note.empty())
+                text += "  (" + row.note + ")\n";
             continue;
         }
         char cells[32];
@@ -58,6 +60,8 @@ std::string textTable(const std::vector<QualityRow>& rows) {
                       angles, s.strokeLength.median, s.strokeLength.p10, s.endsPer1000Px,
                       curvature);
         text += line;
+        if (!row.note.empty())
+            text += "  (" + row.note + ")\n";
     }
     return text;
 }
@@ -72,6 +76,8 @@ std::string jsonTable(const std::vector<QualityRow>& rows, const std::string& de
     for (const QualityRow& row : rows) {
         nlohmann::json r = {
             {"model", row.model}, {"triangles", row.triangles}, {"mapping", row.mapping}};
+        if (!row.note.empty())
+            r["note"] = row.note;
         if (!row.skipped.empty()) {
             r["skipped"] = row.skipped;
         } else {

@@ -13,6 +13,7 @@ struct QualityRow {
     size_t triangles = 0;
     std::string mapping;
     std::string skipped; ///< not empty: why this mapping was not measured on this model
+    std::string note;    ///< not empty: how it was measured (uv with some parts triplanar)
     QualitySummary summary;
     double preprocessSeconds = 0;   ///< field mapping: the stroke mapping's preprocessing
     std::vector<CellQuality> cells; ///< --per-cell: every measured cell

@@ -75,6 +75,7 @@ Result<MeasureScene> builtin(const std::string& name) {
                                                      "' (sphere, torus, knot, sample-knot, plane)"};
     scene.triangles = triangleCount(mesh);
     scene.hasUvs = mesh.hasUvs;
+    scene.uvTriangles = mesh.hasUvs ? scene.triangles : 0;
     scene.meshes.push_back(SceneMesh{std::move(mesh)});
     return scene;
 }
@@ -98,6 +99,8 @@ Result<MeasureScene> loadMeasureScene(const std::string& source) {
             poseRigid(part.mesh, palettes[p]);
         scene.triangles += triangleCount(part.mesh);
         scene.hasUvs = scene.hasUvs && part.mesh.hasUvs;
+        if (part.mesh.hasUvs)
+            scene.uvTriangles += triangleCount(part.mesh);
         scene.meshes.push_back({std::move(part.mesh), placed});
     }
     return scene;

@@ -52,12 +52,14 @@ Result<void> ToneRenderer::setScene(std::span<const SceneMesh> meshes) {
             return destroyed.error();
     meshes_.clear();
     models_.clear();
+    hasUvs_.clear();
     for (const SceneMesh& mesh : meshes) {
         auto id = renderer_.uploadMesh(mesh.mesh);
         if (!id)
             return id.error();
         meshes_.push_back(*id);
         models_.push_back(mesh.model);
+        hasUvs_.push_back(mesh.mesh.hasUvs);
     }
     return {};
 }
@@ -80,14 +82,19 @@ Result<std::vector<uint8_t>> ToneRenderer::render(const ToneRequest& request) {
     material.specularStrength = 0.0f;
     material.surface = SurfaceTexture::Off;
     material.doubleSided = request.doubleSided;
+    // Material 1: the parts without UVs under the UV mapping.
+    std::array<Material, 2> materials = {material, material};
+    materials[1].mapping = TextureMapping::Triplanar;
+    materials[1].tiling = request.triplanarTiling;
     FrameParams frame;
     frame.camera = request.camera;
     frame.ambientStrength = tone_.lookup;
-    frame.materials = std::span(&material, 1);
+    frame.materials = materials;
     frame.frameIndex = frame_++;
     std::vector<DrawItem> items(meshes_.size());
     for (size_t i = 0; i < items.size(); ++i) {
         items[i].mesh = meshes_[i];
+        items[i].material = request.mapping == TextureMapping::Uv && !hasUvs_[i] ? 1 : 0;
         std::copy(models_[i].begin(), models_[i].end(), items[i].model);
     }
     Offscreen& offscreen = target->second;

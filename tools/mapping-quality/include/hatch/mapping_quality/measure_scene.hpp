@@ -18,7 +18,8 @@ struct MeasureScene {
     std::string name;              ///< the file name, or "builtin:NAME"
     std::vector<SceneMesh> meshes; ///< rigid, in the rest pose
     size_t triangles = 0;
-    bool hasUvs = false; ///< every part has UVs
+    bool hasUvs = false;    ///< every part has UVs
+    size_t uvTriangles = 0; ///< the triangles of the parts that have UVs
 };
 
 /// "builtin:sphere", "builtin:torus", "builtin:knot", "builtin:sample-knot" (the 65,536

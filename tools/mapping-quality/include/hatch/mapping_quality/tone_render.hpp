@@ -47,6 +47,8 @@ struct SceneMesh {
 struct ToneRequest {
     TextureMapping mapping = TextureMapping::Uv;
     float tiling = 4.0f; ///< Material::tiling
+    /// TextureMapping::Uv: the parts without UVs are drawn triplanar at this tiling.
+    float triplanarTiling = 8.0f;
     Camera camera;
     uint32_t width = 512, height = 512;
     /// Draw back faces too (Material::doubleSided), so that a file whose triangles wind
@@ -76,6 +78,7 @@ private:
     TamId tam_;
     MeasureTone tone_;
     std::vector<MeshId> meshes_;
+    std::vector<bool> hasUvs_; ///< per mesh
     std::vector<std::array<float, 16>> models_;
     std::map<std::pair<uint32_t, uint32_t>, Offscreen> targets_;
     uint64_t frame_ = 0;
