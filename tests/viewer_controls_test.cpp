@@ -7,13 +7,13 @@
 #include "process_runner.hpp"
 #include "test_models.hpp"
 #include "test_paths.hpp"
+#include "viewer_images.hpp"
 
 #include "hatch/bake/baker.hpp"
 #include "hatch/bake/contact_sheet.hpp"
 #include "hatch/bake/ktx2.hpp"
 #include "hatch/bake/tam_file.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -29,6 +29,11 @@
 
 namespace {
 
+using hatch::test::changedFraction;
+using hatch::test::contrastOf;
+using hatch::test::readRgb;
+using hatch::test::Rgb8;
+using Rect = hatch::test::PixelRect;
 using hatch::test::contains;
 using hatch::test::RunResult;
 
@@ -47,37 +52,15 @@ std::string viewerBinary() {
 #endif
 }
 
-struct Rgb8 {
-    uint32_t width = 0, height = 0;
-    std::vector<uint8_t> pixels; ///< 3 bytes a pixel
-    const uint8_t* at(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 3]; }
-};
-
-Rgb8 readRgb(const std::string& path) {
-    Rgb8 image;
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        ADD_FAILURE() << "cannot open " << path << ": " << OIIO::geterror();
-        return image;
-    }
-    image.width = uint32_t(in->spec().width);
-    image.height = uint32_t(in->spec().height);
-    image.pixels.resize(size_t(image.width) * image.height * 3);
-    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.pixels.data()))
-        ADD_FAILURE() << "cannot read " << path << ": " << in->geterror();
-    return image;
-}
-
-struct Rect {
-    uint32_t x0 = 0, y0 = 0, x1 = kWidth, y1 = kHeight;
-};
+/// The screenshots' rectangle.
+constexpr Rect kFrame{0, 0, kWidth, kHeight};
 
 /// Fractions of a rectangle's pixels: dark grey ink, and coloured (channels > 24 apart).
 struct PixelStats {
     double ink = 0, colored = 0, meanGrey = 0;
 };
 
-PixelStats statsOf(const Rgb8& image, Rect r = {}) {
+PixelStats statsOf(const Rgb8& image, Rect r = kFrame) {
     PixelStats s;
     size_t count = 0;
     for (uint32_t y = r.y0; y < r.y1; ++y)
@@ -92,33 +75,6 @@ PixelStats statsOf(const Rgb8& image, Rect r = {}) {
         }
     const double n = double(std::max<size_t>(count, 1));
     return {s.ink / n, s.colored / n, s.meanGrey / n};
-}
-
-/// Mean absolute difference of neighbouring pixels (green), along x: strokes make it high.
-double contrastOf(const Rgb8& image, Rect r = {}) {
-    double sum = 0;
-    size_t count = 0;
-    for (uint32_t y = r.y0; y < r.y1; ++y)
-        for (uint32_t x = r.x0; x + 1 < r.x1; ++x, ++count)
-            sum += std::abs(int(image.at(x, y)[1]) - int(image.at(x + 1, y)[1]));
-    return sum / double(std::max<size_t>(count, 1));
-}
-
-/// The fraction of a rectangle's pixels with a channel that differs by more than `threshold`.
-double changedFraction(const Rgb8& a, const Rgb8& b, Rect r = {}, int threshold = 48) {
-    if (a.pixels.size() != b.pixels.size() || a.pixels.empty())
-        return -1;
-    size_t changed = 0, count = 0;
-    for (uint32_t y = r.y0; y < r.y1; ++y)
-        for (uint32_t x = r.x0; x < r.x1; ++x, ++count) {
-            const uint8_t *p = a.at(x, y), *q = b.at(x, y);
-            for (int c = 0; c < 3; ++c)
-                if (std::abs(int(p[c]) - int(q[c])) > threshold) {
-                    ++changed;
-                    break;
-                }
-        }
-    return double(changed) / double(std::max<size_t>(count, 1));
 }
 
 class ViewerControls : public ::testing::Test {
@@ -247,7 +203,7 @@ TEST_F(ViewerControls, MaterialFieldsChangeThePicture) {
     EXPECT_EQ(statsOf(base).colored, 0.0);
     EXPECT_GT(statsOf(red).colored, 0.05) << "the object colour shows";
     // Every TAM level (cells of 64 px and less) replaced by box-filtered mips of the finest.
-    EXPECT_GT(changedFraction(base, box, {}, 16), 0.015);
+    EXPECT_GT(changedFraction(base, box, 16), 0.015);
     // The frame's ambient light lightens the tones; an ambient scale of 0 takes it away again.
     EXPECT_GT(statsOf(ambient).meanGrey, statsOf(base).meanGrey + 2);
     EXPECT_LT(statsOf(unscaled).meanGrey, statsOf(ambient).meanGrey - 2);
@@ -333,14 +289,15 @@ TEST_F(ViewerControls, RebakeSwapsTheTamAndMatchesHatchRender) {
     if (before.pixels.empty() || after.pixels.empty() || uploaded.pixels.empty() ||
         cancelled.pixels.empty() || reference.pixels.empty())
         return;
-    EXPECT_EQ(changedFraction(after, uploaded, {}, 0), 0.0) << "the two swap paths differ";
+    EXPECT_EQ(changedFraction(after, uploaded, 0), 0.0) << "the two swap paths differ";
     const double swapped = changedFraction(before, after);
     EXPECT_GT(swapped, 0.02) << "the re-baked TAM does not show";
     EXPECT_EQ(changedFraction(before, cancelled), 0.0) << "a cancelled re-bake changed the TAM";
     // The viewer after the re-bake draws what hatch-render draws with the new spec.
     EXPECT_LT(changedFraction(after, reference), 0.2 * swapped);
     EXPECT_NEAR(statsOf(after).ink, statsOf(reference).ink, 0.01);
-    EXPECT_NEAR(contrastOf(after), contrastOf(reference), 0.1 * contrastOf(reference));
+    EXPECT_NEAR(contrastOf(after, kFrame), contrastOf(reference, kFrame),
+                0.1 * contrastOf(reference, kFrame));
 }
 
 // A cutout model (an alpha-masked leaf whose texture is transparent on its left half): the

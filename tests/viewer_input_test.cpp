@@ -7,8 +7,8 @@
 // viewer must exit by itself (Ctrl+Q) with status 0 and nothing on stderr (validation on).
 #include "process_runner.hpp"
 #include "test_paths.hpp"
+#include "viewer_images.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -33,8 +33,13 @@ extern char** environ;
 
 namespace {
 
+using hatch::test::changedFraction;
 using hatch::test::contains;
+using hatch::test::crop;
+using hatch::test::inkOf;
+using hatch::test::Rgb8;
 using hatch::test::RunResult;
+using hatch::test::tryReadRgb;
 using hatch::test::writeText;
 using Clock = std::chrono::steady_clock;
 
@@ -59,66 +64,6 @@ std::string viewerBinary() {
 #else
     return {};
 #endif
-}
-
-struct Rgb8 {
-    int width = 0, height = 0;
-    std::vector<uint8_t> pixels; ///< RGB, rows top to bottom
-    const uint8_t* at(int x, int y) const {
-        return &pixels[(size_t(y) * size_t(width) + size_t(x)) * 3];
-    }
-};
-
-/// A PNG, or nothing while it cannot be read whole (still being written).
-std::optional<Rgb8> tryReadPng(const std::string& file) {
-    std::error_code ec;
-    if (!std::filesystem::exists(file, ec))
-        return std::nullopt;
-    auto in = OIIO::ImageInput::open(file);
-    if (!in)
-        return std::nullopt;
-    Rgb8 image;
-    image.width = in->spec().width;
-    image.height = in->spec().height;
-    image.pixels.resize(size_t(image.width) * size_t(image.height) * 3);
-    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.pixels.data()))
-        return std::nullopt;
-    return image;
-}
-
-/// The rectangle (x, y, w, h) of `image` as a picture of its own.
-Rgb8 crop(const Rgb8& image, int x0, int y0, int w, int h) {
-    Rgb8 out;
-    out.width = w;
-    out.height = h;
-    for (int y = y0; y < y0 + h; ++y)
-        for (int x = x0; x < x0 + w; ++x)
-            out.pixels.insert(out.pixels.end(), image.at(x, y), image.at(x, y) + 3);
-    return out;
-}
-
-/// The fraction of pixels with a channel that differs by more than `threshold`.
-double changedFraction(const Rgb8& a, const Rgb8& b, int threshold) {
-    if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) {
-        ADD_FAILURE() << "images of different sizes or empty";
-        return 1;
-    }
-    size_t changed = 0;
-    for (size_t i = 0; i < a.pixels.size(); i += 3)
-        for (size_t c = 0; c < 3; ++c)
-            if (std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])) > threshold) {
-                ++changed;
-                break;
-            }
-    return double(changed) / double(a.pixels.size() / 3);
-}
-
-double inkOf(const Rgb8& image) {
-    size_t ink = 0;
-    for (size_t i = 0; i < image.pixels.size(); i += 3)
-        if (std::max({image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]}) < 100)
-            ++ink;
-    return double(ink) / double(std::max<size_t>(image.pixels.size() / 3, 1));
 }
 
 uint32_t bigEndian(const std::vector<uint8_t>& bytes, size_t at) {
@@ -155,8 +100,8 @@ Rgb8 readScreen(const std::string& xwdFile) {
         }
         return uint8_t((pixel >> shift) & 0xffu);
     };
-    screen.width = int(width);
-    screen.height = int(height);
+    screen.width = width;
+    screen.height = height;
     screen.pixels.reserve(size_t(width) * height * 3);
     for (uint32_t y = 0; y < height; ++y)
         for (uint32_t x = 0; x < width; ++x) {
@@ -185,21 +130,22 @@ std::vector<Point> findButtons(const Rgb8& window) {
         const uint8_t* p = window.at(x, y);
         return std::abs(p[0] - 39) <= 4 && std::abs(p[1] - 72) <= 4 && std::abs(p[2] - 112) <= 4;
     };
-    for (int y = 0; y + 3 < window.height; ++y) {
+    const int width = int(window.width), height = int(window.height);
+    for (int y = 0; y + 3 < height; ++y) {
         int count = 0;
-        for (int x = 0; x < window.width; ++x)
+        for (int x = 0; x < width; ++x)
             count += isButton(x, y) ? 1 : 0;
         if (count < 60)
             continue;
         std::vector<Point> centres;
         const int row = y + 2;
-        for (int x = 0; x < window.width;) {
+        for (int x = 0; x < width;) {
             if (!isButton(x, row)) {
                 ++x;
                 continue;
             }
             const int from = x;
-            while (x < window.width && isButton(x, row))
+            while (x < width && isButton(x, row))
                 ++x;
             if (x - from >= 20)
                 centres.push_back({(from + x) / 2, y + 9});
@@ -381,7 +327,7 @@ protected:
     /// The viewer's window as the screen shows it now.
     Rgb8 windowOnScreen(Point at) const {
         const Rgb8 screen = readScreen(screenFile_);
-        if (screen.width < at.x + kWidth || screen.height < at.y + kHeight) {
+        if (int(screen.width) < at.x + kWidth || int(screen.height) < at.y + kHeight) {
             ADD_FAILURE() << "the window is not on the screen";
             return {};
         }
@@ -404,7 +350,7 @@ protected:
     std::optional<Rgb8> waitForPng(const std::string& file) {
         const Clock::time_point end = Clock::now() + std::chrono::seconds(60);
         while (Clock::now() < end) {
-            if (auto image = tryReadPng(file))
+            if (auto image = tryReadRgb(file))
                 return image;
             std::this_thread::sleep_for(std::chrono::milliseconds(100));
         }
@@ -460,7 +406,7 @@ protected:
         const RunResult run = hatch::test::runProgram(
             args.front(), std::vector<std::string>(args.begin() + 1, args.end()));
         EXPECT_EQ(run.exitCode, 0) << run.err;
-        return tryReadPng(path("reference.png")).value_or(Rgb8{});
+        return tryReadRgb(path("reference.png")).value_or(Rgb8{});
     }
 
     std::string path(const std::string& name) const { return scratch_ + "/" + name; }
@@ -500,8 +446,8 @@ TEST_F(ViewerInput, F12WritesTheScreenshotShownOnTheScreen) {
     pressKeys("F12");
     const std::optional<Rgb8> shot = waitForPng(path("hatch-viewer_0001.png"));
     ASSERT_TRUE(shot) << "F12 wrote no screenshot: " << fileText(path("viewer.err"));
-    ASSERT_EQ(shot->width, kWidth);
-    ASSERT_EQ(shot->height, kHeight);
+    ASSERT_EQ(shot->width, uint32_t(kWidth));
+    ASSERT_EQ(shot->height, uint32_t(kHeight));
     EXPECT_GT(inkOf(*shot), 0.005);
     EXPECT_EQ(changedFraction(*shot, windowOnScreen(at), 0), 0.0) << "the screen shows the shot";
     pressKeys("F12"); // the next free number
@@ -581,8 +527,8 @@ TEST_F(ViewerInput, MsaaSurvivesAResize) {
     pressKeys("F12");
     const std::optional<Rgb8> shot = waitForPng(path("hatch-viewer_0001.png"));
     ASSERT_TRUE(shot) << "F12 wrote no screenshot: " << fileText(path("viewer.err"));
-    EXPECT_EQ(shot->width, 400);
-    EXPECT_EQ(shot->height, 300);
+    EXPECT_EQ(shot->width, 400u);
+    EXPECT_EQ(shot->height, 300u);
     EXPECT_GT(inkOf(*shot), 0.005);
     quitAndExpectCleanExit();
 }

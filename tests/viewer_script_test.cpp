@@ -5,6 +5,7 @@
 // against each other and against hatch-render's pictures of the same scenes.
 #include "process_runner.hpp"
 #include "test_paths.hpp"
+#include "viewer_images.hpp"
 
 #include "object_materials.hpp"
 #include "scene_json.hpp"
@@ -27,7 +28,11 @@
 
 namespace {
 
+using hatch::test::changedFraction;
 using hatch::test::contains;
+using hatch::test::inkOf;
+using hatch::test::readRgb;
+using hatch::test::Rgb8;
 using hatch::test::RunResult;
 using hatch::test::writeText;
 namespace render_cli = hatch::render_cli;
@@ -330,58 +335,12 @@ TEST(ViewerPresets, EveryPresetFileIsAValidScene) {
 
 // --- windowed runs ---
 
-struct Rgb8 {
-    uint32_t width = 0, height = 0;
-    std::vector<uint8_t> pixels; ///< 3 bytes a pixel
-    const uint8_t* at(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 3]; }
-};
-
-Rgb8 readRgb(const std::string& file) {
-    Rgb8 image;
-    auto in = OIIO::ImageInput::open(file);
-    if (!in) {
-        ADD_FAILURE() << "cannot open " << file << ": " << OIIO::geterror();
-        return image;
-    }
-    image.width = uint32_t(in->spec().width);
-    image.height = uint32_t(in->spec().height);
-    image.pixels.resize(size_t(image.width) * image.height * 3);
-    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.pixels.data()))
-        ADD_FAILURE() << "cannot read " << file << ": " << in->geterror();
-    return image;
-}
-
-/// The fraction of pixels with a channel that differs by more than `threshold`.
-double changedFraction(const Rgb8& a, const Rgb8& b, int threshold = 48) {
-    if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) {
-        ADD_FAILURE() << "images of different sizes or empty";
-        return 1;
-    }
-    size_t changed = 0;
-    for (size_t i = 0; i < a.pixels.size(); i += 3)
-        for (size_t c = 0; c < 3; ++c)
-            if (std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])) > threshold) {
-                ++changed;
-                break;
-            }
-    return double(changed) / double(a.pixels.size() / 3);
-}
-
 /// Mean of channel `c` over the image, 0…255.
 double meanOf(const Rgb8& image, int c) {
     double sum = 0;
     for (size_t i = 0; i < image.pixels.size(); i += 3)
         sum += image.pixels[i + size_t(c)];
     return sum / double(std::max<size_t>(image.pixels.size() / 3, 1));
-}
-
-/// The fraction of dark pixels (ink).
-double inkOf(const Rgb8& image) {
-    size_t ink = 0;
-    for (size_t i = 0; i < image.pixels.size(); i += 3)
-        if (std::max({image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]}) < 100)
-            ++ink;
-    return double(ink) / double(std::max<size_t>(image.pixels.size() / 3, 1));
 }
 
 void expectClean(const RunResult& run) {

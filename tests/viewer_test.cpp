@@ -6,8 +6,8 @@
 // material) changes the picture.
 #include "process_runner.hpp"
 #include "test_paths.hpp"
+#include "viewer_images.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -20,6 +20,10 @@
 
 namespace {
 
+using hatch::test::changedFraction;
+using hatch::test::contrastOf;
+using hatch::test::readRgb;
+using hatch::test::Rgb8;
 using hatch::test::RunResult;
 
 constexpr uint32_t kWidth = 320;
@@ -78,27 +82,6 @@ RunResult runWindowed(const std::string& screenshot, const std::vector<std::stri
     return hatch::test::runProgram(kXvfbRun, args);
 }
 
-struct Rgb8 {
-    uint32_t width = 0, height = 0;
-    std::vector<uint8_t> pixels; ///< 3 bytes a pixel
-    const uint8_t* at(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 3]; }
-};
-
-Rgb8 readRgb(const std::string& path) {
-    Rgb8 image;
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        ADD_FAILURE() << "cannot open " << path << ": " << OIIO::geterror();
-        return image;
-    }
-    image.width = uint32_t(in->spec().width);
-    image.height = uint32_t(in->spec().height);
-    image.pixels.resize(size_t(image.width) * image.height * 3);
-    if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.pixels.data()))
-        ADD_FAILURE() << "cannot read " << path << ": " << in->geterror();
-    return image;
-}
-
 /// Fractions of the pixels of a rectangle: grey ink (dark, r = g = b within 6), grey paper
 /// (light), and coloured pixels (channels more than 24 apart: the UI's).
 struct PixelStats {
@@ -127,31 +110,6 @@ PixelStats statsOf(const Rgb8& image, uint32_t x0, uint32_t y0, uint32_t x1, uin
 
 PixelStats statsOf(const Rgb8& image) {
     return statsOf(image, 0, 0, image.width, image.height);
-}
-
-/// Local contrast: the mean absolute difference of horizontally adjacent pixels (green
-/// channel) over a rectangle, 0…255. Strokes make it high; a continuous tone keeps it low.
-double contrastOf(const Rgb8& image, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) {
-    double sum = 0;
-    size_t count = 0;
-    for (uint32_t y = y0; y < y1; ++y)
-        for (uint32_t x = x0; x + 1 < x1; ++x, ++count)
-            sum += std::abs(int(image.at(x, y)[1]) - int(image.at(x + 1, y)[1]));
-    return sum / double(std::max<size_t>(count, 1));
-}
-
-/// The fraction of pixels with a channel that differs by more than `threshold`.
-double changedFraction(const Rgb8& a, const Rgb8& b, int threshold = 48) {
-    if (a.pixels.size() != b.pixels.size() || a.pixels.empty())
-        return 0;
-    size_t changed = 0;
-    for (size_t i = 0; i < a.pixels.size(); i += 3)
-        for (size_t c = 0; c < 3; ++c)
-            if (std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])) > threshold) {
-                ++changed;
-                break;
-            }
-    return double(changed) / double(a.pixels.size() / 3);
 }
 
 class Viewer : public ::testing::Test {
@@ -241,8 +199,8 @@ TEST_F(Viewer, SceneFileMaterialsPerObject) {
     const PixelStats left = statsOf(image, 0, 0, kWidth / 2, kHeight);
     EXPECT_GT(left.ink, 0.005); // hatched: ink strokes
     // The right sphere's material has no hatching: a continuous tone, far less contrast.
-    EXPECT_GT(contrastOf(image, 0, 0, kWidth / 2, kHeight),
-              2 * contrastOf(image, kWidth / 2, 0, kWidth, kHeight));
+    EXPECT_GT(contrastOf(image, {0, 0, kWidth / 2, kHeight}),
+              2 * contrastOf(image, {kWidth / 2, 0, kWidth, kHeight}));
 }
 
 TEST_F(Viewer, BadArgumentsExitTwoBeforeAnyWindow) {
