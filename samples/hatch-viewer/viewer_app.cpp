@@ -216,6 +216,7 @@ Viewer::Viewer(const ViewerOptions& options, ValidationLog& log)
       poser_(std::make_unique<ScenePoser>(*content_, sceneOptions_)),
       session_(options.script, options.frames == 0), drop_(window_.get()) {
     tamPanel_.cells = &cells_;
+    stats_.setCollecting(options.stats || !options.statsTrace.empty());
     rebake_.setSwapPath(options.rebakeSwap == "device"   ? SwapPath::Device
                         : options.rebakeSwap == "upload" ? SwapPath::Upload
                                                          : SwapPath::Auto);

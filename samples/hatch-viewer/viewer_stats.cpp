@@ -46,6 +46,8 @@ ViewerStats::TraceRow& ViewerStats::row(uint64_t frame) {
 }
 
 void ViewerStats::addFrameTime(uint64_t frame, double frameMs, bool rebaking) {
+    if (!collecting_)
+        return;
     row(frame).frameMs = frameMs;
     if (frame <= kWarmupFrames)
         return;
@@ -53,6 +55,8 @@ void ViewerStats::addFrameTime(uint64_t frame, double frameMs, bool rebaking) {
 }
 
 void ViewerStats::addFrame(uint64_t frame, double uiMs, bool rebaking) {
+    if (!collecting_)
+        return;
     if (bakingOfFrame_.size() <= frame)
         bakingOfFrame_.resize(frame + 1, 0);
     bakingOfFrame_[frame] = rebaking ? 1 : 0;
@@ -63,11 +67,15 @@ void ViewerStats::addFrame(uint64_t frame, double uiMs, bool rebaking) {
 }
 
 void ViewerStats::addUiGpuTime(uint64_t frame, double gpuMs) {
+    if (!collecting_)
+        return;
     if (frame >= kWarmupFrames)
         uiGpuMs_.push_back(gpuMs);
 }
 
 void ViewerStats::addSlice(uint64_t frame, uint32_t subSteps, uint32_t steps, uint32_t level) {
+    if (!collecting_)
+        return;
     TraceRow& r = row(frame);
     r.subSteps = subSteps;
     r.steps = steps;
@@ -75,10 +83,13 @@ void ViewerStats::addSlice(uint64_t frame, uint32_t subSteps, uint32_t steps, ui
 }
 
 void ViewerStats::addSliceGpuTime(uint64_t frame, double gpuMs) {
-    row(frame).sliceGpuMs = gpuMs;
+    if (collecting_)
+        row(frame).sliceGpuMs = gpuMs;
 }
 
 void ViewerStats::addGpuTime(uint64_t frame, double gpuMs) {
+    if (!collecting_)
+        return;
     row(frame).gpuMs = gpuMs;
     if (frame < kWarmupFrames)
         return;

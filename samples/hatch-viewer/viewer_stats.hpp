@@ -20,6 +20,10 @@ namespace hatch::viewer {
 
 class ViewerStats {
 public:
+    /// Off (the default): the add… calls keep nothing, so a long interactive session does not
+    /// grow the per-frame records; on for --stats and --stats-trace.
+    void setCollecting(bool on) { collecting_ = on; }
+
     /// Frame `frame` started `frameMs` after the previous one (frame - 1); `rebaking`: the previous
     /// frame recorded a re-bake slice (or swapped the TAM in).
     void addFrameTime(uint64_t frame, double frameMs, bool rebaking);
@@ -49,6 +53,7 @@ private:
     };
     TraceRow& row(uint64_t frame);
 
+    bool collecting_ = false;
     std::vector<TraceRow> trace_;                 ///< per frame index
     std::vector<double> frameIdle_, frameBaking_; ///< frame times, without / with a slice
     std::vector<double> gpuIdle_, gpuBaking_;
