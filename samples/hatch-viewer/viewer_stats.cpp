@@ -57,9 +57,6 @@ void ViewerStats::addFrameTime(uint64_t frame, double frameMs, bool rebaking) {
 void ViewerStats::addFrame(uint64_t frame, double uiMs, bool rebaking) {
     if (!collecting_)
         return;
-    if (bakingOfFrame_.size() <= frame)
-        bakingOfFrame_.resize(frame + 1, 0);
-    bakingOfFrame_[frame] = rebaking ? 1 : 0;
     row(frame).uiMs = uiMs;
     row(frame).baking = rebaking;
     if (frame >= kWarmupFrames)
@@ -93,7 +90,7 @@ void ViewerStats::addGpuTime(uint64_t frame, double gpuMs) {
     row(frame).gpuMs = gpuMs;
     if (frame < kWarmupFrames)
         return;
-    const bool baking = frame < bakingOfFrame_.size() && bakingOfFrame_[frame] != 0;
+    const bool baking = frame < trace_.size() && trace_[frame].baking;
     (baking ? gpuBaking_ : gpuIdle_).push_back(gpuMs);
 }
 

@@ -58,7 +58,6 @@ private:
     std::vector<double> frameIdle_, frameBaking_; ///< frame times, without / with a slice
     std::vector<double> gpuIdle_, gpuBaking_;
     std::vector<double> uiMs_, uiGpuMs_;
-    std::vector<uint8_t> bakingOfFrame_; ///< per frame index: recorded a slice
 };
 
 } // namespace hatch::viewer

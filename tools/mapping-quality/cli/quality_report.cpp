@@ -33,13 +33,12 @@ std::string textTable(const std::vector<QualityRow>& rows) {
             continue;
         }
         const QualitySummary& s = row.summary;
+        const std::string note = row.note.empty() ? "" : "  (" + row.note + ")\n";
         if (s.cells == 0) {
             std::snprintf(
                 line, sizeof line, "%-24s %8zu %-9s %3zu/%-3zu no cell with resolved strokes\n",
                 model.c_str(), row.triangles, row.mapping.c_str(), s.cells, s.coveredCells);
-            text += line;
-            if (!row.note.empty())
-                text += "  (" + row.note + ")\n";
+            text += line + note;
             continue;
         }
         char cells[32];
@@ -59,9 +58,7 @@ std::string textTable(const std::vector<QualityRow>& rows) {
                       s.width.p90, s.width.ratio, s.spacing.median, s.spacing.p90, s.spacing.ratio,
                       angles, s.strokeLength.median, s.strokeLength.p10, s.endsPer1000Px,
                       curvature);
-        text += line;
-        if (!row.note.empty())
-            text += "  (" + row.note + ")\n";
+        text += line + note;
     }
     return text;
 }
