@@ -71,6 +71,16 @@ std::map<std::string, std::vector<uint8_t>> snapshot(const std::string& dir) {
     return files;
 }
 
+/// `files` less the reports (hatch-bake's tam_report.*), which hold the run's timings
+/// ("bakeSeconds"): a run that rewrites a set writes the same TAM and sheet, not the same report.
+std::map<std::string, std::vector<uint8_t>>
+withoutReports(std::map<std::string, std::vector<uint8_t>> files) {
+    std::erase_if(files, [](const auto& file) {
+        return fs::path(file.first).filename().string().rfind("tam_report", 0) == 0;
+    });
+    return files;
+}
+
 /// The sums over the devices of one run, from the layer's counts file.
 FaultCounts readCounts(const std::string& path) {
     FaultCounts counts;
@@ -106,7 +116,8 @@ RunResult runWith(const FaultTarget& target) {
 /// A faulted run: exit 1 with one error line (the last one; a bake's progress lines may come
 /// before it), the earlier outputs untouched. A run that made fewer calls than the planned N
 /// (the layer injected nothing: a bake's fence waits while it polls its progress depend on
-/// timing) must instead succeed, and then rewrites the same bytes. Returns whether the fault
+/// timing) must instead succeed, and then rewrites the same TAM and sheet (its reports hold its
+/// own timings). Returns whether the fault
 /// was injected.
 bool expectCleanFailure(const FaultTarget& target,
                         const std::map<std::string, std::vector<uint8_t>>& before,
@@ -122,7 +133,7 @@ bool expectCleanFailure(const FaultTarget& target,
     const bool injected = !counts.read || counts.injected > 0;
     if (!injected) {
         EXPECT_EQ(run.exitCode, 0) << run.err;
-        EXPECT_EQ(snapshot(target.outputDir), before);
+        EXPECT_EQ(withoutReports(snapshot(target.outputDir)), withoutReports(before));
         return false;
     }
     EXPECT_EQ(run.exitCode, 1) << run.err;
