@@ -117,10 +117,10 @@ RunResult runWith(const FaultTarget& target) {
 /// before it), the earlier outputs untouched. A run that made fewer calls than the planned N
 /// (the layer injected nothing: a bake's fence waits while it polls its progress depend on
 /// timing) must instead succeed, and then rewrites the same TAM and sheet (its reports hold its
-/// own timings). Returns whether the fault
-/// was injected.
+/// own timings); that rewritten set is then the earlier set the next runs must keep, so it
+/// replaces `before`. Returns whether the fault was injected.
 bool expectCleanFailure(const FaultTarget& target,
-                        const std::map<std::string, std::vector<uint8_t>>& before,
+                        std::map<std::string, std::vector<uint8_t>>& before,
                         const std::string& countsFile, const std::string& fault) {
     SCOPED_TRACE(fault);
     fs::remove(countsFile);
@@ -133,7 +133,9 @@ bool expectCleanFailure(const FaultTarget& target,
     const bool injected = !counts.read || counts.injected > 0;
     if (!injected) {
         EXPECT_EQ(run.exitCode, 0) << run.err;
-        EXPECT_EQ(withoutReports(snapshot(target.outputDir)), withoutReports(before));
+        auto rewritten = snapshot(target.outputDir);
+        EXPECT_EQ(withoutReports(rewritten), withoutReports(before));
+        before = std::move(rewritten);
         return false;
     }
     EXPECT_EQ(run.exitCode, 1) << run.err;
@@ -164,7 +166,7 @@ void faultEveryCall(const FaultTarget& target) {
     const FaultCounts counts = readCounts(countsFile);
     ASSERT_GT(counts.creations, 0u) << "the layer saw no resource creation: was it loaded?";
     ASSERT_GT(counts.submissions, 0u);
-    const auto before = snapshot(target.outputDir);
+    auto before = snapshot(target.outputDir);
     ASSERT_FALSE(before.empty());
 
     // Resource creations do not depend on timing: every one of them must be injected.
