@@ -5,6 +5,7 @@
 // from Xvfb's framebuffer file (-fbdir, an XWD image), so the test finds the question's buttons
 // where the viewer drew them and checks what the window shows. Every step has a deadline; the
 // viewer must exit by itself (Ctrl+Q) with status 0 and nothing on stderr (validation on).
+#include "image_compare.hpp"
 #include "process_runner.hpp"
 #include "test_paths.hpp"
 #include "viewer_images.hpp"
@@ -18,6 +19,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -153,6 +155,56 @@ std::vector<Point> findButtons(const Rgb8& window) {
         return centres;
     }
     return {};
+}
+
+/// The File menu as Dear ImGui 1.86 draws it (dark style) under the menu bar, in window
+/// coordinates: the centre of its path field and of each item below it, top to bottom. Its
+/// rows are those where the popup's background shows just inside its left border; the field
+/// is the run of rows of the frame colour, an item a run of rows with white text. Nothing
+/// found while the menu is closed (the scene, not the popup, is under the menu bar).
+struct MenuLayout {
+    std::optional<Point> field;
+    std::vector<Point> items;
+};
+MenuLayout findFileMenu(const Rgb8& window) {
+    const auto near = [&](int x, int y, int r, int g, int b, int tolerance) {
+        const uint8_t* p = window.at(x, y);
+        return std::abs(p[0] - r) <= tolerance && std::abs(p[1] - g) <= tolerance &&
+               std::abs(p[2] - b) <= tolerance;
+    };
+    constexpr int kPopupTop = 20, kTextFrom = 10, kTextTo = 200; // under the bar and border
+    MenuLayout menu;
+    int runStart = -1;
+    bool runIsField = false;
+    const auto endRun = [&](int y) {
+        if (runStart < 0)
+            return;
+        const Point centre{60, (runStart + y - 1) / 2};
+        if (runIsField)
+            menu.field = centre;
+        else if (menu.field) // the items are below the field
+            menu.items.push_back(centre);
+        runStart = -1;
+    };
+    for (int y = kPopupTop; y < int(window.height) && near(6, y, 20, 20, 20, 6); ++y) {
+        int frame = 0, text = 0;
+        for (int x = kTextFrom; x < kTextTo; ++x) {
+            // ImGuiCol_FrameBg (0.16, 0.29, 0.48, 0.54) over the popup's background.
+            frame += near(x, y, 31, 49, 75, 6) ? 1 : 0;
+            const uint8_t* p = window.at(x, y);
+            text += std::min({p[0], p[1], p[2]}) >= 150 ? 1 : 0;
+        }
+        // A row through the field has the frame colour between the letters typed into it.
+        const bool isField = frame >= 30, isText = text > 0 && !isField;
+        if (runStart >= 0 && (isField != runIsField || (!isField && !isText)))
+            endRun(y);
+        if (runStart < 0 && (isField || isText)) {
+            runStart = y;
+            runIsField = isField;
+        }
+    }
+    endRun(int(window.height));
+    return menu;
 }
 
 /// A child process of the test: started with posix_spawn, its stdout and stderr in files.
@@ -409,6 +461,65 @@ protected:
         return tryReadRgb(path("reference.png")).value_or(Rgb8{});
     }
 
+    /// Writes `window` into the scratch folder as `name`, for the reader of a failure.
+    std::string keepScreen(const Rgb8& window, const std::string& name) const {
+        hatch::test::RgbaImage image{window.width, window.height, {}};
+        for (size_t i = 0; i + 2 < window.pixels.size(); i += 3)
+            image.pixels.insert(image.pixels.end(), {window.pixels[i], window.pixels[i + 1],
+                                                     window.pixels[i + 2], 255});
+        hatch::test::writePng(image, path(name));
+        return path(name);
+    }
+
+    /// Clicks "File" on the menu bar and waits for its items (Open scene, Open model, Save
+    /// scene, Run script, Start recording, Stop recording, Screenshot) under its path field.
+    MenuLayout openFileMenu(Point at) {
+        // The menu bar (ImGuiCol_MenuBarBg, 0.14) is drawn once the first frames are; its text
+        // ("File", "(modified)", "recording") covers the rest of the row.
+        const auto menuBar = [](const Rgb8& w) {
+            int bar = 0;
+            for (int x = 0; x < int(w.width); ++x)
+                bar += std::abs(w.at(x, 9)[0] - 36) <= 4 ? 1 : 0;
+            return bar >= int(w.width) / 2;
+        };
+        EXPECT_TRUE(waitForScreen(at, menuBar))
+            << "no menu bar on the screen: " << fileText(path("viewer.err"));
+        MenuLayout menu;
+        const auto found = [&](const Rgb8& w) {
+            menu = findFileMenu(w);
+            return menu.field && menu.items.size() == 7;
+        };
+        for (int tries = 0; tries < 3 && !found(windowOnScreen(at)); ++tries) {
+            clickAt({25, 9}); // "File"
+            if (waitForScreen(at, found, 20))
+                return menu;
+        }
+        const Rgb8 shown = windowOnScreen(at);
+        EXPECT_TRUE(found(shown)) << "no File menu with a path field and seven items on the "
+                                     "screen (found "
+                                  << menu.items.size() << "; the screen is in "
+                                  << keepScreen(shown, "no_file_menu.png") << ")";
+        return menu;
+    }
+    /// Opens the File menu, replaces the text of its path field by `text` (typed, as a user
+    /// types it: Ctrl+A selects what was there) and clicks item `item`.
+    void fileMenu(Point at, const std::string& text, size_t item) {
+        const MenuLayout menu = openFileMenu(at);
+        if (!menu.field || menu.items.size() <= item)
+            return;
+        if (!text.empty()) {
+            clickAt(*menu.field);
+            // Ctrl down before A and up after it: A repeating by itself without Ctrl (X's
+            // auto-repeat while `keyup ctrl+a` lets Ctrl go first) types an "a".
+            expectXdotool({"keydown", "ctrl"});
+            pressKeys("a");
+            expectXdotool({"keyup", "ctrl"});
+            expectXdotool({"type", "--delay", "20", text});
+            std::this_thread::sleep_for(std::chrono::milliseconds(500)); // a frame reads it
+        }
+        clickAt(menu.items[item]);
+    }
+
     std::string path(const std::string& name) const { return scratch_ + "/" + name; }
 
     /// Drops `file` on the middle of the viewer's window (at `at` on the screen) by XDND, as a
@@ -587,6 +698,72 @@ TEST_F(ViewerInput, DroppedBadFileKeepsTheSceneAndAModelOpens) {
     EXPECT_EQ(*status, 0) << fileText(path("viewer.err"));
     EXPECT_FALSE(contains(fileText(path("viewer.err")), "validation"))
         << fileText(path("viewer.err"));
+}
+
+// The File menu, by pointer and keyboard: the path typed into its field opens a scene
+// ("opened", and the picture is that scene's), "Save scene" writes the scene shown to the path
+// typed next, which renders as the opened one, and "Screenshot" writes the next numbered file.
+// Saved, the scene has nothing unsaved: Ctrl+Q then closes at once.
+TEST_F(ViewerInput, FileMenuOpensAndSavesTheSceneTypedIntoItsPath) {
+    writeText(path("sphere.json"), R"({"objects": [{"mesh": "sphere"}]})");
+    const Point at = startViewer({});
+    fileMenu(at, path("sphere.json"), 0); // Open scene (path)
+    ASSERT_TRUE(waitForOutput("opened " + path("sphere.json"))) << fileText(path("viewer.err"));
+    fileMenu(at, path("saved.json"), 2); // Save scene (path)
+    ASSERT_TRUE(waitForOutput("saved " + path("saved.json"))) << fileText(path("viewer.err"));
+    fileMenu(at, "", 6); // Screenshot
+    const std::optional<Rgb8> shot = waitForPng(path("hatch-viewer_0001.png"));
+    ASSERT_TRUE(shot) << "the menu wrote no screenshot: " << fileText(path("viewer.err"));
+    EXPECT_EQ(shot->width, uint32_t(kWidth));
+    EXPECT_GT(inkOf(*shot), 0.005);
+    quitAndExpectCleanExit();
+    const Rgb8 saved = reference({"--hide-ui", "--scene", path("saved.json")});
+    EXPECT_EQ(changedFraction(saved, reference({"--hide-ui", "--scene", path("sphere.json")}), 0),
+              0.0);
+    EXPECT_GT(changedFraction(saved, reference({"--hide-ui"}), 0), 0.02)
+        << "the comparison can fail: the knot looks different";
+}
+
+// The File menu's other items: "Open model" opens the model file typed, "Run script" runs the
+// script file typed (its camera change and its own save are in the file it saves), and "Start
+// recording" into the folder typed, then "Stop recording", write the frames and the GIF.
+TEST_F(ViewerInput, FileMenuOpensAModelRunsAScriptAndRecords) {
+    const std::string model = hatch::test::dataDir() + "/models/bend.gltf";
+    writeText(path("script.txt"),
+              "0 set camera distance 7.5\n1 save scene " + path("after.json") + "\n");
+    const Point at = startViewer({});
+    fileMenu(at, model, 1); // Open model (path)
+    ASSERT_TRUE(waitForOutput("opened " + model)) << fileText(path("viewer.err"));
+    fileMenu(at, path("script.txt"), 3); // Run script (path)
+    ASSERT_TRUE(waitForOutput("saved " + path("after.json"))) << fileText(path("viewer.err"));
+    const std::string after = fileText(path("after.json"));
+    EXPECT_TRUE(contains(after, "bend.gltf")) << after;
+    EXPECT_TRUE(contains(after, "7.5")) << after;
+    const Clock::time_point recordingFrom = Clock::now();
+    fileMenu(at, path("recording"), 4); // Start recording (path: folder)
+    fileMenu(at, "", 5);                // Stop recording, some 3 s later
+    const double recordingSeconds =
+        std::chrono::duration<double>(Clock::now() - recordingFrom).count();
+    // Written on a worker thread: the PNGs first (milliseconds each), then the GIF (OpenImageIO's
+    // encoder takes some 0.4 s a frame at 640×480 here).
+    const std::string gif = path("recording/recording.gif");
+    const Clock::time_point end = Clock::now() + std::chrono::seconds(300);
+    while (Clock::now() < end && !std::filesystem::exists(gif))
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_TRUE(std::filesystem::exists(gif)) << fileText(path("viewer.err"));
+    EXPECT_EQ(fileText(gif).substr(0, 6), "GIF89a");
+    EXPECT_TRUE(waitForOutput("wrote " + gif)) << fileText(path("viewer.out"));
+    const std::optional<Rgb8> first = tryReadRgb(path("recording/frame_0000.png"));
+    ASSERT_TRUE(first) << "no first frame";
+    EXPECT_GT(inkOf(*first), 0.005);
+    // Interactive, a frame is taken each 1/fps of wall time (the scene's fps, 10), not each frame
+    // drawn (up to 100 a second here): the GIF plays at the speed the window showed.
+    size_t frames = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(path("recording")))
+        frames += entry.path().extension() == ".png" ? 1 : 0;
+    EXPECT_GE(frames, 2u);
+    EXPECT_LE(double(frames), 10.0 * recordingSeconds + 1.0) << recordingSeconds << " s";
+    quitAndExpectCleanExit();
 }
 
 } // namespace

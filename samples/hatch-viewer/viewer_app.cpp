@@ -124,6 +124,8 @@ private:
     }
     void writeShot(const bake::Image8& image);
     void stopRecording();
+    /// Says, for each recording written (on the recorder's worker thread), where it went.
+    void reportRecordings(std::vector<Result<std::string>> written);
     ViewerState state() { return {controls_, scene_, rebake_}; }
     /// The --action entries of this frame, then the re-bake's requests (between frames).
     void runActions();
@@ -381,8 +383,8 @@ bool Viewer::drawFrame(bool last) {
         session_.setCurrentText(currentText()); // for the menu bar's "(modified)"
     }
     uiMs_ = millisecondsSince(uiStart);
-    const bool copy =
-        (last && !options_.screenshot.empty()) || !shotPath_.empty() || recorder_.active();
+    const bool recorded = recorder_.takesFrame(times_.frameMs / 1000.0);
+    const bool copy = (last && !options_.screenshot.empty()) || !shotPath_.empty() || recorded;
     if (copy) {
         const VkExtent2D extent = swapchain_.extent();
         readback_ = makeReadbackBuffer(device_, VkDeviceSize(extent.width) * extent.height * 4);
@@ -400,7 +402,7 @@ bool Viewer::drawFrame(bool last) {
         bake::Image8 shot = readbackToRgb(*readback_, swapchain_.extent(), format_.format);
         if (!shotPath_.empty())
             writeShot(shot);
-        if (recorder_.active() && recorder_.add(shot))
+        if (recorded && recorder_.add(shot))
             stopRecording();
         if (last && !options_.screenshot.empty())
             screenshot_ = std::move(shot);
@@ -424,6 +426,7 @@ void Viewer::run() {
     }
     frames_.waitAll();
     stopRecording(); // a recording still running at the end is written
+    reportRecordings(recorder_.waitForWritten());
     if (options_.frames != 0)
         printSummary();
     if (options_.stats)
@@ -467,6 +470,10 @@ void Viewer::serviceRequests(bool last) {
         unwrap(scene_.renderer.prepare(controls_.materials, controls_.lights),
                "hatch::Renderer::prepare");
     }
+    reportRecordings(recorder_.takeWritten());
+    session_.setStatus(recorder_.active()         ? "recording"
+                       : recorder_.writing() != 0 ? "writing the recording"
+                                                  : "");
     for (std::string& path : drop_.take()) {
         const bool scene = std::filesystem::path(path).extension() == ".json";
         session_.push(
@@ -506,7 +513,8 @@ void Viewer::carryOut(const ViewerRequest& request) {
         session_.markSaved();
         return;
     case RequestKind::RecordStart:
-        recorder_.start(request.path, sceneOptions_.animation.framesPerSecond);
+        recorder_.start(request.path, sceneOptions_.animation.framesPerSecond,
+                        controls_.animation.fixedStep.has_value());
         return;
     case RequestKind::RecordStop:
         stopRecording();
@@ -580,10 +588,19 @@ void Viewer::writeShot(const bake::Image8& image) {
 void Viewer::stopRecording() {
     if (!recorder_.active())
         return;
-    if (auto folder = recorder_.stop(); !folder)
-        session_.report(folder.error().message);
-    else
+    if (auto started = recorder_.stop(); !started)
+        session_.report(started.error().message);
+}
+
+void Viewer::reportRecordings(std::vector<Result<std::string>> written) {
+    for (const Result<std::string>& folder : written) {
+        if (!folder) {
+            session_.report(folder.error().message);
+            continue;
+        }
         std::printf("wrote %s/recording.gif\n", folder->c_str());
+        std::fflush(stdout);
+    }
 }
 
 void Viewer::printSummary() const {

@@ -182,6 +182,8 @@ void ViewerSession::drawMenus() {
         }
         if (modified())
             ImGui::TextUnformatted("  (modified)");
+        if (!status_.empty())
+            ImGui::Text("  %s", status_.c_str());
         ImGui::EndMainMenuBar();
     }
     if (error_.empty())

@@ -47,6 +47,8 @@ public:
     /// The scene was just loaded or saved: what is shown now is not modified.
     void markSaved() { saved_ = current_; }
     bool modified() const { return current_ != saved_; }
+    /// A line of state for the menu bar, after "(modified)" ("recording").
+    void setStatus(std::string status) { status_ = std::move(status); }
 
     /// Whether `request` (an open or preset over the scene) may replace the scene now: yes when
     /// nothing is unsaved; else asks (interactive: the request waits for the answer in a modal)
@@ -76,6 +78,7 @@ private:
     std::deque<ViewerRequest> requests_;
     std::string error_;
     std::string current_, saved_;
+    std::string status_;
     std::optional<ViewerRequest> waiting_; ///< an open over unsaved changes, being asked about
     bool askQuit_ = false, quitConfirmed_ = false;
     bool quitKey_ = false; ///< Ctrl+Q: closes the window at the next mayClose()
