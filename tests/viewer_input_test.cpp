@@ -744,8 +744,7 @@ TEST_F(ViewerInput, FileMenuOpensAModelRunsAScriptAndRecords) {
     fileMenu(at, "", 5);                // Stop recording, some 3 s later
     const double recordingSeconds =
         std::chrono::duration<double>(Clock::now() - recordingFrom).count();
-    // Written on a worker thread: the PNGs first (milliseconds each), then the GIF (OpenImageIO's
-    // encoder takes some 0.4 s a frame at 640×480 here).
+    // Written on a worker thread: the PNGs, then the GIF (some 10 ms a frame at 640×480 here).
     const std::string gif = path("recording/recording.gif");
     const Clock::time_point end = Clock::now() + std::chrono::seconds(300);
     while (Clock::now() < end && !std::filesystem::exists(gif))

@@ -35,8 +35,9 @@ public:
     /// Adds a frame; true when the limit is reached and the caller should stop().
     bool add(bake::Image8 frame);
     /// Ends the recording and starts writing FOLDER/frame_NNNN.png for each frame and
-    /// FOLDER/recording.gif on a worker thread (a 240-frame GIF of 640×480 takes OpenImageIO's
-    /// encoder about 100 s on one core). An error at once when no frame was recorded.
+    /// FOLDER/recording.gif on a worker thread (240 frames of 640×480: some 10 s on lavapipe's
+    /// loaded host, mostly the PNGs), so the viewer keeps drawing. An error at once when no
+    /// frame was recorded.
     Result<void> stop();
 
     /// The number of recordings being written now.

@@ -1,4 +1,4 @@
-// An animated GIF of RGB frames, encoded with OpenImageIO.
+// An animated GIF of RGB frames (GIF89a, encoded by the project: gif_palette, gif_lzw).
 #pragma once
 
 #include "hatch/bake/contact_sheet.hpp"
